@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(cliphud VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asks otherwise: users run the viewer and benchmarks from this tree.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CLIPHUD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CLIPHUD_NATIVE "Tune for this CPU (-march=native); for benchmarks only, not portable" OFF)
+option(CLIPHUD_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+if(CLIPHUD_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(CLIPHUD_NATIVE)
+    add_compile_options(-march=native)
+endif()
+
+# Warnings are errors in our own code only; third-party headers come in as SYSTEM includes.
+function(cliphud_warnings target)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+endfunction()
+
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED CONFIG)
+find_package(glfw3 3.3 REQUIRED CONFIG)
+find_package(TinyGLTF REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(overlay)
+add_subdirectory(shaders)
+add_subdirectory(render)
+add_subdirectory(app)
+
+if(CLIPHUD_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
