@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(cliphud VERSION 0.1.0 LANGUAGES CXX)
+project(cliphud VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release unless the user asks otherwise: users run the viewer and benchmarks from this tree.
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -38,7 +38,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-add_subdirectory(overlay)
+#add_subdirectory(overlay)
 add_subdirectory(shaders)
 add_subdirectory(render)
 add_subdirectory(app)

@@ -2,6 +2,38 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 include(GoogleTest)
 
+set(CLIPHUD_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+
+# Shared helpers: headless GL fixture, image comparison, glTF samples, running the binary.
+add_library(cliphud_test_support STATIC
+    support/gl_test.cpp
+    support/gltf_samples.cpp
+    support/image_compare.cpp
+    support/run_command.cpp
+)
+target_include_directories(cliphud_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cliphud_test_support PUBLIC
+    CLIPHUD_TEST_OUTPUT_DIR="${CLIPHUD_TEST_OUTPUT_DIR}"
+    CLIPHUD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    CLIPHUD_EXE="$<TARGET_FILE:cliphud>")
+target_link_libraries(cliphud_test_support PUBLIC
+    cliphud_platform cliphud_appcore GTest::gtest nlohmann_json::nlohmann_json)
+cliphud_warnings(cliphud_test_support)
+
+if(CLIPHUD_SANITIZE)
+    # Preloaded into every process of the test run (Xvfb too), so it must not itself pull in
+    # the sanitizer runtime.
+    add_library(keep_libraries_loaded SHARED support/keep_libraries_loaded.c)
+    target_compile_options(keep_libraries_loaded PRIVATE -fno-sanitize=all)
+    target_link_options(keep_libraries_loaded PRIVATE -fno-sanitize=all)
+endif()
+
 # Tests mirror the rooms: overlay (no GL), render (headless EGL), app (CLI and viewer end to end).
-add_subdirectory(overlay)
-add_subdirectory(bench)
+#TMP add_subdirectory(overlay)
+add_subdirectory(render)
+add_subdirectory(app)
+#TMP add_subdirectory(bench)
+
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

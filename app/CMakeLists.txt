@@ -1,0 +1,34 @@
+# app: the executables. The only code that includes GLFW and the ImGui backends, parses the
+# command line or touches the user's files.
+
+# Context providers, shared with the GL tests and benchmarks.
+add_library(cliphud_platform STATIC
+    platform/egl_context.cpp
+    platform/glfw_window.cpp
+)
+target_include_directories(cliphud_platform PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cliphud_platform PUBLIC cliphud_render glfw PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+cliphud_warnings(cliphud_platform)
+
+# Command line and file I/O, shared with the app tests.
+add_library(cliphud_appcore STATIC
+    cli/command_line.cpp
+    io/file_bytes.cpp
+    io/png_file.cpp
+    io/scene_file.cpp
+)
+target_include_directories(cliphud_appcore PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cliphud_appcore PUBLIC cliphud_render PRIVATE PkgConfig::STB)
+cliphud_warnings(cliphud_appcore)
+
+add_executable(cliphud
+    main.cpp
+    commands/info_command.cpp
+    commands/render_command.cpp
+    commands/view_command.cpp
+    gui/viewer_panel.cpp
+)
+target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(cliphud PRIVATE cliphud_appcore cliphud_platform
+                      PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
+cliphud_warnings(cliphud)

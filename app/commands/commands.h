@@ -1,0 +1,14 @@
+#pragma once
+// The subcommands of `cliphud`. Each takes its own arguments (after the subcommand name) and
+// returns an exit code; errors are thrown and mapped to exit codes in main.
+
+#include <string>
+#include <vector>
+
+namespace cliphud {
+
+int runView(const std::vector<std::string>& args);
+int runRender(const std::vector<std::string>& args);
+int runInfo(const std::vector<std::string>& args);
+
+} // namespace cliphud

@@ -1,0 +1,83 @@
+// `cliphud render [SCENE] --out DIR`: headless frames to numbered PNG files, no display needed.
+
+#include "app/cli/command_line.h"
+#include "app/commands/commands.h"
+#include "app/exit_codes.h"
+#include "app/io/png_file.h"
+#include "app/io/scene_file.h"
+#include "app/platform/egl_context.h"
+#include "render/gl/debug_output.h"
+#include "render/gl/readback.h"
+#include "render/renderer.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+namespace cliphud {
+
+int runRender(const std::vector<std::string>& args) {
+    CommandLine cl("cliphud render", "[SCENE]",
+                   "Renders frames headless (EGL, no window system) into DIR/frame_NNNNN.png.\n"
+                   "Without SCENE, renders the built-in road scene from its default camera.",
+                   {{"out", "DIR", "folder for the PNG files (created if missing)"},
+                    {"size", "WxH", "image size in pixels (default 1280x720)"},
+                    {"frames", "N", "number of frames to render (default 1)"},
+                    {"camera", "N", "index of the scene camera to use (default: the first)"}},
+                   1);
+    cl.parse(args);
+    if (cl.helpRequested()) {
+        std::fputs(cl.help().c_str(), stdout);
+        return kExitOk;
+    }
+    if (!cl.has("out")) {
+        throw UsageError("cliphud render: --out DIR is required");
+    }
+    Size size = parseSize("size", cl.valueOr("size", "1280x720"));
+    int frames = parseInt("frames", cl.valueOr("frames", "1"), 1, 1000000);
+    std::optional<std::string> scenePath;
+    if (!cl.positionals().empty()) {
+        scenePath = cl.positionals()[0];
+    }
+
+    Scene scene = loadScene(scenePath);
+    Camera camera = defaultCamera(scene);
+    if (cl.has("camera")) {
+        int index = parseInt("camera", cl.value("camera"), 0, 1 << 20);
+        if (std::size_t(index) >= scene.cameras.size()) {
+            throw UsageError("--camera: the scene has " + std::to_string(scene.cameras.size()) +
+                             " cameras, there is no camera " + std::to_string(index));
+        }
+        camera = cameraFromScene(scene, index);
+    }
+
+    std::filesystem::path out = cl.value("out");
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec || !std::filesystem::is_directory(out)) {
+        throw OutputError(out.string() + ": cannot create the output folder" +
+                          (ec ? ": " + ec.message() : ""));
+    }
+
+    EglContext context(size.width, size.height);
+    GpuScene gpu(scene);
+    Renderer renderer;
+    for (int i = 0; i < frames; ++i) {
+        RenderTarget target = context.target();
+        renderer.render(scene, gpu, camera, target);
+        gl::checkErrors("render");
+        if (gl::errorCount() > 0) {
+            throw std::runtime_error("OpenGL reported errors while rendering frame " +
+                                     std::to_string(i));
+        }
+        Image image = gl::readPixels(target.framebuffer, target.width, target.height);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", i);
+        writePng(out / name, image);
+    }
+    std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames, frames == 1 ? "" : "s",
+                size.width, size.height, out.string().c_str(), context.description().c_str());
+    return kExitOk;
+}
+
+} // namespace cliphud

@@ -1,0 +1,247 @@
+// `cliphud view [SCENE]`: the viewer window (GLFW + ImGui panel). With --frames N it runs N
+// frames and exits, saving the last one with --screenshot, so tests can drive it.
+
+#include "app/cli/command_line.h"
+#include "app/commands/commands.h"
+#include "app/exit_codes.h"
+#include "app/gui/viewer_panel.h"
+#include "app/io/png_file.h"
+#include "app/io/scene_file.h"
+#include "app/platform/glfw_window.h"
+#include "render/gl/debug_output.h"
+#include "render/gl/readback.h"
+#include "render/log.h"
+#include "render/orbit_camera.h"
+#include "render/renderer.h"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+namespace cliphud {
+namespace {
+
+// Files dropped on the window since the last frame; GLFW's callback has no user pointer here.
+std::vector<std::string> gDropped;
+
+void onDrop(GLFWwindow*, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) {
+        gDropped.emplace_back(paths[i]);
+    }
+}
+
+void describe(PanelState& panel, const Scene& scene) {
+    panel.sceneName = scene.name;
+    panel.nodes = scene.nodes.size();
+    panel.meshes = scene.meshes.size();
+    panel.triangles = scene.triangleCount();
+    panel.cameras = scene.cameras.size();
+    panel.sceneCamera = -1;
+}
+
+std::filesystem::path nextScreenshotPath() {
+    for (int i = 0; i < 10000; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "cliphud_%03d.png", i);
+        if (!std::filesystem::exists(name)) {
+            return name;
+        }
+    }
+    return "cliphud_screenshot.png";
+}
+
+// ImGui's context and backends, torn down in reverse order even when the loop throws.
+struct ImGuiSession {
+    explicit ImGuiSession(GLFWwindow* window) {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr; // never write imgui.ini into the user's folder
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 450 core");
+    }
+    ~ImGuiSession() {
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    ImGuiSession(const ImGuiSession&) = delete;
+    ImGuiSession& operator=(const ImGuiSession&) = delete;
+};
+
+} // namespace
+
+int runView(const std::vector<std::string>& args) {
+    CommandLine cl("cliphud view", "[SCENE]",
+                   std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
+                               "road scene.\n\nhotkeys:\n") +
+                       viewerHotkeysText(),
+                   {{"size", "WxH", "initial window size (default 1280x720)"},
+                    {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
+                    {"screenshot", "FILE", "with --frames: save the last frame as a PNG"}},
+                   1);
+    cl.parse(args);
+    if (cl.helpRequested()) {
+        std::fputs(cl.help().c_str(), stdout);
+        return kExitOk;
+    }
+    Size size = parseSize("size", cl.valueOr("size", "1280x720"));
+    int maxFrames = cl.has("frames") ? parseInt("frames", cl.value("frames"), 1, 100000000) : 0;
+    std::optional<std::string> screenshot;
+    if (cl.has("screenshot")) {
+        if (maxFrames == 0) {
+            throw UsageError("cliphud view: --screenshot needs --frames N");
+        }
+        screenshot = cl.value("screenshot");
+    }
+    std::optional<std::string> scenePath;
+    if (!cl.positionals().empty()) {
+        scenePath = cl.positionals()[0];
+    }
+
+    // Load before opening the window, so a bad file fails fast with exit code 3.
+    Scene scene = loadScene(scenePath);
+
+    // GL objects are declared after the window so they are destroyed while its context lives.
+    GlfwWindow window("cliphud", size.width, size.height);
+    glfwSetDropCallback(window.handle(), onDrop);
+    ImGuiSession imgui(window.handle());
+    auto gpu = std::make_unique<GpuScene>(scene);
+    Renderer renderer;
+
+    PanelState panel;
+    panel.contextDescription = window.description();
+    describe(panel, scene);
+    Camera start = defaultCamera(scene);
+    panel.fovDegrees = glm::degrees(start.fovY);
+    OrbitCamera orbit(start);
+
+    auto last = std::chrono::steady_clock::now();
+    for (int frame = 0; !window.shouldClose(); ++frame) {
+        glfwPollEvents();
+        for (const std::string& path : gDropped) {
+            try {
+                Scene next = loadScene(path);
+                auto nextGpu = std::make_unique<GpuScene>(next);
+                scene = std::move(next);
+                gpu = std::move(nextGpu);
+                describe(panel, scene);
+                start = defaultCamera(scene);
+                orbit.reset(start);
+                panel.fovDegrees = glm::degrees(start.fovY);
+                panel.statusLine = "opened " + path;
+                panel.statusIsError = false;
+            } catch (const std::exception& e) {
+                panel.statusLine = e.what(); // keep the current scene
+                panel.statusIsError = true;
+                logError(e.what());
+            }
+        }
+        gDropped.clear();
+
+        RenderTarget target = window.target();
+        if (target.width <= 0 || target.height <= 0) {
+            // Minimised: nothing to draw; do not spin the CPU.
+            glfwWaitEventsTimeout(0.1);
+            continue;
+        }
+
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        const ImGuiIO& io = ImGui::GetIO();
+        if (!io.WantCaptureKeyboard) {
+            if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+                window.requestClose();
+            }
+            if (ImGui::IsKeyPressed(GLFW_KEY_F1)) {
+                panel.showPanel = !panel.showPanel;
+            }
+            if (ImGui::IsKeyPressed(GLFW_KEY_H)) {
+                panel.showHelp = !panel.showHelp;
+            }
+            if (ImGui::IsKeyPressed(GLFW_KEY_R)) {
+                panel.resetCamera = true;
+            }
+            if (ImGui::IsKeyPressed(GLFW_KEY_V)) {
+                panel.vsync = !panel.vsync;
+            }
+            if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
+                panel.screenshotRequested = true;
+            }
+        }
+        if (!io.WantCaptureMouse) {
+            if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+                orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
+                panel.sceneCamera = -1;
+            }
+            if (ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
+                orbit.pan(io.MouseDelta.x, io.MouseDelta.y, float(target.height));
+                panel.sceneCamera = -1;
+            }
+            if (io.MouseWheel != 0.0f) {
+                orbit.zoom(io.MouseWheel);
+                panel.sceneCamera = -1;
+            }
+        }
+        drawViewerPanel(panel, scene);
+        drawHelpOverlay(panel);
+        if (panel.resetCamera) {
+            orbit.reset(start);
+            panel.fovDegrees = glm::degrees(start.fovY);
+            panel.sceneCamera = -1;
+            panel.resetCamera = false;
+        }
+        if (panel.vsync != window.vsync()) {
+            window.setVsync(panel.vsync);
+        }
+
+        Camera camera = orbit.camera();
+        camera.fovY = glm::radians(panel.fovDegrees);
+        if (panel.sceneCamera >= 0) {
+            camera = cameraFromScene(scene, panel.sceneCamera);
+        }
+        RenderOptions options;
+        options.exposure = panel.exposure;
+        renderer.render(scene, *gpu, camera, target, options);
+        ImGui::Render();
+        glViewport(0, 0, target.width, target.height);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+        bool lastFrame = maxFrames > 0 && frame + 1 >= maxFrames;
+        if (panel.screenshotRequested || (lastFrame && screenshot)) {
+            std::filesystem::path path = (lastFrame && screenshot)
+                                             ? std::filesystem::path(*screenshot)
+                                             : nextScreenshotPath();
+            writePng(path, gl::readPixels(0, target.width, target.height));
+            panel.statusLine = "saved " + path.string();
+            panel.statusIsError = false;
+            panel.screenshotRequested = false;
+            if (lastFrame) {
+                std::printf("saved %s (%dx%d)\n", path.string().c_str(), target.width,
+                            target.height);
+            }
+        }
+        gl::checkErrors("viewer frame");
+        window.present();
+
+        auto now = std::chrono::steady_clock::now();
+        panel.pushFrameTime(std::chrono::duration<float, std::milli>(now - last).count());
+        last = now;
+        if (lastFrame) {
+            break;
+        }
+    }
+    return gl::errorCount() > 0 && maxFrames > 0 ? kExitRuntime : kExitOk;
+}
+
+} // namespace cliphud

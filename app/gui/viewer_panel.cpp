@@ -1,0 +1,111 @@
+#include "app/gui/viewer_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace cliphud {
+
+void PanelState::pushFrameTime(float ms) {
+    frameMs[std::size_t(frameMsHead)] = ms;
+    frameMsHead = (frameMsHead + 1) % int(frameMs.size());
+}
+
+const char* viewerHotkeysText() {
+    return "  left drag     orbit the camera\n"
+           "  right drag    pan\n"
+           "  wheel         zoom\n"
+           "  F1            show or hide the panel\n"
+           "  H             show or hide this help\n"
+           "  R             reset the camera\n"
+           "  V             toggle vsync\n"
+           "  F12           save a screenshot (cliphud_NNN.png in the current folder)\n"
+           "  Esc           quit\n"
+           "  drop a file   open a .gltf or .glb scene\n";
+}
+
+void drawViewerPanel(PanelState& s, const Scene& scene) {
+    if (!s.showPanel) {
+        return;
+    }
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("cliphud", &s.showPanel);
+    if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::TextWrapped("%s", s.sceneName.c_str());
+        ImGui::Text("%zu nodes, %zu meshes, %zu triangles", s.nodes, s.meshes, s.triangles);
+        ImGui::TextDisabled("drop a .gltf/.glb on the window to open it");
+    }
+    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
+        const char* current =
+            s.sceneCamera < 0 ? "orbit" : scene.cameras[std::size_t(s.sceneCamera)].name.c_str();
+        if (ImGui::BeginCombo("view", current)) {
+            if (ImGui::Selectable("orbit", s.sceneCamera < 0)) {
+                s.sceneCamera = -1;
+            }
+            for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+                const std::string& name = scene.cameras[i].name;
+                std::string label = (name.empty() ? "camera" : name) + "##" + std::to_string(i);
+                if (scene.cameras[i].node >= 0 &&
+                    ImGui::Selectable(label.c_str(), s.sceneCamera == int(i))) {
+                    s.sceneCamera = int(i);
+                }
+            }
+            ImGui::EndCombo();
+        }
+        ImGui::SliderFloat("fov", &s.fovDegrees, 10.0f, 120.0f, "%.0f deg");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("Vertical field of view of the orbit camera");
+        }
+        if (ImGui::Button("reset camera (R)")) {
+            s.resetCamera = true;
+        }
+    }
+    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::SliderFloat("exposure", &s.exposure, 0.1f, 8.0f, "%.2f",
+                           ImGuiSliderFlags_Logarithmic);
+        ImGui::Checkbox("vsync (V)", &s.vsync);
+        if (ImGui::Button("screenshot (F12)")) {
+            s.screenshotRequested = true;
+        }
+    }
+    if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) {
+        float sum = std::accumulate(s.frameMs.begin(), s.frameMs.end(), 0.0f);
+        int filled = int(
+            std::count_if(s.frameMs.begin(), s.frameMs.end(), [](float v) { return v > 0.0f; }));
+        float mean = filled > 0 ? sum / float(filled) : 0.0f;
+        ImGui::Text("frame %.2f ms (%.0f fps), CPU clock", mean, mean > 0 ? 1000.0f / mean : 0.0f);
+        ImGui::PlotLines("##frametimes", s.frameMs.data(), int(s.frameMs.size()), s.frameMsHead,
+                         nullptr, 0.0f, std::max(33.0f, mean * 2.0f), ImVec2(0, 50));
+        ImGui::TextWrapped("%s", s.contextDescription.c_str());
+    }
+    if (!s.statusLine.empty()) {
+        ImGui::Separator();
+        if (s.statusIsError) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
+            ImGui::TextWrapped("%s", s.statusLine.c_str());
+            ImGui::PopStyleColor();
+        } else {
+            ImGui::TextWrapped("%s", s.statusLine.c_str());
+        }
+    }
+    ImGui::TextDisabled("H: help");
+    ImGui::End();
+}
+
+void drawHelpOverlay(PanelState& s) {
+    if (!s.showHelp) {
+        return;
+    }
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, io.DisplaySize.y * 0.5f),
+                            ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowBgAlpha(0.85f);
+    ImGui::Begin("Hotkeys", &s.showHelp,
+                 ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::TextUnformatted(viewerHotkeysText());
+    ImGui::End();
+}
+
+} // namespace cliphud

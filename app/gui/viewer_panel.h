@@ -1,0 +1,44 @@
+#pragma once
+// The viewer's ImGui side panel and help overlay. Plain ImGui calls (no backend): it edits a
+// PanelState that the viewer loop reads back.
+
+#include "render/scene/scene.h"
+
+#include <array>
+#include <string>
+
+namespace cliphud {
+
+struct PanelState {
+    // What the panel shows.
+    std::string sceneName;
+    std::string contextDescription;
+    std::string statusLine; // last error or notice, shown in red or grey
+    bool statusIsError = false;
+    std::size_t nodes = 0;
+    std::size_t meshes = 0;
+    std::size_t triangles = 0;
+    std::size_t cameras = 0;
+    std::array<float, 120> frameMs{};
+    int frameMsHead = 0;
+
+    // What the user changes.
+    bool showPanel = true;
+    bool showHelp = false;
+    bool vsync = true;
+    float exposure = 1.0f;
+    float fovDegrees = 60.0f;
+    int sceneCamera = -1; // chosen glTF camera, -1 = orbit
+    bool resetCamera = false;
+    bool screenshotRequested = false;
+
+    void pushFrameTime(float ms);
+};
+
+void drawViewerPanel(PanelState& state, const Scene& scene);
+void drawHelpOverlay(PanelState& state);
+
+// The hotkeys, for the help overlay and `cliphud view --help`.
+const char* viewerHotkeysText();
+
+} // namespace cliphud

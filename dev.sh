@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# cliphud's two Quick start commands (see README.md):
+#   ./dev.sh view   install what is missing, build, open the viewer on the default scene
+#                   (with no display: render the default view headless and say where)
+#   ./dev.sh test   install what is missing, build (Release and ASan+UBSan), run every test
+# Both are fast when nothing changed: packages are checked with dpkg, builds are incremental.
+set -euo pipefail
+cd "$(dirname "$0")"
+
+# Debian 12 packages the build, the tests and the viewer need.
+PACKAGES=(
+    cmake g++ make pkgconf
+    libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
+    nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev
+    libegl-dev libegl1 libegl-mesa0 libgl1 libglx-mesa0 libgl1-mesa-dri
+    xvfb xauth
+)
+
+log() { printf 'dev.sh: %s\n' "$*" >&2; }
+
+install_missing() {
+    local missing=()
+    for p in "${PACKAGES[@]}"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' ||
+            missing+=("$p")
+    done
+    [ ${#missing[@]} -eq 0 ] && return 0
+    log "installing ${missing[*]}"
+    local sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    "${sudo[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+        "${missing[@]}" >/dev/null
+}
+
+# build DIR [cmake options...]: configure once, then build incrementally.
+build() {
+    local dir=$1
+    shift
+    if [ ! -f "$dir/CMakeCache.txt" ]; then
+        cmake -S . -B "$dir" "$@" >/dev/null
+    fi
+    cmake --build "$dir" -j"$(nproc)"
+}
+
+jobs=$(nproc)
+
+case "${1:-}" in
+view)
+    shift
+    install_missing
+    build build/release -DCMAKE_BUILD_TYPE=Release | grep -v '^\[' || true
+    if [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; then
+        exec build/release/app/cliphud view "$@"
+    fi
+    out=out/quickstart
+    log "no display found (DISPLAY is not set): rendering the default view headless instead"
+    build/release/app/cliphud render --out "$out" --frames 1 "$@"
+    log "open $(pwd)/$out/frame_00000.png to see it"
+    ;;
+test)
+    install_missing
+    build build/release -DCMAKE_BUILD_TYPE=Release | grep -v '^\[' || true
+    build build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIPHUD_SANITIZE=ON | grep -v '^\[' || true
+    status=0
+    log "tests, Release build"
+    ctest --test-dir build/release -j"$jobs" --output-on-failure || status=1
+    log "tests, AddressSanitizer + UndefinedBehaviorSanitizer build"
+    # keep_libraries_loaded: see tests/support/keep_libraries_loaded.c (no false leak reports).
+    LD_PRELOAD=$(pwd)/build/asan/tests/libkeep_libraries_loaded.so \
+        ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
+        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+        ctest --test-dir build/asan -j"$jobs" --output-on-failure -LE benchmark || status=1
+    exit $status
+    ;;
+*)
+    sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//' >&2
+    exit 2
+    ;;
+esac

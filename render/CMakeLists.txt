@@ -1,0 +1,23 @@
+# render: the OpenGL 4.5 core renderer. Draws into a framebuffer of whatever context is current;
+# never includes GLFW or the ImGui backends.
+add_library(cliphud_render STATIC
+    log.cpp
+    camera.cpp
+    orbit_camera.cpp
+    renderer.cpp
+    gl/buffer.cpp
+    gl/debug_output.cpp
+    gl/framebuffer.cpp
+    gl/program.cpp
+    gl/readback.cpp
+    gl/texture.cpp
+    scene/default_scene.cpp
+    scene/gltf_import.cpp
+    scene/gpu_scene.cpp
+    scene/scene.cpp
+)
+target_include_directories(cliphud_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cliphud_render
+    PUBLIC glm::glm PkgConfig::EPOXY
+    PRIVATE cliphud_shaders TinyGLTF::TinyGLTF)
+cliphud_warnings(cliphud_render)

@@ -1,0 +1,25 @@
+#pragma once
+// A framebuffer object over textures the caller owns. Construction checks completeness, so a
+// framebuffer that exists can be drawn into.
+
+#include "render/gl/handle.h"
+#include "render/gl/texture.h"
+
+#include <initializer_list>
+
+namespace cliphud::gl {
+
+class Framebuffer {
+public:
+    Framebuffer() = default;
+    // Colour attachments in order (GL_COLOR_ATTACHMENT0...), then an optional depth texture.
+    Framebuffer(std::initializer_list<const Texture*> colours, const Texture* depth);
+
+    GLuint name() const { return mHandle.get(); }
+    explicit operator bool() const { return bool(mHandle); }
+
+private:
+    FramebufferHandle mHandle;
+};
+
+} // namespace cliphud::gl

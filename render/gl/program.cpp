@@ -1,0 +1,113 @@
+#include "render/gl/program.h"
+
+#include "render/gl/gl_error.h"
+#include "shaders/embedded_shaders.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <vector>
+
+namespace cliphud::gl {
+namespace {
+
+std::string_view requireShader(std::string_view name) {
+    std::string_view source = embeddedShader(name);
+    if (source.empty()) {
+        throw GlError("no embedded shader named '" + std::string(name) + "'");
+    }
+    return source;
+}
+
+std::string infoLog(GLuint object, bool isProgram) {
+    GLint length = 0;
+    if (isProgram) {
+        glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+    } else {
+        glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+    }
+    std::vector<char> log(std::size_t(length > 0 ? length : 1), '\0');
+    if (isProgram) {
+        glGetProgramInfoLog(object, GLsizei(log.size()), nullptr, log.data());
+    } else {
+        glGetShaderInfoLog(object, GLsizei(log.size()), nullptr, log.data());
+    }
+    std::string text(log.data());
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) {
+        text.pop_back();
+    }
+    return text;
+}
+
+ProgramHandle link(std::initializer_list<GLuint> shaders, const std::string& label) {
+    ProgramHandle program(glCreateProgram());
+    for (GLuint s : shaders) {
+        glAttachShader(program.get(), s);
+    }
+    glLinkProgram(program.get());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program.get(), GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        throw GlError("linking " + label + " failed: " + infoLog(program.get(), true));
+    }
+    glObjectLabel(GL_PROGRAM, program.get(), GLsizei(label.size()), label.c_str());
+    return program;
+}
+
+} // namespace
+
+ShaderHandle compileShader(GLenum stage, std::string_view source, const std::string& label) {
+    ShaderHandle shader(glCreateShader(stage));
+    const char* text = source.data();
+    GLint length = GLint(source.size());
+    glShaderSource(shader.get(), 1, &text, &length);
+    glCompileShader(shader.get());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        throw GlError("compiling " + label + " failed: " + infoLog(shader.get(), false));
+    }
+    return shader;
+}
+
+Program Program::graphics(std::string_view vertexName, std::string_view fragmentName) {
+    ShaderHandle vs =
+        compileShader(GL_VERTEX_SHADER, requireShader(vertexName), std::string(vertexName));
+    ShaderHandle fs =
+        compileShader(GL_FRAGMENT_SHADER, requireShader(fragmentName), std::string(fragmentName));
+    Program p;
+    p.mHandle =
+        link({vs.get(), fs.get()}, std::string(vertexName) + "+" + std::string(fragmentName));
+    return p;
+}
+
+Program Program::compute(std::string_view computeName) {
+    ShaderHandle cs =
+        compileShader(GL_COMPUTE_SHADER, requireShader(computeName), std::string(computeName));
+    Program p;
+    p.mHandle = link({cs.get()}, std::string(computeName));
+    return p;
+}
+
+void Program::set(const char* u, int v) const {
+    glProgramUniform1i(name(), location(u), v);
+}
+void Program::set(const char* u, float v) const {
+    glProgramUniform1f(name(), location(u), v);
+}
+void Program::set(const char* u, const glm::vec2& v) const {
+    glProgramUniform2fv(name(), location(u), 1, glm::value_ptr(v));
+}
+void Program::set(const char* u, const glm::vec3& v) const {
+    glProgramUniform3fv(name(), location(u), 1, glm::value_ptr(v));
+}
+void Program::set(const char* u, const glm::vec4& v) const {
+    glProgramUniform4fv(name(), location(u), 1, glm::value_ptr(v));
+}
+void Program::set(const char* u, const glm::mat3& v) const {
+    glProgramUniformMatrix3fv(name(), location(u), 1, GL_FALSE, glm::value_ptr(v));
+}
+void Program::set(const char* u, const glm::mat4& v) const {
+    glProgramUniformMatrix4fv(name(), location(u), 1, GL_FALSE, glm::value_ptr(v));
+}
+
+} // namespace cliphud::gl

@@ -1,0 +1,53 @@
+#include "render/orbit_camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cliphud {
+namespace {
+constexpr float kRadiansPerPixel = 0.005f;
+constexpr float kMaxPitch = glm::radians(89.0f);
+} // namespace
+
+void OrbitCamera::reset(const Camera& start) {
+    mBase = start;
+    mTarget = start.target;
+    glm::vec3 offset = start.eye - start.target;
+    mDistance = std::max(glm::length(offset), 1e-3f);
+    offset /= mDistance;
+    mPitch = std::asin(std::clamp(offset.y, -1.0f, 1.0f));
+    mYaw = std::atan2(offset.x, offset.z);
+    mPitch = std::clamp(mPitch, -kMaxPitch, kMaxPitch);
+}
+
+void OrbitCamera::rotate(float dx, float dy) {
+    mYaw -= dx * kRadiansPerPixel;
+    mPitch = std::clamp(mPitch + dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
+}
+
+void OrbitCamera::pan(float dx, float dy, float viewportHeight) {
+    Camera c = camera();
+    glm::vec3 forward = glm::normalize(c.target - c.eye);
+    glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+    glm::vec3 up = glm::cross(right, forward);
+    // One pixel moves the target by one pixel's worth of world at the target's distance.
+    float worldPerPixel =
+        2.0f * mDistance * std::tan(c.fovY * 0.5f) / std::max(viewportHeight, 1.0f);
+    mTarget += (-dx * right + dy * up) * worldPerPixel;
+}
+
+void OrbitCamera::zoom(float steps) {
+    mDistance = std::clamp(mDistance * std::pow(0.9f, steps), 1e-2f, 1e6f);
+}
+
+Camera OrbitCamera::camera() const {
+    Camera c = mBase;
+    glm::vec3 dir{std::cos(mPitch) * std::sin(mYaw), std::sin(mPitch),
+                  std::cos(mPitch) * std::cos(mYaw)};
+    c.target = mTarget;
+    c.eye = mTarget + dir * mDistance;
+    c.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    return c;
+}
+
+} // namespace cliphud

@@ -1,0 +1,33 @@
+#pragma once
+// Orbit camera control: yaw and pitch around a target at a distance, driven by mouse deltas in
+// pixels. Pitch stays inside (-89, 89) degrees so the view never flips over the pole.
+
+#include "render/camera.h"
+
+namespace cliphud {
+
+class OrbitCamera {
+public:
+    OrbitCamera() = default;
+    explicit OrbitCamera(const Camera& start) { reset(start); }
+
+    void reset(const Camera& start);
+    void rotate(float dxPixels, float dyPixels);
+    void pan(float dxPixels, float dyPixels, float viewportHeight);
+    // Positive steps move closer; each step scales the distance by 0.9.
+    void zoom(float steps);
+    Camera camera() const;
+
+    float yaw() const { return mYaw; }
+    float pitch() const { return mPitch; }
+    float distance() const { return mDistance; }
+
+private:
+    Camera mBase;
+    glm::vec3 mTarget{0.0f};
+    float mYaw = 0.0f;
+    float mPitch = 0.0f;
+    float mDistance = 10.0f;
+};
+
+} // namespace cliphud

@@ -1,0 +1,9 @@
+# The cliphud binary end to end: command line, headless rendering, and the viewer under Xvfb.
+add_executable(test_app
+    cli_test.cpp
+    viewer_smoke_test.cpp
+)
+target_link_libraries(test_app PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_app cliphud)
+cliphud_warnings(test_app)
+gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")

@@ -1,0 +1,157 @@
+// The cliphud command line end to end: help, exit codes, error messages, headless rendering
+// with no X server.
+
+#include "app/io/png_file.h"
+#include "tests/support/gltf_samples.h"
+#include "tests/support/image_compare.h"
+#include "tests/support/run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace cliphud::test {
+namespace {
+
+const char* kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+TEST(Cli, HelpForEveryCommand) {
+    for (const char* cmd : {"--help", "view --help", "render --help", "info --help", "help"}) {
+        CommandResult r = runCliphud(cmd, kNoDisplay);
+        EXPECT_EQ(r.exitCode, 0) << cmd << ": " << r.err;
+        EXPECT_NE(r.out.find("usage: cliphud"), std::string::npos) << cmd;
+    }
+    EXPECT_NE(runCliphud("render --help").out.find("--out DIR"), std::string::npos);
+    EXPECT_NE(runCliphud("view --help").out.find("F12"), std::string::npos);
+}
+
+TEST(Cli, UsageErrorsExitWith2) {
+    struct Case {
+        const char* args;
+        const char* mentions;
+    } cases[] = {
+        {"frobnicate", "unknown command 'frobnicate'"},
+        {"render", "--out DIR is required"},
+        {"render --out x --size 12by7", "--size"},
+        {"render --out x --size 0x10", "--size"},
+        {"render --out x --frames -3", "--frames"},
+        {"render --out x --bogus", "unknown option '--bogus'"},
+        {"render --out", "needs a value"},
+        {"info a.gltf b.gltf", "unexpected argument"},
+        {"view --screenshot x.png", "--screenshot needs --frames"},
+    };
+    for (const Case& c : cases) {
+        CommandResult r = runCliphud(c.args, kNoDisplay);
+        EXPECT_EQ(r.exitCode, 2) << c.args << ": " << r.err;
+        EXPECT_NE(r.err.find(c.mentions), std::string::npos) << c.args << ": " << r.err;
+        EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line expected: " << r.err;
+    }
+}
+
+TEST(Cli, BadInputFilesExitWith3AndNameTheFile) {
+    std::string dir = freshDir("bad_inputs");
+    writeText(dir + "/broken.gltf", "{ this is not json");
+    writeText(dir + "/notes.txt", "hello");
+    nlohmann::json missing = triangleGltf();
+    missing["buffers"][0]["uri"] = "absent.bin";
+    writeText(dir + "/missing_buffer.gltf", missing.dump());
+    struct Case {
+        std::string file;
+        std::string mentions;
+    } cases[] = {
+        {dir + "/nope.gltf", "No such file"},
+        {dir + "/broken.gltf", "broken.gltf: "},
+        {dir + "/notes.txt", "not a glTF scene"},
+        {dir + "/missing_buffer.gltf", "absent.bin"},
+    };
+    for (const Case& c : cases) {
+        for (const std::string& cmd :
+             {std::string("info "), std::string("render --out ") + dir + "/o "}) {
+            CommandResult r = runCliphud(cmd + c.file, kNoDisplay);
+            EXPECT_EQ(r.exitCode, 3) << cmd << c.file << ": " << r.err;
+            EXPECT_NE(r.err.find(c.file), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find(c.mentions), std::string::npos) << r.err;
+            EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line expected: " << r.err;
+        }
+    }
+}
+
+TEST(Cli, InfoDescribesAScene) {
+    std::string dir = freshDir("info");
+    writeText(dir + "/tri.gltf", triangleGltf().dump());
+    CommandResult r = runCliphud("info " + dir + "/tri.gltf", kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("nodes: 2"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("1 triangles drawn"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("red"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("main"), std::string::npos) << r.out;
+
+    CommandResult builtIn = runCliphud("info", kNoDisplay);
+    ASSERT_EQ(builtIn.exitCode, 0) << builtIn.err;
+    EXPECT_NE(builtIn.out.find("default road"), std::string::npos);
+}
+
+TEST(Cli, RenderWritesNumberedPngsWithoutADisplay) {
+    std::string dir = freshDir("render_headless");
+    CommandResult r = runCliphud("render --out " + dir + " --size 160x90 --frames 2", kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("wrote 2 frames"), std::string::npos) << r.out;
+    for (const char* name : {"frame_00000.png", "frame_00001.png"}) {
+        Image img = readPng(dir + "/" + name);
+        EXPECT_EQ(img.width, 160);
+        EXPECT_EQ(img.height, 90);
+        ImageVariety v = measureVariety(img);
+        EXPECT_GT(v.distinctColours, 100) << name;
+        EXPECT_GT(v.lumaStdDev, 10.0) << name;
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir + "/frame_00002.png"));
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        EXPECT_EQ(entry.path().extension(), ".png") << "left behind: " << entry.path();
+    }
+}
+
+TEST(Cli, RenderOfAGltfFileUsesItsCamera) {
+    std::string dir = freshDir("render_gltf");
+    writeText(dir + "/tri.gltf", triangleGltf().dump());
+    CommandResult r =
+        runCliphud("render " + dir + "/tri.gltf --out " + dir + " --size 64x64", kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    Image img = readPng(dir + "/frame_00000.png");
+    // The camera at z=5 looks down -Z; the red triangle spans (0.2..1.2, 0.2..1.2) at z=0,
+    // so it appears up and to the right of the centre.
+    int red = 0;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            const std::uint8_t* p = img.at(x, y);
+            if (p[0] > 100 && p[1] < 60 && p[2] < 60) {
+                ++red;
+                EXPECT_GT(x, 32);
+                EXPECT_LT(y, 32);
+            }
+        }
+    }
+    EXPECT_GT(red, 10);
+}
+
+TEST(Cli, UnwritableOutputIsARuntimeFailure) {
+    std::string dir = freshDir("unwritable");
+    writeText(dir + "/file", "x");
+    CommandResult r = runCliphud("render --out " + dir + "/file/sub", kNoDisplay);
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find(dir + "/file/sub"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ViewerWithoutADisplaySaysSo) {
+    CommandResult r = runCliphud("view --frames 1", kNoDisplay);
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("cliphud render"), std::string::npos) << r.err;
+}
+
+} // namespace
+} // namespace cliphud::test

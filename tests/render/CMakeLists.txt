@@ -1,0 +1,9 @@
+# Headless EGL tests of the renderer (Mesa llvmpipe here, any EGL device elsewhere).
+add_executable(test_render
+    gl_context_test.cpp
+    gltf_import_test.cpp
+    golden_render_test.cpp
+)
+target_link_libraries(test_render PRIVATE cliphud_test_support GTest::gtest_main)
+cliphud_warnings(test_render)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "render;gl")

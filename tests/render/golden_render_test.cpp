@@ -1,0 +1,88 @@
+// The default road scene from its default camera, compared with a checked-in reference image.
+//
+// Tolerances: the reference was rendered by this renderer on Mesa llvmpipe. The same driver gives
+// the same bytes, but another Mesa/LLVM build may round the 8-bit UNORM conversion differently
+// (off by one) and rasterise a few edge pixels on the other side of a triangle (large single-pixel
+// differences along silhouettes). So: mean channel difference at most 0.5, at most 0.5% of pixels
+// differing by more than 8, and no channel further off than 96 (an edge pixel between asphalt and
+// lane paint); a wrong colour, a missing object or a shifted camera breaks all three at once.
+//
+// On failure, the actual picture and a diff (differences in red) are written next to the test
+// binary. CLIPHUD_UPDATE_GOLDEN=1 rewrites the reference instead, after a person has looked at it.
+
+#include "app/io/png_file.h"
+#include "render/gl/readback.h"
+#include "render/renderer.h"
+#include "render/scene/default_scene.h"
+#include "tests/support/gl_test.h"
+#include "tests/support/image_compare.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace cliphud::test {
+namespace {
+
+class GoldenRender : public GlTest {};
+
+Image renderDefaultScene(int width, int height) {
+    EglContext& context = sharedContext();
+    context.resize(width, height);
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer renderer;
+    renderer.render(scene, gpu, defaultCamera(scene), context.target());
+    RenderTarget t = context.target();
+    return gl::readPixels(t.framebuffer, t.width, t.height);
+}
+
+TEST_F(GoldenRender, DefaultSceneMatchesReference) {
+    const std::filesystem::path golden =
+        std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "default_scene_320x180.png";
+    Image actual = renderDefaultScene(320, 180);
+    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
+        writePng(golden, actual);
+        GTEST_SKIP() << "rewrote " << golden;
+    }
+    Image expected = readPng(golden);
+    ImageDifference d = compareImages(expected, actual);
+    bool ok = d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
+    if (!ok) {
+        std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
+        std::filesystem::create_directories(out);
+        writePng(out / "default_scene_actual.png", actual);
+        if (d.sameSize) {
+            writePng(out / "default_scene_diff.png", diffImage(expected, actual));
+        }
+        ADD_FAILURE() << "render differs from " << golden << ": mean " << d.meanChannel << ", max "
+                      << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100
+                      << "%; actual and diff written to " << out;
+    }
+}
+
+TEST_F(GoldenRender, ReferenceComparisonCatchesAWrongPicture) {
+    // The thresholds above must reject a real change: the same scene with exposure doubled.
+    Image expected =
+        readPng(std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "default_scene_320x180.png");
+    EglContext& context = sharedContext();
+    context.resize(320, 180);
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer renderer;
+    RenderOptions brighter;
+    brighter.exposure = 2.0f;
+    renderer.render(scene, gpu, defaultCamera(scene), context.target(), brighter);
+    RenderTarget t = context.target();
+    ImageDifference d = compareImages(expected, gl::readPixels(t.framebuffer, t.width, t.height));
+    EXPECT_GT(d.meanChannel, 0.5);
+    EXPECT_GT(d.fractionOver, 0.005);
+}
+
+TEST_F(GoldenRender, OnePixelTargetRenders) {
+    Image one = renderDefaultScene(1, 1);
+    ASSERT_EQ(one.pixels.size(), 4u);
+    EXPECT_EQ(one.pixels[3], 255);
+}
+
+} // namespace
+} // namespace cliphud::test

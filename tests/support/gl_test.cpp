@@ -1,0 +1,25 @@
+#include "tests/support/gl_test.h"
+
+#include "render/gl/debug_output.h"
+
+namespace cliphud::test {
+
+EglContext& sharedContext() {
+    // Leaked on purpose: destroying it in a static destructor races Mesa's own teardown.
+    static EglContext* context = new EglContext(64, 64, true);
+    return *context;
+}
+
+void GlTest::SetUp() {
+    sharedContext();
+    gl::checkErrors("before test");
+    gl::resetErrorCount();
+}
+
+void GlTest::TearDown() {
+    gl::checkErrors("after test");
+    EXPECT_EQ(gl::errorCount(), 0) << "OpenGL reported errors during this test (see the log)";
+    gl::resetErrorCount();
+}
+
+} // namespace cliphud::test
