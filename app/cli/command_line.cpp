@@ -2,6 +2,7 @@
 
 #include "app/exit_codes.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <sstream>
@@ -120,8 +121,10 @@ int parseInt(const std::string& option, const std::string& text, int minimum, in
     errno = 0;
     char* end = nullptr;
     long v = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || end == nullptr || *end != '\0' || errno != 0 || v < minimum ||
-        v > maximum) {
+    // strtol skips leading blanks and takes '+'; a command-line number should be just digits.
+    bool digitsOnly = !text.empty() && (std::isdigit(static_cast<unsigned char>(text[0])) ||
+                                        (text[0] == '-' && text.size() > 1));
+    if (!digitsOnly || end == nullptr || *end != '\0' || errno != 0 || v < minimum || v > maximum) {
         throw UsageError("--" + option + ": expected a whole number from " +
                          std::to_string(minimum) + " to " + std::to_string(maximum) + ", got '" +
                          text + "'");

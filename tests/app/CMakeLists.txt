@@ -1,6 +1,7 @@
 # The cliphud binary end to end: command line, headless rendering, and the viewer under Xvfb.
 add_executable(test_app
     cli_test.cpp
+    command_line_test.cpp
     viewer_smoke_test.cpp
 )
 target_link_libraries(test_app PRIVATE cliphud_test_support GTest::gtest_main)
