@@ -38,7 +38,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
-#add_subdirectory(overlay)
+add_subdirectory(overlay)
 add_subdirectory(shaders)
 add_subdirectory(render)
 add_subdirectory(app)

@@ -29,6 +29,6 @@ add_executable(cliphud
     gui/viewer_panel.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cliphud PRIVATE cliphud_appcore cliphud_platform
+target_link_libraries(cliphud PRIVATE cliphud_appcore cliphud_platform cliphud_overlay
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

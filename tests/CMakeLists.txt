@@ -29,7 +29,7 @@ if(CLIPHUD_SANITIZE)
 endif()
 
 # Tests mirror the rooms: overlay (no GL), render (headless EGL), app (CLI and viewer end to end).
-#TMP add_subdirectory(overlay)
+add_subdirectory(overlay)
 add_subdirectory(render)
 add_subdirectory(app)
 #TMP add_subdirectory(bench)
