@@ -5,16 +5,22 @@
 namespace cliphud {
 namespace {
 
+Vertex vertex(const glm::vec3& position, const glm::vec3& normal) {
+    Vertex v;
+    v.position = position;
+    v.normal = normal;
+    return v;
+}
+
 // An axis-aligned box from min to max with outward face normals (24 vertices, 12 triangles).
 Primitive box(const glm::vec3& lo, const glm::vec3& hi, int material) {
     Primitive p;
     p.material = material;
     auto face = [&](glm::vec3 n, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
         auto base = std::uint32_t(p.vertices.size());
-        p.vertices.push_back({a, n});
-        p.vertices.push_back({b, n});
-        p.vertices.push_back({c, n});
-        p.vertices.push_back({d, n});
+        for (const glm::vec3& corner : {a, b, c, d}) {
+            p.vertices.push_back(vertex(corner, n));
+        }
         for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) {
             p.indices.push_back(base + i);
         }
@@ -37,24 +43,32 @@ Primitive quad(float x0, float z0, float x1, float z1, float y, int material) {
     Primitive p;
     p.material = material;
     glm::vec3 n{0, 1, 0};
-    p.vertices = {{{x0, y, z1}, n}, {{x1, y, z1}, n}, {{x1, y, z0}, n}, {{x0, y, z0}, n}};
+    p.vertices = {vertex({x0, y, z1}, n), vertex({x1, y, z1}, n), vertex({x1, y, z0}, n),
+                  vertex({x0, y, z0}, n)};
     p.indices = {0, 1, 2, 0, 2, 3};
+    p.updateBounds();
     return p;
 }
 
 int addMaterial(Scene& s, const char* name, glm::vec3 colour, float metallic, float roughness,
                 glm::vec3 emissive = glm::vec3(0.0f)) {
-    s.materials.push_back({name, glm::vec4(colour, 1.0f), metallic, roughness, emissive});
+    Material m;
+    m.name = name;
+    m.baseColor = glm::vec4(colour, 1.0f);
+    m.metallic = metallic;
+    m.roughness = roughness;
+    m.emissive = emissive;
+    s.materials.push_back(m);
     return int(s.materials.size()) - 1;
 }
 
-int addNode(Scene& s, const char* name, Mesh mesh, const glm::mat4& local) {
+int addNode(Scene& s, const char* name, Mesh mesh, const glm::vec3& translation) {
     mesh.name = name;
     s.meshes.push_back(std::move(mesh));
     Node node;
     node.name = name;
     node.mesh = int(s.meshes.size()) - 1;
-    node.local = local;
+    node.translation = translation;
     s.nodes.push_back(node);
     return int(s.nodes.size()) - 1;
 }
@@ -88,11 +102,11 @@ Scene makeDefaultScene() {
     const float roadEnd = -600.0f;
     Mesh ground;
     ground.primitives.push_back(quad(-400.0f, roadEnd, 400.0f, roadStart, -0.02f, grass));
-    addNode(s, "ground", ground, glm::mat4(1.0f));
+    addNode(s, "ground", ground, glm::vec3(0.0f));
 
     Mesh road;
     road.primitives.push_back(quad(-4.0f, roadEnd, 4.0f, roadStart, 0.0f, asphalt));
-    addNode(s, "road", road, glm::mat4(1.0f));
+    addNode(s, "road", road, glm::vec3(0.0f));
 
     Mesh markings;
     for (float z = roadStart; z > roadEnd; z -= 9.0f) { // dashed centre line
@@ -100,9 +114,9 @@ Scene makeDefaultScene() {
     }
     markings.primitives.push_back(quad(-3.85f, roadEnd, -3.7f, roadStart, 0.005f, paint));
     markings.primitives.push_back(quad(3.7f, roadEnd, 3.85f, roadStart, 0.005f, paint));
-    addNode(s, "lane markings", markings, glm::mat4(1.0f));
+    addNode(s, "lane markings", markings, glm::vec3(0.0f));
 
-    auto at = [](float x, float z) { return glm::translate(glm::mat4(1.0f), {x, 0.0f, z}); };
+    auto at = [](float x, float z) { return glm::vec3(x, 0.0f, z); };
     addNode(s, "car red", vehicle(red, glass, 4.4f), at(1.9f, -22.0f));
     addNode(s, "car blue", vehicle(blue, glass, 4.2f), at(-1.9f, -48.0f));
     addNode(s, "van white", vehicle(white, glass, 5.5f), at(1.9f, -75.0f));
@@ -132,6 +146,7 @@ Scene makeDefaultScene() {
     camNode.name = "driver camera";
     camNode.camera = 0;
     glm::vec3 eye{1.9f, 1.5f, 6.0f};
+    camNode.hasMatrix = true;
     camNode.local = glm::inverse(glm::lookAt(eye, glm::vec3(0.8f, 0.6f, -60.0f), {0, 1, 0}));
     s.nodes.push_back(camNode);
     driver.node = int(s.nodes.size()) - 1;

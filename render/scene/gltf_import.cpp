@@ -279,12 +279,15 @@ Mesh importMesh(const Context& ctx, const tinygltf::Model& model, std::size_t me
             ctx.fail(where + " refers to missing material " + std::to_string(sp.material));
         }
         prim.material = sp.material;
+        prim.updateBounds();
         mesh.primitives.push_back(std::move(prim));
     }
     return mesh;
 }
 
-glm::mat4 nodeMatrix(const Context& ctx, const tinygltf::Node& node, std::size_t index) {
+// Fills the node's TRS (or its matrix), refusing non-finite values.
+void readNodeTransform(const Context& ctx, const tinygltf::Node& src, std::size_t index,
+                       Node& node) {
     auto finite = [&](const std::vector<double>& v) {
         for (double d : v) {
             if (!std::isfinite(d)) {
@@ -292,40 +295,37 @@ glm::mat4 nodeMatrix(const Context& ctx, const tinygltf::Node& node, std::size_t
             }
         }
     };
-    if (node.matrix.size() == 16) {
-        finite(node.matrix);
-        glm::mat4 m;
+    if (src.matrix.size() == 16) {
+        finite(src.matrix);
         for (int i = 0; i < 16; ++i) {
-            glm::value_ptr(m)[i] = float(node.matrix[std::size_t(i)]);
+            glm::value_ptr(node.local)[i] = float(src.matrix[std::size_t(i)]);
         }
-        return m;
+        node.hasMatrix = true;
+        return;
     }
-    if (!node.matrix.empty()) {
+    if (!src.matrix.empty()) {
         ctx.fail("node " + std::to_string(index) + " has a matrix of " +
-                 std::to_string(node.matrix.size()) + " values, expected 16");
+                 std::to_string(src.matrix.size()) + " values, expected 16");
     }
-    glm::mat4 m(1.0f);
-    if (node.translation.size() == 3) {
-        finite(node.translation);
-        m = glm::translate(m, glm::vec3(float(node.translation[0]), float(node.translation[1]),
-                                        float(node.translation[2])));
+    if (src.translation.size() == 3) {
+        finite(src.translation);
+        node.translation = glm::vec3(float(src.translation[0]), float(src.translation[1]),
+                                     float(src.translation[2]));
     }
-    if (node.rotation.size() == 4) {
-        finite(node.rotation);
-        glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
-                    float(node.rotation[2]));
+    if (src.rotation.size() == 4) {
+        finite(src.rotation);
+        glm::quat q(float(src.rotation[3]), float(src.rotation[0]), float(src.rotation[1]),
+                    float(src.rotation[2]));
         float len = glm::length(q);
         if (len < 1e-6f) {
             ctx.fail("node " + std::to_string(index) + " has a zero rotation quaternion");
         }
-        m = m * glm::mat4_cast(q / len);
+        node.rotation = q / len;
     }
-    if (node.scale.size() == 3) {
-        finite(node.scale);
-        m = glm::scale(m,
-                       glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2])));
+    if (src.scale.size() == 3) {
+        finite(src.scale);
+        node.scale = glm::vec3(float(src.scale[0]), float(src.scale[1]), float(src.scale[2]));
     }
-    return m;
 }
 
 } // namespace
@@ -438,7 +438,7 @@ Scene importGltf(const GltfSource& source) {
         Node node;
         node.name = src.name;
         node.parent = parent;
-        node.local = nodeMatrix(ctx, src, std::size_t(gi));
+        readNodeTransform(ctx, src, std::size_t(gi), node);
         if (src.mesh >= int(model.meshes.size())) {
             ctx.fail("node " + std::to_string(gi) + " refers to missing mesh " +
                      std::to_string(src.mesh));

@@ -1,5 +1,7 @@
 #include "render/scene/scene.h"
 
+#include <algorithm>
+
 namespace cliphud {
 
 void Bounds::add(const glm::vec3& p) {
@@ -12,8 +14,42 @@ void Bounds::add(const glm::vec3& p) {
     }
 }
 
+void Bounds::add(const Bounds& b) {
+    if (!b.empty) {
+        add(b.min);
+        add(b.max);
+    }
+}
+
+Bounds Bounds::transformed(const glm::mat4& m) const {
+    Bounds out;
+    if (empty) {
+        return out;
+    }
+    for (int i = 0; i < 8; ++i) {
+        glm::vec3 corner{(i & 1) ? max.x : min.x, (i & 2) ? max.y : min.y, (i & 4) ? max.z : min.z};
+        out.add(glm::vec3(m * glm::vec4(corner, 1.0f)));
+    }
+    return out;
+}
+
+void Primitive::updateBounds() {
+    bounds = Bounds();
+    for (const Vertex& v : vertices) {
+        bounds.add(v.position);
+    }
+}
+
 void Scene::updateWorldTransforms() {
     for (Node& node : nodes) {
+        if (!node.hasMatrix) {
+            node.local = glm::mat4(1.0f);
+            node.local[3] = glm::vec4(node.translation, 1.0f);
+            node.local = node.local * glm::mat4_cast(node.rotation);
+            node.local[0] *= node.scale.x;
+            node.local[1] *= node.scale.y;
+            node.local[2] *= node.scale.z;
+        }
         node.world =
             node.parent >= 0 ? nodes[std::size_t(node.parent)].world * node.local : node.local;
     }
@@ -26,9 +62,7 @@ Bounds Scene::bounds() const {
             continue;
         }
         for (const Primitive& prim : meshes[std::size_t(node.mesh)].primitives) {
-            for (const Vertex& v : prim.vertices) {
-                b.add(glm::vec3(node.world * glm::vec4(v.position, 1.0f)));
-            }
+            b.add(prim.bounds.transformed(node.world));
         }
     }
     return b;
@@ -41,10 +75,20 @@ std::size_t Scene::triangleCount() const {
             continue;
         }
         for (const Primitive& prim : meshes[std::size_t(node.mesh)].primitives) {
-            count += (prim.indices.empty() ? prim.vertices.size() : prim.indices.size()) / 3;
+            if (prim.mode == PrimitiveMode::Triangles) {
+                count += (prim.indices.empty() ? prim.vertices.size() : prim.indices.size()) / 3;
+            }
         }
     }
     return count;
+}
+
+float Scene::animationDuration() const {
+    float d = 0.0f;
+    for (const Animation& a : animations) {
+        d = std::max(d, a.duration);
+    }
+    return d;
 }
 
 } // namespace cliphud
