@@ -1,5 +1,6 @@
 #include "overlay/projection.h"
 
+#include "overlay/projection_fast_path.h"
 #include "overlay/projection_kernel.h"
 
 namespace cliphud {
@@ -12,24 +13,27 @@ SafeRect safeRectangle(const Viewport& viewport, const Insets& insets) {
 
 ClipResult projectAndClip(const glm::vec3& world, const glm::mat4& viewProj,
                           const Viewport& viewport, const ClipOptions& options) {
-    const glm::dmat4 m(viewProj);
-    const auto k = detail::prepareKernel<float>(m, detail::allFinite(m), viewport, options);
+    auto k = detail::prepareKernel<float>(detail::allFinite(viewProj), viewport, options);
     if (!k.usable) {
         return detail::invalidResult(k);
     }
-    double cx, cy, cz, cw;
-    detail::transformPoint(world.x, world.y, world.z, k.m, cx, cy, cz, cw);
+    // The same two steps as projectAndClipBatch, so the two agree bit for bit.
+    const detail::FastConstants f = detail::prepareFast(viewProj, k, viewport);
     float sx, sy, dx, dy, depth;
-    std::uint8_t flags;
-    detail::clipPoint(cx, cy, cz, cw, k, sx, sy, dx, dy, depth, flags);
-    return detail::toResult(sx, sy, dx, dy, depth, flags);
+    std::int32_t flags;
+    detail::fastPoint(world.x, world.y, world.z, f, sx, sy, dx, dy, depth, flags);
+    if (flags & detail::kFlagNeedsExact) {
+        detail::loadMatrix(k, viewProj);
+        return detail::exactPoint(world.x, world.y, world.z, k);
+    }
+    return detail::toResult(sx, sy, dx, dy, depth, std::uint8_t(flags));
 }
 
 glm::vec2 placeOnSafeBorder(const glm::vec2& direction, const Viewport& viewport,
                             const Insets& insets) {
     ClipOptions options;
     options.safeArea = insets;
-    const auto k = detail::prepareKernel<float>(glm::dmat4(1.0), true, viewport, options);
+    const auto k = detail::prepareKernel<float>(true, viewport, options);
     const double dxWide = direction.x;
     const double dyWide = direction.y;
     const double dMax = detail::maxOf(std::fabs(dxWide), std::fabs(dyWide));

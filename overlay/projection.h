@@ -5,9 +5,13 @@
 // Contract (all in pixels, origin top-left, y down):
 //  * wasInside is true exactly when the clip-space point c = viewProj * (world, 1) lies in the
 //    view volume: w > 0, |x| <= w, |y| <= w and the depth test of options.depth (near and far;
-//    the far test is skipped when options.infiniteFarPlane). Clip coordinates are evaluated in
-//    double from the float inputs, so float cancellation cannot flip the test; a point within
-//    2^-24 (relative) of a boundary may go either way.
+//    the far test is skipped when options.infiniteFarPlane).
+//  * Precision: each point is first evaluated in float with a rigorous bound on its rounding
+//    error; where the bound could change a test or the direction by more than 6.1e-5 rad
+//    (0.0035 degrees) the point is redone in double (clip coordinates from the float inputs are
+//    then exact but for one rounding). So float cancellation never flips a test or turns an
+//    arrow; only a point within 2^-24 (relative) of a boundary may go either way. Positions are
+//    float-accurate. Large worlds: see camera_relative.h.
 //  * Inside: screen is the ordinary viewport mapping of x/w, y/w (within the viewport, or up to
 //    insideMarginPx beyond it); depth is in [0, 1]. Visible points keep their real position
 //    even inside the safe-area insets; only outside points are moved onto the safe rectangle.

@@ -1,5 +1,6 @@
 #include "overlay/projection_batch.h"
 
+#include "overlay/projection_fast_path.h"
 #include "overlay/projection_kernel.h"
 
 #include <algorithm>
@@ -13,6 +14,14 @@ static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "packed vec3 expected");
 
 namespace {
 
+constexpr std::size_t kBlock = 256; // a block's inputs, flags and outputs stay in L1
+
+struct Job {
+    const detail::KernelConstants<float>* exact;
+    const detail::FastConstants* fast;
+    const ClipBatchOutput* out;
+};
+
 void fillInvalid(const detail::KernelConstants<float>& k, std::size_t count,
                  const ClipBatchOutput& out) {
     const ClipResult invalid = detail::invalidResult(k);
@@ -24,70 +33,221 @@ void fillInvalid(const detail::KernelConstants<float>& k, std::size_t count,
     std::fill_n(out.flags, count, std::uint8_t{0});
 }
 
-// The vectorised loop: structure of arrays in and out, no aliasing.
-void clipRange(const float* __restrict x, const float* __restrict y, const float* __restrict z,
-               std::size_t count, const detail::KernelConstants<float>& k,
-               float* __restrict screenX, float* __restrict screenY, float* __restrict directionX,
-               float* __restrict directionY, float* __restrict depth,
-               std::uint8_t* __restrict flags) {
-    // A local copy: loads from it cannot trap, so GCC if-converts the short-circuit tests.
-    const detail::KernelConstants<float> kl = k;
-#pragma omp simd
-    for (std::size_t i = 0; i < count; ++i) {
-        double cx, cy, cz, cw;
-        detail::transformPoint(x[i], y[i], z[i], kl.m, cx, cy, cz, cw);
+// One block of at most kBlock structure-of-arrays points: the float filter vectorised, the byte
+// flags narrowed, then the exact path for the few points the filter turned down. Inlined into
+// one copy per instruction set below.
+struct SoAInput {
+    const float* __restrict x;
+    const float* __restrict y;
+    const float* __restrict z;
+    float px(std::size_t i) const { return x[i]; }
+    float py(std::size_t i) const { return y[i]; }
+    float pz(std::size_t i) const { return z[i]; }
+};
+
+struct PackedInput {
+    const float* __restrict p; // x, y, z, x, y, z, ...
+    float px(std::size_t i) const { return p[3 * i]; }
+    float py(std::size_t i) const { return p[3 * i + 1]; }
+    float pz(std::size_t i) const { return p[3 * i + 2]; }
+};
+
+template <typename Input>
+__attribute__((always_inline)) inline void clipBlock(const Input in, std::size_t n,
+                                                     std::size_t base, const Job& job) {
+    const detail::FastConstants k = *job.fast; // local: loads from it cannot trap
+    float* __restrict screenX = job.out->screenX + base;
+    float* __restrict screenY = job.out->screenY + base;
+    float* __restrict directionX = job.out->directionX + base;
+    float* __restrict directionY = job.out->directionY + base;
+    float* __restrict depth = job.out->depth + base;
+    std::uint8_t* __restrict flags = job.out->flags + base;
+    alignas(64) std::int32_t wide[kBlock];
+    std::int32_t any = 0;
+#pragma omp simd reduction(| : any)
+    for (std::size_t i = 0; i < n; ++i) {
         float sx, sy, dx, dy, d;
-        std::uint8_t f;
-        detail::clipPoint(cx, cy, cz, cw, kl, sx, sy, dx, dy, d, f);
+        std::int32_t f;
+        detail::fastPoint(in.px(i), in.py(i), in.pz(i), k, sx, sy, dx, dy, d, f);
         screenX[i] = sx;
         screenY[i] = sy;
         directionX[i] = dx;
         directionY[i] = dy;
         depth[i] = d;
-        flags[i] = f;
+        wide[i] = f;
+        any |= f;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        flags[i] = std::uint8_t(wide[i]);
+    }
+    if (!(any & detail::kFlagNeedsExact)) {
+        return;
+    }
+    // Find the few points for the exact path 16 at a time (an OR that vectorises), then singly.
+    constexpr std::size_t kChunk = 16;
+    for (std::size_t c = 0; c < n; c += kChunk) {
+        const std::size_t end = std::min(n, c + kChunk);
+        std::int32_t chunk = 0;
+        for (std::size_t i = c; i < end; ++i) {
+            chunk |= wide[i];
+        }
+        if (!(chunk & detail::kFlagNeedsExact)) {
+            continue;
+        }
+        for (std::size_t i = c; i < end; ++i) {
+            if (wide[i] & detail::kFlagNeedsExact) {
+                const ClipResult r = detail::exactPoint(in.px(i), in.py(i), in.pz(i), *job.exact);
+                screenX[i] = r.screen.x;
+                screenY[i] = r.screen.y;
+                directionX[i] = r.direction.x;
+                directionY[i] = r.direction.y;
+                depth[i] = r.depth;
+                flags[i] =
+                    std::uint8_t((r.valid ? kClipValid : 0) | (r.wasInside ? kClipWasInside : 0) |
+                                 (r.behind ? kClipBehind : 0));
+            }
+        }
     }
 }
 
-} // namespace
-
-void projectAndClipBatch(const float* x, const float* y, const float* z, std::size_t count,
-                         const glm::mat4& viewProj, const Viewport& viewport,
-                         const ClipOptions& options, const ClipBatchOutput& out) {
-    const glm::dmat4 m(viewProj);
-    const auto k = detail::prepareKernel<float>(m, detail::allFinite(m), viewport, options);
-    if (!k.usable) {
-        fillInvalid(k, count, out);
-        return;
+__attribute__((always_inline)) inline void clipSoA(const float* x, const float* y, const float* z,
+                                                   std::size_t count, const Job& job) {
+    for (std::size_t base = 0; base < count; base += kBlock) {
+        clipBlock(SoAInput{x + base, y + base, z + base}, std::min(kBlock, count - base), base,
+                  job);
     }
-    clipRange(x, y, z, count, k, out.screenX, out.screenY, out.directionX, out.directionY,
-              out.depth, out.flags);
 }
 
-void projectAndClipBatch(const glm::vec3* world, std::size_t count, const glm::mat4& viewProj,
-                         const Viewport& viewport, const ClipOptions& options,
-                         const ClipBatchOutput& out) {
-    const glm::dmat4 m(viewProj);
-    const auto k = detail::prepareKernel<float>(m, detail::allFinite(m), viewport, options);
-    if (!k.usable) {
-        fillInvalid(k, count, out);
-        return;
+// AVX2 and AVX-512 de-interleave stride-3 loads in registers.
+__attribute__((always_inline)) inline void clipPacked(const glm::vec3* world, std::size_t count,
+                                                      const Job& job) {
+    for (std::size_t base = 0; base < count; base += kBlock) {
+        clipBlock(PackedInput{&world[base].x}, std::min(kBlock, count - base), base, job);
     }
-    // Baseline x86-64 (SSE2) cannot vectorise a stride-3 load, so split small blocks into
-    // structure of arrays on the stack first; they stay in L1.
-    constexpr std::size_t kBlock = 256;
+}
+
+// SSE2 cannot vectorise a stride-3 load, so it splits each block into arrays on the stack first.
+__attribute__((always_inline)) inline void clipPackedViaCopy(const glm::vec3* world,
+                                                             std::size_t count, const Job& job) {
     alignas(64) float bx[kBlock];
     alignas(64) float by[kBlock];
     alignas(64) float bz[kBlock];
     for (std::size_t base = 0; base < count; base += kBlock) {
         const std::size_t n = std::min(kBlock, count - base);
-        const glm::vec3* p = world + base;
+        const float* __restrict p = &world[base].x;
         for (std::size_t i = 0; i < n; ++i) {
-            bx[i] = p[i].x;
-            by[i] = p[i].y;
-            bz[i] = p[i].z;
+            bx[i] = p[3 * i];
+            by[i] = p[3 * i + 1];
+            bz[i] = p[3 * i + 2];
         }
-        clipRange(bx, by, bz, n, k, out.screenX + base, out.screenY + base, out.directionX + base,
-                  out.directionY + base, out.depth + base, out.flags + base);
+        clipBlock(SoAInput{bx, by, bz}, n, base, job);
+    }
+}
+
+// One copy per instruction set, chosen at run time: the default build stays baseline x86-64 and
+// still uses the wider vectors where the CPU has them. No FMA contraction in any copy, so all
+// agree bit for bit with each other and with projectAndClip.
+void soaBaseline(const float* x, const float* y, const float* z, std::size_t n, const Job& j) {
+    clipSoA(x, y, z, n, j);
+}
+void packedBaseline(const glm::vec3* p, std::size_t n, const Job& j) {
+    clipPackedViaCopy(p, n, j);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define CLIPHUD_AVX2 __attribute__((target("avx2")))
+#define CLIPHUD_AVX512                                                                             \
+    __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
+CLIPHUD_AVX2 void soaAvx2(const float* x, const float* y, const float* z, std::size_t n,
+                          const Job& j) {
+    clipSoA(x, y, z, n, j);
+}
+CLIPHUD_AVX2 void packedAvx2(const glm::vec3* p, std::size_t n, const Job& j) {
+    clipPacked(p, n, j);
+}
+CLIPHUD_AVX512 void soaAvx512(const float* x, const float* y, const float* z, std::size_t n,
+                              const Job& j) {
+    clipSoA(x, y, z, n, j);
+}
+CLIPHUD_AVX512 void packedAvx512(const glm::vec3* p, std::size_t n, const Job& j) {
+    clipPacked(p, n, j);
+}
+#endif
+
+BatchIsa supportedIsa() {
+#if defined(__x86_64__) && defined(__GNUC__)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+        __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq")) {
+        return BatchIsa::Avx512;
+    }
+    if (__builtin_cpu_supports("avx2")) {
+        return BatchIsa::Avx2;
+    }
+#endif
+    return BatchIsa::Baseline;
+}
+
+BatchIsa resolve(BatchIsa wanted) {
+    static const BatchIsa best = supportedIsa();
+    return wanted == BatchIsa::Automatic ? best : std::min(wanted, best);
+}
+
+} // namespace
+
+BatchIsa batchIsa(BatchIsa wanted) {
+    return resolve(wanted);
+}
+
+void projectAndClipBatch(const float* x, const float* y, const float* z, std::size_t count,
+                         const glm::mat4& viewProj, const Viewport& viewport,
+                         const ClipOptions& options, const ClipBatchOutput& out, BatchIsa isa) {
+    auto k = detail::prepareKernel<float>(detail::allFinite(viewProj), viewport, options);
+    if (!k.usable) {
+        fillInvalid(k, count, out);
+        return;
+    }
+    detail::loadMatrix(k, viewProj);
+    const detail::FastConstants fast = detail::prepareFast(viewProj, k, viewport);
+    const Job job{&k, &fast, &out};
+    switch (resolve(isa)) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    case BatchIsa::Avx512:
+        soaAvx512(x, y, z, count, job);
+        return;
+    case BatchIsa::Avx2:
+        soaAvx2(x, y, z, count, job);
+        return;
+#endif
+    default:
+        soaBaseline(x, y, z, count, job);
+        return;
+    }
+}
+
+void projectAndClipBatch(const glm::vec3* world, std::size_t count, const glm::mat4& viewProj,
+                         const Viewport& viewport, const ClipOptions& options,
+                         const ClipBatchOutput& out, BatchIsa isa) {
+    auto k = detail::prepareKernel<float>(detail::allFinite(viewProj), viewport, options);
+    if (!k.usable) {
+        fillInvalid(k, count, out);
+        return;
+    }
+    detail::loadMatrix(k, viewProj);
+    const detail::FastConstants fast = detail::prepareFast(viewProj, k, viewport);
+    const Job job{&k, &fast, &out};
+    switch (resolve(isa)) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    case BatchIsa::Avx512:
+        packedAvx512(world, count, job);
+        return;
+    case BatchIsa::Avx2:
+        packedAvx2(world, count, job);
+        return;
+#endif
+    default:
+        packedBaseline(world, count, job);
+        return;
     }
 }
 

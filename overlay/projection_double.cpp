@@ -6,11 +6,11 @@ namespace cliphud {
 
 ClipResult projectAndClipDouble(const glm::dvec3& world, const glm::dmat4& viewProj,
                                 const Viewport& viewport, const ClipOptions& options) {
-    const auto k =
-        detail::prepareKernel<double>(viewProj, detail::allFinite(viewProj), viewport, options);
+    auto k = detail::prepareKernel<double>(detail::allFinite(viewProj), viewport, options);
     if (!k.usable) {
         return detail::invalidResult(k);
     }
+    detail::loadMatrix(k, viewProj);
     const glm::dvec4 c = viewProj * glm::dvec4(world, 1.0);
     double sx, sy, dx, dy, depth;
     std::uint8_t flags;

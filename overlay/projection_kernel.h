@@ -86,20 +86,29 @@ inline SafeGeometry<Real> safeGeometry(Real vx, Real vy, Real width, Real height
     return g;
 }
 
-inline bool allFinite(const glm::dmat4& m) {
+template <typename Matrix> inline bool allFinite(const Matrix& m) {
+    bool finite = true;
     for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) {
-            if (!std::isfinite(m[c][r])) {
-                return false;
-            }
+            finite = finite && std::isfinite(m[c][r]);
         }
     }
-    return true;
+    return finite;
 }
 
+template <typename Real, typename Matrix>
+inline void loadMatrix(KernelConstants<Real>& k, const Matrix& viewProj) {
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            k.m[c][r] = double(viewProj[c][r]);
+        }
+    }
+}
+
+// Everything but the matrix itself (loadMatrix), which only the exact path reads.
 template <typename Real>
-KernelConstants<Real> prepareKernel(const glm::dmat4& viewProj, bool matrixFinite,
-                                    const Viewport& viewport, const ClipOptions& options) {
+KernelConstants<Real> prepareKernel(bool matrixFinite, const Viewport& viewport,
+                                    const ClipOptions& options) {
     KernelConstants<Real> k{};
     const Insets& in = options.safeArea;
     const bool placeable = std::isfinite(viewport.x) && std::isfinite(viewport.y) &&
@@ -125,11 +134,6 @@ KernelConstants<Real> prepareKernel(const glm::dmat4& viewProj, bool matrixFinit
     k.halfWidth = Real(0.5) * width;
     k.halfHeight = Real(0.5) * height;
 
-    for (int c = 0; c < 4; ++c) {
-        for (int r = 0; r < 4; ++r) {
-            k.m[c][r] = viewProj[c][r];
-        }
-    }
     k.halfW = 0.5 * double(viewport.width);
     k.halfH = 0.5 * double(viewport.height);
     // Viewport centre minus safe centre is (right - left, bottom - top) / 2 exactly, collapsed or
@@ -138,8 +142,8 @@ KernelConstants<Real> prepareKernel(const glm::dmat4& viewProj, bool matrixFinit
     k.offsetX = 0.5 * (double(in.right) - double(in.left));
     k.offsetY = 0.5 * (double(in.bottom) - double(in.top));
     const double margin = double(options.insideMarginPx);
-    const double factorX = 1.0 + margin / k.halfW;
-    const double factorY = 1.0 + margin / k.halfH;
+    const double factorX = margin == 0.0 ? 1.0 : 1.0 + margin / k.halfW;
+    const double factorY = margin == 0.0 ? 1.0 : 1.0 + margin / k.halfH;
     k.insideX = Real(factorX);
     k.insideY = Real(factorY);
 
@@ -309,6 +313,16 @@ inline ClipResult toResult(Real screenX, Real screenY, Real dirX, Real dirY, Rea
     r.wasInside = (flags & kFlagWasInside) != 0;
     r.behind = (flags & kFlagBehind) != 0;
     return r;
+}
+
+// The exact path for one float point: clip coordinates in double, then clipPoint.
+inline ClipResult exactPoint(float px, float py, float pz, const KernelConstants<float>& k) {
+    double cx, cy, cz, cw;
+    transformPoint(px, py, pz, k.m, cx, cy, cz, cw);
+    float sx, sy, dx, dy, depth;
+    std::uint8_t flags;
+    clipPoint(cx, cy, cz, cw, k, sx, sy, dx, dy, depth, flags);
+    return toResult(sx, sy, dx, dy, depth, flags);
 }
 
 } // namespace cliphud::detail

@@ -51,18 +51,29 @@ std::vector<glm::vec3> hardInputs(std::size_t n) {
     return v;
 }
 
-TEST(Batch, MatchesScalarBitForBitAtEveryLength) {
+TEST(Batch, MatchesScalarBitForBitAtEveryLengthAndInstructionSet) {
     ClipOptions o;
     o.safeArea = {30, 10, 50, 70};
-    for (std::size_t n : {1u, 2u, 3u, 7u, 16u, 17u, 255u, 256u, 257u, 1000u}) {
-        const std::vector<glm::vec3> in = hardInputs(n);
-        BatchBuffers b(n);
-        projectAndClipBatch(in.data(), n, glUnit(), kFullHd, o, b.out());
-        for (std::size_t i = 0; i < n; ++i) {
-            const ClipResult scalar = projectAndClip(in[i], glUnit(), kFullHd, o);
-            EXPECT_TRUE(identical(clipResultAt(b.out(), i), scalar)) << "n " << n << " i " << i;
+    for (BatchIsa isa :
+         {BatchIsa::Baseline, BatchIsa::Avx2, BatchIsa::Avx512, BatchIsa::Automatic}) {
+        for (std::size_t n : {1u, 2u, 3u, 7u, 16u, 17u, 255u, 256u, 257u, 1000u}) {
+            const std::vector<glm::vec3> in = hardInputs(n);
+            BatchBuffers b(n);
+            projectAndClipBatch(in.data(), n, glUnit(), kFullHd, o, b.out(), isa);
+            for (std::size_t i = 0; i < n; ++i) {
+                const ClipResult scalar = projectAndClip(in[i], glUnit(), kFullHd, o);
+                EXPECT_TRUE(identical(clipResultAt(b.out(), i), scalar))
+                    << "isa " << int(isa) << " n " << n << " i " << i;
+            }
         }
     }
+}
+
+TEST(Batch, InstructionSetIsCappedAtWhatTheCpuHas) {
+    const BatchIsa widest = batchIsa();
+    EXPECT_NE(widest, BatchIsa::Automatic);
+    EXPECT_EQ(batchIsa(BatchIsa::Baseline), BatchIsa::Baseline);
+    EXPECT_LE(int(batchIsa(BatchIsa::Avx512)), int(widest));
 }
 
 TEST(Batch, StructureOfArraysMatchesPacked) {
@@ -72,11 +83,13 @@ TEST(Batch, StructureOfArraysMatchesPacked) {
     for (std::size_t i = 0; i < n; ++i) {
         x[i] = in[i].x, y[i] = in[i].y, z[i] = in[i].z;
     }
-    BatchBuffers packed(n), soa(n);
-    projectAndClipBatch(in.data(), n, glUnit(), kFullHd, {}, packed.out());
-    projectAndClipBatch(x.data(), y.data(), z.data(), n, glUnit(), kFullHd, {}, soa.out());
-    for (std::size_t i = 0; i < n; ++i) {
-        EXPECT_TRUE(identical(clipResultAt(packed.out(), i), clipResultAt(soa.out(), i)));
+    for (BatchIsa isa : {BatchIsa::Baseline, BatchIsa::Avx2, BatchIsa::Avx512}) {
+        BatchBuffers packed(n), soa(n);
+        projectAndClipBatch(in.data(), n, glUnit(), kFullHd, {}, packed.out(), isa);
+        projectAndClipBatch(x.data(), y.data(), z.data(), n, glUnit(), kFullHd, {}, soa.out(), isa);
+        for (std::size_t i = 0; i < n; ++i) {
+            EXPECT_TRUE(identical(clipResultAt(packed.out(), i), clipResultAt(soa.out(), i)));
+        }
     }
 }
 

@@ -348,17 +348,22 @@ void checkPoint(const glm::vec3& p, const Scene& s, const ClipResult& r, Tally& 
     const bool nearlyAxial = std::fabs(ref.dirX) < 1e-30L || std::fabs(ref.dirY) < 1e-30L;
     if (unambiguous && r.wasInside == ref.wasInside && (r.wasInside || wellConditioned) &&
         !(collapsed && nearlyAxial && !r.wasInside)) {
-        const double tol =
-            1e-3 + 4e-6 * (1.0 + std::fabs(vp.x) + std::fabs(vp.y) + vp.width + vp.height);
+        // Float-level tolerances: the fast path computes in float (the exact path is far better
+        // than this). Inside: NDC errs by at most ~2^-20 of the rows' |terms| over w. Outside:
+        // the filter bounds the direction error by 6.1e-5 rad, which moves a border point by
+        // that much of its distance from the safe centre.
+        const double base =
+            2e-3 + 4e-6 * (std::fabs(vp.x) + std::fabs(vp.y) + vp.width + vp.height);
+        const double ndcError = r.wasInside ? double(std::ldexp(ref.termScale, -20) / ref.w) : 0;
+        const double tol = r.wasInside ? base + ndcError * (vp.width + vp.height)
+                                       : base + 1e-4 * (vp.width + vp.height);
         const double err = double(std::hypot(r.screen.x - ref.screenX, r.screen.y - ref.screenY));
         t.worstPositionPx = std::max(t.worstPositionPx, err);
         if (!(err <= tol)) {
             fail(t.positionMismatch, "position", p, s, r, ref, t);
         }
-        if (r.wasInside) {
-            if (!(std::fabs(r.depth - ref.depth) <= 1e-5L)) {
-                fail(t.depthMismatch, "depth", p, s, r, ref, t);
-            }
+        if (r.wasInside && !(std::fabs(r.depth - ref.depth) <= 1e-6 + 2 * ndcError)) {
+            fail(t.depthMismatch, "depth", p, s, r, ref, t);
         }
     }
 
@@ -370,6 +375,8 @@ void checkPoint(const glm::vec3& p, const Scene& s, const ClipResult& r, Tally& 
                                     seed.screen.y - double(ref.screenY)) > 1.0;
     }
 }
+
+constexpr BatchIsa kIsas[] = {BatchIsa::Baseline, BatchIsa::Avx2, BatchIsa::Avx512};
 
 TEST(Property, MillionRandomAndAdversarialPoints) {
     Random rng(0x5eed0003u);
@@ -390,7 +397,10 @@ TEST(Property, MillionRandomAndAdversarialPoints) {
             scalar[i] = projectAndClip(points[i], s.viewProj, s.viewport, s.options);
             checkPoint(points[i], s, scalar[i], t);
         }
-        projectAndClipBatch(points.data(), points.size(), s.viewProj, s.viewport, s.options, out);
+        // Every vector instruction set this CPU has, each bit for bit equal to the scalar call.
+        const BatchIsa isa = kIsas[scenes % 3];
+        projectAndClipBatch(points.data(), points.size(), s.viewProj, s.viewport, s.options, out,
+                            isa);
         for (std::size_t i = 0; i < kPointsPerScene; ++i) {
             const ClipResult& a = scalar[i];
             const bool same =
@@ -429,6 +439,7 @@ TEST(Property, MillionRandomAndAdversarialPoints) {
     EXPECT_GT(t.seedOffLine, t.points / 20);
 
     RecordProperty("points", int(t.points));
+    RecordProperty("widest_batch_isa", int(batchIsa()));
     std::printf("%zu points in %zu scenes: %zu outside, %zu behind, %zu invalid, %zu within "
                 "rounding of a boundary, %zu ill-conditioned directions skipped\n"
                 "worst direction error %.3g deg, worst position error %.3g px\n"

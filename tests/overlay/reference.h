@@ -30,6 +30,9 @@ struct ReferenceResult {
     bool behindAmbiguous = false;
     // |d| over the magnitude of the terms it was summed from: tiny means ill-conditioned.
     Wide directionConditioning = 0;
+    // The largest sum of |terms| of a clip row, and w: what float rounding error scales with.
+    Wide termScale = 0;
+    Wide w = 0;
 };
 
 struct WideMatrix {
@@ -121,6 +124,8 @@ inline ReferenceResult referenceProject(Wide px, Wide py, Wide pz, const WideMat
         close = close || std::fabs(s) <= tolerance;
     }
     r.insideAmbiguous = !clearFail && close;
+    r.termScale = sumScale;
+    r.w = w;
     r.behindAmbiguous = std::fabs(w) <= Wide(1e-12) * sumScale;
 
     // Viewport centre minus the exact safe centre.

@@ -1,0 +1,141 @@
+#pragma once
+
+// Internal to overlay/: the float fast path of projectAndClip, a filter in front of the exact
+// path in projection_kernel.h (the way robust geometric predicates work).
+//
+// It evaluates the point in float together with a rigorous bound on the float rounding error, and
+// keeps its result only where that bound cannot matter: every inside/outside/behind test clear of
+// its boundary by more than the bound, and the direction d longer than 2^14 times its error
+// bound (direction error <= 6.1e-5 rad, 0.0035 degrees). Everything else (non-finite or extreme
+// input, points within rounding of a frustum plane or the eye plane, near-axis targets whose
+// direction float cannot resolve, world coordinates far larger than the distance to the camera) is
+// flagged for the exact path. Results therefore agree with the exact path's classification and with
+// its direction to 6.1e-5 rad, while almost all points stay in float.
+//
+// Branch-free and 32-bit only (float values, float compares, int32 flags) so the batch loop
+// vectorises, including on SSE2; NaN-prone terms come first in every minOf so a NaN propagates.
+
+#include "overlay/projection_kernel.h"
+
+#include <cmath>
+#include <cstdint>
+
+namespace cliphud::detail {
+
+constexpr std::int32_t kFlagNeedsExact = 1 << 7;
+
+struct FastConstants {
+    float m[4][4];        // viewProj, m[column][row]
+    float boundA, boundT; // sum of |terms| of any clip row <= boundA * |p|_1 + boundT
+    float errorScale;     // test error <= errorScale * bound
+    float insideX, insideY;
+    float nearA, nearB, farA, farB, farS; // far slack gets farS * bound: always clear if infinite
+    float halfW, halfH, offsetX, offsetY;
+    float directionScale; // fast only if max(|dx|, |dy|) >= directionScale * bound
+    float left, top, right, bottom, centreX, centreY, extentX, extentY;
+    float vx, vy, halfWidth, halfHeight, depthScale, depthBias;
+};
+
+inline FastConstants prepareFast(const glm::mat4& viewProj, const KernelConstants<float>& k,
+                                 const Viewport& viewport) {
+    FastConstants f{};
+    float a = 0.0f, t = 0.0f;
+    for (int c = 0; c < 4; ++c) {
+        for (int r = 0; r < 4; ++r) {
+            f.m[c][r] = viewProj[c][r];
+            if (c < 3) {
+                a = maxOf(a, std::fabs(viewProj[c][r]));
+            } else {
+                t = maxOf(t, std::fabs(viewProj[c][r]));
+            }
+        }
+    }
+    // A 4-term float sum errs by at most 4 * 2^-24 of its |terms|; the slacks add one more
+    // product and subtraction. 2^-19 covers that twice over, also for the bound's own rounding.
+    f.boundA = a * (1.0f + 0x1p-20f);
+    f.boundT = t * (1.0f + 0x1p-20f);
+    f.errorScale = 0x1p-19f * maxOf(1.0f, maxOf(k.insideX, k.insideY));
+    f.insideX = k.insideX;
+    f.insideY = k.insideY;
+    f.nearA = k.nearA, f.nearB = k.nearB;
+    f.farA = k.farA, f.farB = k.farB;
+    f.farS = (k.farA == 0.0f && k.farB == 0.0f) ? 1.0f : 0.0f;
+    f.halfW = float(k.halfW), f.halfH = float(k.halfH);
+    f.offsetX = float(k.offsetX), f.offsetY = float(k.offsetY);
+    // |error of d| <= 7 * 2^-24 * bound * (W/2 + H/2 + |ox| + |oy|); ask |d| for 2^14 times
+    // that, so the direction errs by at most 2^-14 rad (0.0035 degrees).
+    const float spread = f.halfW + f.halfH + std::fabs(f.offsetX) + std::fabs(f.offsetY);
+    const bool sane = std::fabs(viewport.x) <= 0x1p24f && std::fabs(viewport.y) <= 0x1p24f &&
+                      viewport.width <= 0x1p24f && viewport.height <= 0x1p24f && spread <= 0x1p26f;
+    // Unusual viewports (or a disabled filter) take the exact path for every point.
+    f.directionScale = sane ? 7.0f * 0x1p-10f * spread : INFINITY;
+    f.left = k.left, f.top = k.top, f.right = k.right, f.bottom = k.bottom;
+    f.centreX = k.centreX, f.centreY = k.centreY, f.extentX = k.extentX, f.extentY = k.extentY;
+    f.vx = k.vx, f.vy = k.vy, f.halfWidth = k.halfWidth, f.halfHeight = k.halfHeight;
+    f.depthScale = k.depthScale, f.depthBias = k.depthBias;
+    return f;
+}
+
+// One point; flags gets kFlagNeedsExact where the float result must be replaced.
+inline void fastPoint(float px, float py, float pz, const FastConstants& k, float& screenX,
+                      float& screenY, float& dirX, float& dirY, float& depth, std::int32_t& flags) {
+    const float x = k.m[0][0] * px + k.m[1][0] * py + k.m[2][0] * pz + k.m[3][0];
+    const float y = k.m[0][1] * px + k.m[1][1] * py + k.m[2][1] * pz + k.m[3][1];
+    const float z = k.m[0][2] * px + k.m[1][2] * py + k.m[2][2] * pz + k.m[3][2];
+    const float w = k.m[0][3] * px + k.m[1][3] * py + k.m[2][3] * pz + k.m[3][3];
+    const float bound = k.boundA * (std::fabs(px) + std::fabs(py) + std::fabs(pz)) + k.boundT;
+
+    // Slacks: >= 0 passes. Inside is their min; the filter wants every one clear of 0.
+    const float sFront = w;
+    const float sX = w * k.insideX - std::fabs(x);
+    const float sY = w * k.insideY - std::fabs(y);
+    const float sNear = k.nearA * z + k.nearB * w;
+    const float sFar = k.farA * z + k.farB * w + k.farS * bound;
+    const bool inside = minOf(minOf(sFront, sX), minOf(minOf(sY, sNear), sFar)) >= 0.0f;
+    const float margin = minOf(minOf(std::fabs(sFront), std::fabs(sX)),
+                               minOf(minOf(std::fabs(sY), std::fabs(sNear)), std::fabs(sFar)));
+    const bool behind = w <= 0.0f;
+
+    const float wPlus = maxOf(w, 0.0f);
+    const float dx = x * k.halfW + wPlus * k.offsetX;
+    const float dy = wPlus * k.offsetY - y * k.halfH;
+    const float adx = std::fabs(dx);
+    const float ady = std::fabs(dy);
+    const float dMax = maxOf(adx, ady);
+    // bound <= 2^40 keeps d^2 finite; dMax >= 2^-50 keeps it normal; NaN makes the first NaN.
+    const float clear = minOf(minOf(0x1p40f - bound, margin - bound * k.errorScale),
+                              minOf(dMax - bound * k.directionScale, dMax - 0x1p-50f));
+    const bool fast = clear > 0.0f;
+
+    const float length = std::sqrt(dx * dx + dy * dy);
+    const float inverseLength = 1.0f / length;
+    dirX = dx * inverseLength;
+    dirY = dy * inverseLength;
+
+    // Border: as borderPoint, with the two candidate divisions merged into one.
+    const float hitsX = k.extentX * ady;
+    const float hitsY = k.extentY * adx;
+    const bool onX = hitsX <= hitsY;
+    const bool onY = hitsY <= hitsX;
+    const float edgeX = dx > 0.0f ? k.right : k.left;
+    const float edgeY = dy > 0.0f ? k.bottom : k.top;
+    const float offset =
+        (onX ? dy * k.extentX : dx * k.extentY) / maxOf(onX ? adx : ady, 0x1p-126f);
+    const float borderX = onX ? edgeX : clampTo(k.centreX + offset, k.left, k.right);
+    const float borderY = onY ? edgeY : clampTo(k.centreY + offset, k.top, k.bottom);
+
+    const float inverseW = 1.0f / w;
+    const float ndcX = clampTo(x * inverseW, -k.insideX, k.insideX);
+    const float ndcY = clampTo(y * inverseW, -k.insideY, k.insideY);
+    const float ndcZ = z * inverseW;
+    const float insideX = k.vx + (ndcX + 1.0f) * k.halfWidth;
+    const float insideY = k.vy + (1.0f - ndcY) * k.halfHeight;
+
+    screenX = inside ? insideX : borderX;
+    screenY = inside ? insideY : borderY;
+    depth = inside ? clampTo(ndcZ * k.depthScale + k.depthBias, 0.0f, 1.0f) : 0.0f;
+    flags = std::int32_t{kFlagValid} | (inside ? std::int32_t{kFlagWasInside} : 0) |
+            (behind ? std::int32_t{kFlagBehind} : 0) | (fast ? 0 : kFlagNeedsExact);
+}
+
+} // namespace cliphud::detail

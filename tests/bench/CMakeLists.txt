@@ -1,0 +1,9 @@
+# Benchmarks (Google Benchmark). Numbers come from running bench_projection by hand in a Release
+# build; CTest only checks that it runs: the 4096-point cases, a millisecond each, never failing
+# on speed.
+add_executable(bench_projection bench_projection.cpp)
+target_link_libraries(bench_projection PRIVATE cliphud_overlay benchmark::benchmark)
+cliphud_warnings(bench_projection)
+add_test(NAME bench_projection_smoke
+         COMMAND bench_projection --benchmark_min_time=0.001 --benchmark_filter=4096)
+set_tests_properties(bench_projection_smoke PROPERTIES TIMEOUT 120 LABELS bench)

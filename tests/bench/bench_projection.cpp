@@ -1,0 +1,353 @@
+// Throughput of the seed, a glm::project loop, projectAndClip and projectAndClipBatch, in cache
+// (4096 points) and out of cache (16M points), beside the memory bandwidth of the same run; and
+// what large-world accuracy costs (float, camera-relative float, double), with the worst pixel
+// error against a long double reference as a counter.
+//
+// Every case reports items_per_second (points/s) and per_point (seconds per point). Run by hand,
+// e.g.
+//   bench_projection --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// The CTest smoke test runs only the 4096-point cases for a millisecond each.
+
+#include "../overlay/reference.h"
+
+#include "overlay/camera_relative.h"
+#include "overlay/projection.h"
+#include "overlay/projection_batch.h"
+#include "overlay/projection_double.h"
+#include "overlay/projection_seed.h"
+
+#include <benchmark/benchmark.h>
+
+#include <glm/ext/matrix_projection.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace cliphud {
+namespace {
+
+constexpr std::int64_t kInCache = 4096;
+constexpr std::int64_t kOutOfCache = 16 << 20;
+constexpr Viewport kViewport{0, 0, 1920, 1080};
+// Logical bytes per point of the batch kernel: packed vec3 in, 5 floats and a flag byte out.
+constexpr double kBatchBytesPerPoint = 12 + 5 * 4 + 1;
+
+struct Camera {
+    glm::mat4 view, projection, viewProj;
+};
+
+Camera camera() {
+    Camera c;
+    c.view = glm::lookAt(glm::vec3(3, 2, 10), glm::vec3(0, 0, 0), glm::vec3(0, 1, 0));
+    c.projection = glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 1000.0f);
+    c.viewProj = c.projection * c.view;
+    return c;
+}
+
+// About 65% visible, 20% outside in front, 15% behind the camera; fixed seed.
+std::vector<glm::vec3> scenePoints(std::size_t n) {
+    std::mt19937 rng(1234);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    const glm::mat4 toWorld = glm::inverse(camera().view);
+    std::vector<glm::vec3> points(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float kind = 0.5f * (u(rng) + 1.0f);
+        const float depth = 1.0f + 99.0f * 0.5f * (u(rng) + 1.0f);
+        glm::vec3 eye;
+        if (kind < 0.65f) {
+            eye = {0.9f * u(rng) * depth * 1.02f, 0.9f * u(rng) * depth * 0.57f, -depth};
+        } else if (kind < 0.85f) {
+            eye = {3.0f * u(rng) * depth, 3.0f * u(rng) * depth, -depth};
+        } else {
+            eye = {u(rng) * depth, u(rng) * depth, depth};
+        }
+        points[i] = glm::vec3(toWorld * glm::vec4(eye, 1.0f));
+    }
+    return points;
+}
+
+void setRates(benchmark::State& state, std::int64_t points) {
+    state.SetItemsProcessed(state.iterations() * points);
+    // Seconds per point: the console shows it with an SI prefix, e.g. "per_point=2.1ns".
+    state.counters["per_point"] =
+        benchmark::Counter(double(state.iterations()) * double(points),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_Seed(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    std::vector<SeedResult> out(n);
+    const glm::mat4 viewProj = camera().viewProj;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = projectAndClipSeed(in[i], viewProj, kViewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+}
+
+// The usual glm call: view and projection passed separately, window coordinates out.
+void BM_GlmProject(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    std::vector<glm::vec3> out(n);
+    const Camera c = camera();
+    const glm::vec4 viewport(kViewport.x, kViewport.y, kViewport.width, kViewport.height);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = glm::project(in[i], c.view, c.projection, viewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+}
+
+void BM_ScalarRobust(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    std::vector<ClipResult> out(n);
+    const glm::mat4 viewProj = camera().viewProj;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = projectAndClip(in[i], viewProj, kViewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+}
+
+struct BatchStorage {
+    explicit BatchStorage(std::size_t n) : sx(n), sy(n), dx(n), dy(n), depth(n), flags(n) {}
+    ClipBatchOutput out() {
+        return {sx.data(), sy.data(), dx.data(), dy.data(), depth.data(), flags.data()};
+    }
+    std::vector<float> sx, sy, dx, dy, depth;
+    std::vector<std::uint8_t> flags;
+};
+
+// Arg 0: points; arg 1 (optional): BatchIsa to force, capped at what this CPU supports.
+void BM_Batch(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const BatchIsa isa = state.range(1) < 0 ? BatchIsa::Automatic : BatchIsa(state.range(1));
+    state.SetLabel(isa == BatchIsa::Automatic ? "automatic" : "forced");
+    state.counters["isa"] = double(int(batchIsa(isa)));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    BatchStorage storage(n);
+    const ClipBatchOutput out = storage.out();
+    const glm::mat4 viewProj = camera().viewProj;
+    for (auto _ : state) {
+        projectAndClipBatch(in.data(), n, viewProj, kViewport, {}, out, isa);
+        benchmark::DoNotOptimize(out.screenX);
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.SetBytesProcessed(
+        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+}
+
+void BM_BatchSoA(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    std::vector<float> x(n), y(n), z(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = in[i].x, y[i] = in[i].y, z[i] = in[i].z;
+    }
+    BatchStorage storage(n);
+    const ClipBatchOutput out = storage.out();
+    const glm::mat4 viewProj = camera().viewProj;
+    for (auto _ : state) {
+        projectAndClipBatch(x.data(), y.data(), z.data(), n, viewProj, kViewport, {}, out);
+        benchmark::DoNotOptimize(out.screenX);
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+}
+
+// Memory bandwidth of this run. Read: a sum over the input. Streams: exactly the batch kernel's
+// traffic (packed vec3 in, five float arrays and a byte array out) with no arithmetic to speak
+// of, so at 16M points it is the floor the batch kernel can reach; bytes_per_second counts the
+// 33 logical bytes per point, as the bound does.
+void BM_MemoryRead(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    for (auto _ : state) {
+        float a = 0, b = 0, c = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            a += in[i].x, b += in[i].y, c += in[i].z;
+        }
+        benchmark::DoNotOptimize(a + b + c);
+    }
+    setRates(state, state.range(0));
+    state.SetBytesProcessed(state.iterations() * state.range(0) * 12);
+}
+
+void BM_MemoryStreams(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    BatchStorage s(n);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const glm::vec3 p = in[i];
+            s.sx[i] = p.x;
+            s.sy[i] = p.y;
+            s.dx[i] = p.z;
+            s.dy[i] = p.x + p.y;
+            s.depth[i] = p.z + 1.0f;
+            s.flags[i] = std::uint8_t(p.x > 0.0f);
+        }
+        benchmark::DoNotOptimize(s.sx.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.SetBytesProcessed(
+        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+}
+
+// Large worlds: a camera 1e7 m from the origin, targets 1 m to 1 km away inside the view. The
+// counter max_err_px is the worst distance to the long double reference over all points.
+struct LargeWorld {
+    glm::dmat4 view, projection;
+    glm::dvec3 eye;
+    std::vector<glm::dvec3> targets;
+};
+
+LargeWorld largeWorld(std::size_t n) {
+    LargeWorld w;
+    w.eye = {1e7 + 0.37, 3e6 - 0.21, -2e6 + 0.13};
+    const glm::dvec3 forward = glm::normalize(glm::dvec3(0.3, -0.1, -1.0));
+    w.view = glm::lookAt(w.eye, w.eye + forward, glm::dvec3(0, 1, 0));
+    w.projection = glm::dmat4(glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 1e5f));
+    const glm::dmat4 toWorld = glm::inverse(w.view);
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double depth = std::pow(10.0, 1.5 * (u(rng) + 1.0)); // 1 m .. 1 km
+        const glm::dvec4 eye(0.9 * u(rng) * depth, 0.5 * u(rng) * depth, -depth, 1.0);
+        w.targets.push_back(glm::dvec3(toWorld * eye));
+    }
+    return w;
+}
+
+double worstError(const std::vector<ClipResult>& got, const LargeWorld& w) {
+    double worst = 0;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+        const test::ReferenceResult ref =
+            test::referenceProject(w.targets[i], w.projection * w.view, kViewport);
+        worst = std::max(worst, double(std::hypot(got[i].screen.x - ref.screenX,
+                                                  got[i].screen.y - ref.screenY)));
+    }
+    return worst;
+}
+
+void BM_LargeWorldFloat(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const LargeWorld w = largeWorld(n);
+    std::vector<glm::vec3> in(n);
+    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
+                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    const glm::mat4 viewProj(w.projection * w.view);
+    std::vector<ClipResult> out(n);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = projectAndClip(in[i], viewProj, kViewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.counters["max_err_px"] = worstError(out, w);
+}
+
+void BM_LargeWorldCameraRelative(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const LargeWorld w = largeWorld(n);
+    const glm::dvec3 eye = cameraPosition(w.view);
+    const glm::mat4 atOrigin = viewProjAtOrigin(w.view, w.projection);
+    std::vector<ClipResult> out(n);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = projectAndClipCameraRelative(w.targets[i], eye, atOrigin, kViewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.counters["max_err_px"] = worstError(out, w);
+}
+
+// Camera-relative through the batch kernel: double subtraction pass, then the float batch.
+void BM_LargeWorldCameraRelativeBatch(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const LargeWorld w = largeWorld(n);
+    const glm::dvec3 eye = cameraPosition(w.view);
+    const glm::mat4 atOrigin = viewProjAtOrigin(w.view, w.projection);
+    std::vector<glm::vec3> relative(n);
+    BatchStorage storage(n);
+    const ClipBatchOutput out = storage.out();
+    for (auto _ : state) {
+        toCameraRelative(w.targets.data(), n, eye, relative.data());
+        projectAndClipBatch(relative.data(), n, atOrigin, kViewport, {}, out);
+        benchmark::DoNotOptimize(out.screenX);
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    std::vector<ClipResult> results(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        results[i] = clipResultAt(out, i);
+    }
+    state.counters["max_err_px"] = worstError(results, w);
+}
+
+void BM_LargeWorldDouble(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const LargeWorld w = largeWorld(n);
+    const glm::dmat4 viewProj = w.projection * w.view;
+    std::vector<ClipResult> out(n);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = projectAndClipDouble(w.targets[i], viewProj, kViewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.counters["max_err_px"] = worstError(out, w);
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+    b->Arg(kInCache)->Arg(kOutOfCache);
+}
+
+// isa: -1 automatic (what the default build does), 0 baseline SSE2, 1 AVX2, 2 AVX-512.
+void batchSizes(benchmark::internal::Benchmark* b) {
+    b->ArgNames({"points", "isa"});
+    for (std::int64_t isa : {-1, 0, 1, 2}) {
+        b->Args({kInCache, isa})->Args({kOutOfCache, isa});
+    }
+}
+
+BENCHMARK(BM_Seed)->Apply(sizes);
+BENCHMARK(BM_GlmProject)->Apply(sizes);
+BENCHMARK(BM_ScalarRobust)->Apply(sizes);
+BENCHMARK(BM_Batch)->Apply(batchSizes);
+BENCHMARK(BM_BatchSoA)->Apply(sizes);
+BENCHMARK(BM_MemoryRead)->Apply(sizes);
+BENCHMARK(BM_MemoryStreams)->Apply(sizes);
+BENCHMARK(BM_LargeWorldFloat)->Arg(kInCache);
+BENCHMARK(BM_LargeWorldCameraRelative)->Arg(kInCache);
+BENCHMARK(BM_LargeWorldCameraRelativeBatch)->Arg(kInCache);
+BENCHMARK(BM_LargeWorldDouble)->Arg(kInCache);
+
+} // namespace
+} // namespace cliphud
+
+BENCHMARK_MAIN();
