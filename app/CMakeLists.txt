@@ -13,12 +13,15 @@ cliphud_warnings(cliphud_platform)
 # Command line and file I/O, shared with the app tests.
 add_library(cliphud_appcore STATIC
     cli/command_line.cpp
+    cli/setting_overrides.cpp
     io/file_bytes.cpp
     io/png_file.cpp
     io/scene_file.cpp
+    io/stats_file.cpp
 )
 target_include_directories(cliphud_appcore PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cliphud_appcore PUBLIC cliphud_render PRIVATE PkgConfig::STB)
+target_link_libraries(cliphud_appcore PUBLIC cliphud_render
+                      PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_appcore)
 
 add_executable(cliphud
@@ -26,6 +29,7 @@ add_executable(cliphud
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp
+    gui/settings_panel.cpp
     gui/viewer_panel.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")

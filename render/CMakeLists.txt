@@ -4,13 +4,22 @@ add_library(cliphud_render STATIC
     log.cpp
     camera.cpp
     orbit_camera.cpp
+    frame_plan.cpp
+    frustum.cpp
     renderer.cpp
+    settings.cpp
     gl/buffer.cpp
     gl/debug_output.cpp
     gl/framebuffer.cpp
     gl/program.cpp
     gl/readback.cpp
     gl/texture.cpp
+    graph/frame_graph.cpp
+    graph/pass_timer.cpp
+    graph/target_pool.cpp
+    graph/texture_desc.cpp
+    passes/forward_pass.cpp
+    passes/screen_passes.cpp
     scene/default_scene.cpp
     scene/gltf_import.cpp
     scene/gpu_scene.cpp

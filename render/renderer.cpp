@@ -1,108 +1,100 @@
 #include "render/renderer.h"
 
-#include <glm/gtc/matrix_inverse.hpp>
+#include <algorithm>
 
 namespace cliphud {
 
-Renderer::Renderer()
-    : mForward(gl::Program::graphics("forward.vert", "forward.frag")),
-      mSky(gl::Program::graphics("fullscreen.vert", "sky.frag")),
-      mTonemap(gl::Program::compute("tonemap.comp")) {
-    GLuint vao = 0;
-    glCreateVertexArrays(1, &vao);
-    mEmptyVao = gl::VertexArrayHandle(vao);
+Renderer::Renderer() {
+    // Every multisampled target kind must take the sample count: the smallest limit wins.
+    GLint colour = 1;
+    GLint depth = 1;
+    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &colour);
+    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+    mMaxSamples = std::max(1, std::min(colour, depth));
 }
 
-void Renderer::ensureTargets(int width, int height) {
-    if (mHdr && mHdr.width() == width && mHdr.height() == height) {
-        return;
-    }
-    mHdr = gl::Texture(GL_RGBA16F, width, height);
-    mDepth = gl::Texture(GL_DEPTH_COMPONENT32F, width, height);
-    mLdr = gl::Texture(GL_RGBA8, width, height);
-    mHdrFramebuffer = gl::Framebuffer({&mHdr}, &mDepth);
-    mLdrFramebuffer = gl::Framebuffer({&mLdr}, nullptr);
-}
-
-void Renderer::render(const Scene& scene, const GpuScene& gpu, const Camera& camera,
-                      const RenderTarget& target, const RenderOptions& options) {
+void Renderer::render(const FrameInput& in) {
+    const Settings& settings = *in.settings;
+    const RenderTarget& target = in.target;
     if (target.width <= 0 || target.height <= 0) {
         return; // a minimised window: nothing to draw into
     }
-    ensureTargets(target.width, target.height);
     const float aspect = float(target.width) / float(target.height);
-    const glm::mat4 view = camera.view();
-    const glm::mat4 proj = camera.projection(aspect);
-    const glm::mat4 viewProj = proj * view;
+    CullResult cull =
+        cullDraws(*in.scene, *in.gpu, in.camera, aspect, settings.getBool("render.culling"));
+    mPlan = planFrame(*in.scene, settings, &cull.visibleMaterials,
+                      in.overlay ? in.trackedObjects : 0, mMaxSamples);
 
-    glBindFramebuffer(GL_FRAMEBUFFER, mHdrFramebuffer.name());
-    glViewport(0, 0, target.width, target.height);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-    const float clearColour[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-    const float clearDepth = 1.0f;
-    glClearNamedFramebufferfv(mHdrFramebuffer.name(), GL_COLOR, 0, clearColour);
-    glClearNamedFramebufferfv(mHdrFramebuffer.name(), GL_DEPTH, 0, &clearDepth);
+    FrameGraph graph;
+    ResourceId output = graph.importTarget("output", {GL_RGBA8, target.width, target.height, 1, 1},
+                                           0, target.framebuffer);
+    ForwardFrame ff;
+    ff.scene = in.scene;
+    ff.gpu = in.gpu;
+    ff.camera = in.camera;
+    ff.aspect = aspect;
+    ff.width = target.width;
+    ff.height = target.height;
+    ff.samples = mPlan.samples;
+    ff.culling = settings.getBool("render.culling");
+    ff.writeNormals = mPlan.ssr;
+    ff.roughnessCutoff = settings.getFloat("ssr.roughnessCutoff");
+    ForwardOutputs fwd = mForward.add(graph, ff, cull, mPlan.reason("forward"));
 
-    mForward.use();
-    mForward.set("uViewProj", viewProj);
-    mForward.set("uEye", camera.eye);
-    mForward.set("uSunDirection", glm::normalize(scene.sun.direction));
-    mForward.set("uSunRadiance", scene.sun.colour * scene.sun.intensity);
-    mForward.set("uSkyZenith", scene.skyZenith);
-    mForward.set("uSkyHorizon", scene.skyHorizon);
-    const Material fallback;
-    for (const GpuDraw& draw : gpu.draws()) {
-        const GpuPrimitive& prim = gpu.primitives()[std::size_t(draw.primitive)];
-        const Material& mat =
-            draw.material >= 0 ? scene.materials[std::size_t(draw.material)] : fallback;
-        const glm::mat4& model = scene.nodes[std::size_t(draw.node)].world;
-        mForward.set("uModel", model);
-        mForward.set("uNormalMatrix", glm::inverseTranspose(glm::mat3(model)));
-        mForward.set("uBaseColour", mat.baseColor);
-        mForward.set("uMetallic", mat.metallic);
-        mForward.set("uRoughness", mat.roughness);
-        mForward.set("uEmissive", mat.emissive);
-        glBindVertexArray(prim.vao.get());
-        if (prim.indexed) {
-            glDrawElements(GL_TRIANGLES, prim.count, GL_UNSIGNED_INT, nullptr);
-        } else {
-            glDrawArrays(GL_TRIANGLES, 0, prim.count);
+    ResourceId colour = fwd.colour;
+    ResourceId depth = fwd.depth;
+    ResourceId normals = fwd.normalRoughness;
+    if (mPlan.samples > 1) {
+        ResolvedTargets r = mResolve.add(graph, fwd.colour, fwd.depth, fwd.normalRoughness,
+                                         mPlan.samples, mPlan.reason("msaa-resolve"));
+        colour = r.colour;
+        depth = r.depth;
+        normals = r.normalRoughness;
+    }
+    if (mPlan.ssr) {
+        colour = mSsr.add(graph, colour, depth, normals, in.camera.projection(aspect),
+                          SsrParameters::fromSettings(settings), mPlan.reason("ssr"));
+    }
+    ResourceId display =
+        mTonemap.add(graph, colour, settings.getFloat("render.exposure"), mPlan.reason("tonemap"));
+    mPresent.add(graph, display, output, mPlan.reason("present"));
+    if (mPlan.overlay) {
+        graph.addPass("overlay", mPlan.reason("overlay"), [&](PassBuilder& b) {
+            b.write(output);
+            b.markOutput();
+            OverlayDraw draw = in.overlay;
+            RenderTarget t = target;
+            return [draw, t](PassContext&) { draw(t); };
+        });
+    }
+    graph.compile();
+
+    bool timing = settings.getBool("stats.timing");
+    if (timing && !mTimer) {
+        mTimer = std::make_unique<PassTimer>(chooseTimerClock());
+    }
+    graph.execute(mPool, timing ? mTimer.get() : nullptr);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glUseProgram(0);
+
+    mStats = FrameStats();
+    mStats.frame = mFrame++;
+    mStats.sceneSeconds = in.sceneSeconds;
+    mStats.width = target.width;
+    mStats.height = target.height;
+    mStats.clock = timing ? timerClockName(mTimer->clock()) : "";
+    mStats.passes = graph.passes();
+    for (const TargetRecord& t : graph.targets()) {
+        if (!t.imported && t.firstPass >= 0) {
+            mStats.targets.push_back(t);
         }
     }
-
-    // Sky last, only where nothing was drawn: the triangle sits on the far plane.
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE);
-    glDisable(GL_CULL_FACE);
-    mSky.use();
-    mSky.set("uInvViewProj", glm::inverse(proj * glm::mat4(glm::mat3(view))));
-    mSky.set("uSunDirection", glm::normalize(scene.sun.direction));
-    mSky.set("uSunRadiance", scene.sun.colour * scene.sun.intensity);
-    mSky.set("uSkyZenith", scene.skyZenith);
-    mSky.set("uSkyHorizon", scene.skyHorizon);
-    glBindVertexArray(mEmptyVao.get());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-
-    mTonemap.use();
-    mTonemap.set("uExposure", options.exposure);
-    glBindTextureUnit(0, mHdr.name());
-    glBindImageTexture(0, mLdr.name(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    glDispatchCompute(GLuint((target.width + 7) / 8), GLuint((target.height + 7) / 8), 1);
-    glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-
-    glBlitNamedFramebuffer(mLdrFramebuffer.name(), target.framebuffer, 0, 0, target.width,
-                           target.height, 0, 0, target.width, target.height, GL_COLOR_BUFFER_BIT,
-                           GL_NEAREST);
-    glBindVertexArray(0);
-    glUseProgram(0);
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    mStats.transientPeakBytes = graph.peakTransientBytes();
+    mPool.endFrame();
+    mStats.poolBytes = mPool.byteSize();
+    mStats.textureBytes = in.gpu->textureBytes();
+    mStats.drawsVisible = int(cull.visibleDraws.size());
+    mStats.drawsCulled = cull.culled;
 }
 
 } // namespace cliphud

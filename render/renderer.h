@@ -1,40 +1,59 @@
 #pragma once
-// Draws a scene into a RenderTarget of the current GL context: a forward pass into a linear HDR
-// target, the sky behind it, then tone mapping and sRGB encoding (a compute pass) and a copy
-// into the target. Needs an OpenGL 4.5 core context to be current for its whole life.
+// Renders one frame of a scene into a RenderTarget of the current GL context. Each frame it
+// plans which passes the scene and settings call for (frame_plan.h), builds a frame graph of
+// them, culls what nothing consumes, and runs it with targets from a pool that frees what a
+// frame no longer uses. Needs an OpenGL 4.5 core context current for its whole life.
 
 #include "render/camera.h"
-#include "render/gl/framebuffer.h"
-#include "render/gl/program.h"
-#include "render/gl/texture.h"
+#include "render/frame_plan.h"
+#include "render/frame_stats.h"
+#include "render/graph/pass_timer.h"
+#include "render/graph/target_pool.h"
+#include "render/passes/forward_pass.h"
+#include "render/passes/screen_passes.h"
 #include "render/render_target.h"
 #include "render/scene/gpu_scene.h"
-#include "render/scene/scene.h"
+#include "render/settings.h"
+
+#include <functional>
+#include <memory>
 
 namespace cliphud {
 
-struct RenderOptions {
-    float exposure = 1.0f;
+// Drawn last, into the output framebuffer (the HUD). Gets the output and its size.
+using OverlayDraw = std::function<void(const RenderTarget& output)>;
+
+struct FrameInput {
+    const Scene* scene = nullptr;
+    GpuScene* gpu = nullptr;
+    Camera camera;
+    RenderTarget target;
+    const Settings* settings = nullptr;
+    double sceneSeconds = 0.0;
+    std::size_t trackedObjects = 0; // the overlay pass runs only when there are some
+    OverlayDraw overlay;
 };
 
 class Renderer {
 public:
     Renderer();
-    void render(const Scene& scene, const GpuScene& gpu, const Camera& camera,
-                const RenderTarget& target, const RenderOptions& options = {});
+    void render(const FrameInput& input);
+
+    const FrameStats& stats() const { return mStats; }
+    const FramePlan& plan() const { return mPlan; }
 
 private:
-    void ensureTargets(int width, int height);
-
-    gl::Program mForward;
-    gl::Program mSky;
-    gl::Program mTonemap;
-    gl::VertexArrayHandle mEmptyVao;
-    gl::Texture mHdr;
-    gl::Texture mDepth;
-    gl::Texture mLdr;
-    gl::Framebuffer mHdrFramebuffer;
-    gl::Framebuffer mLdrFramebuffer;
+    ForwardPass mForward;
+    MsaaResolvePass mResolve;
+    SsrPass mSsr;
+    TonemapPass mTonemap;
+    PresentPass mPresent;
+    TargetPool mPool;
+    std::unique_ptr<PassTimer> mTimer;
+    FramePlan mPlan;
+    FrameStats mStats;
+    int mFrame = 0;
+    int mMaxSamples = 1;
 };
 
 } // namespace cliphud

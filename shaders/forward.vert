@@ -1,7 +1,10 @@
 #version 450 core
-// Forward pass: world-space position and normal for lighting.
+// Forward pass: world-space position, normal, tangent frame and both uv sets for lighting.
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec4 aTangent;
+layout(location = 3) in vec2 aUv0;
+layout(location = 4) in vec2 aUv1;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
@@ -9,10 +12,16 @@ uniform mat4 uViewProj;
 
 out vec3 vWorldPos;
 out vec3 vNormal;
+out vec4 vTangent;
+out vec2 vUv0;
+out vec2 vUv1;
 
 void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
     vWorldPos = world.xyz;
     vNormal = uNormalMatrix * aNormal;
+    vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
+    vUv0 = aUv0;
+    vUv1 = aUv1;
     gl_Position = uViewProj * world;
 }

@@ -1,9 +1,12 @@
 // `cliphud info [SCENE]`: what a scene holds, without needing a GPU.
 
 #include "app/cli/command_line.h"
+#include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
 #include "app/io/scene_file.h"
+#include "render/frame_plan.h"
+#include "render/settings.h"
 
 #include <glm/glm.hpp>
 
@@ -13,15 +16,40 @@
 namespace cliphud {
 
 int runInfo(const std::vector<std::string>& args) {
-    CommandLine cl("cliphud info", "[SCENE]",
-                   "Prints what a scene holds: nodes, meshes, materials, cameras and bounds.\n"
-                   "Without SCENE, describes the built-in road scene.",
-                   {}, 1);
+    CommandLine cl(
+        "cliphud info", "[SCENE]",
+        "Prints what a scene holds (nodes, meshes, materials, cameras, bounds) and the\n"
+        "passes it calls for, and why. Without SCENE, describes the built-in road scene.",
+        {{"set", "KEY=VALUE", "change a setting before planning the passes (repeatable)"},
+         {"settings", "", "list every setting: key, default, range, what it trades"}},
+        1);
     cl.parse(args);
     if (cl.helpRequested()) {
         std::fputs(cl.help().c_str(), stdout);
         return kExitOk;
     }
+    if (cl.has("settings")) {
+        Settings defaults;
+        for (const SettingSpec& spec : settingSpecs()) {
+            std::string range;
+            char buf[64];
+            if (spec.type == SettingType::Bool) {
+                range = "true|false";
+            } else if (!spec.choices.empty()) {
+                for (const std::string& c : spec.choices) {
+                    range += (range.empty() ? "" : "|") + c;
+                }
+            } else {
+                std::snprintf(buf, sizeof buf, "%g..%g", spec.minimum, spec.maximum);
+                range = buf;
+            }
+            std::printf("%-22s %-8s %-20s %s\n", spec.key.c_str(), defaults.text(spec.key).c_str(),
+                        range.c_str(), spec.help.c_str());
+        }
+        return kExitOk;
+    }
+    Settings settings;
+    applySettingOverrides(settings, cl.values("set"));
     std::optional<std::string> path;
     if (!cl.positionals().empty()) {
         path = cl.positionals()[0];
@@ -55,6 +83,20 @@ int runInfo(const std::vector<std::string>& args) {
     } else {
         std::printf("bounds: (%.2f %.2f %.2f) to (%.2f %.2f %.2f)\n", b.min.x, b.min.y, b.min.z,
                     b.max.x, b.max.y, b.max.z);
+    }
+    std::size_t tracked = 0;
+    for (const Node& n : scene.nodes) {
+        tracked += n.track ? 1 : 0;
+    }
+    std::printf("tracked objects: %zu\n", tracked);
+    std::printf("lights: %zu%s\n", scene.lights.size(),
+                scene.lights.empty() ? " (the built-in sun lights the scene)" : "");
+    std::printf("animations: %zu (%.2f s)\n", scene.animations.size(),
+                double(scene.animationDuration()));
+    FramePlan plan = planFrame(scene, settings, nullptr, tracked);
+    std::printf("passes:\n");
+    for (const PassDecision& d : plan.decisions) {
+        std::printf("  %-3s %-13s %s\n", d.runs ? "yes" : "no", d.pass.c_str(), d.why.c_str());
     }
     return kExitOk;
 }

@@ -1,6 +1,8 @@
 // `cliphud render [SCENE] --out DIR`: headless frames to numbered PNG files, no display needed.
 
 #include "app/cli/command_line.h"
+#include "app/cli/setting_overrides.h"
+#include "app/io/stats_file.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
 #include "app/io/png_file.h"
@@ -17,14 +19,18 @@
 namespace cliphud {
 
 int runRender(const std::vector<std::string>& args) {
-    CommandLine cl("cliphud render", "[SCENE]",
-                   "Renders frames headless (EGL, no window system) into DIR/frame_NNNNN.png.\n"
-                   "Without SCENE, renders the built-in road scene from its default camera.",
-                   {{"out", "DIR", "folder for the PNG files (created if missing)"},
-                    {"size", "WxH", "image size in pixels (default 1280x720)"},
-                    {"frames", "N", "number of frames to render (default 1)"},
-                    {"camera", "N", "index of the scene camera to use (default: the first)"}},
-                   1);
+    CommandLine cl(
+        "cliphud render", "[SCENE]",
+        "Renders frames headless (EGL, no window system) into DIR/frame_NNNNN.png.\n"
+        "Without SCENE, renders the built-in road scene from its default camera.",
+        {{"out", "DIR", "folder for the PNG files (created if missing)"},
+         {"size", "WxH", "image size in pixels (default 1280x720)"},
+         {"frames", "N", "number of frames to render (default 1)"},
+         {"camera", "N", "index of the scene camera to use (default: the first)"},
+         {"fps", "N", "scene clock steps per second between frames (default 30)"},
+         {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
+         {"stats", "FILE.json", "write per-frame passes, times and target memory"}},
+        1);
     cl.parse(args);
     if (cl.helpRequested()) {
         std::fputs(cl.help().c_str(), stdout);
@@ -35,6 +41,14 @@ int runRender(const std::vector<std::string>& args) {
     }
     Size size = parseSize("size", cl.valueOr("size", "1280x720"));
     int frames = parseInt("frames", cl.valueOr("frames", "1"), 1, 1000000);
+    int fps = parseInt("fps", cl.valueOr("fps", "30"), 1, 1000);
+    Settings settings;
+    applySettingOverrides(settings, cl.values("set"));
+    std::optional<std::string> statsPath;
+    if (cl.has("stats")) {
+        statsPath = cl.value("stats");
+        settings.set("stats.timing", "true");
+    }
     std::optional<std::string> scenePath;
     if (!cl.positionals().empty()) {
         scenePath = cl.positionals()[0];
@@ -62,9 +76,23 @@ int runRender(const std::vector<std::string>& args) {
     EglContext context(size.width, size.height);
     GpuScene gpu(scene);
     Renderer renderer;
+    std::optional<StatsFile> stats;
+    if (statsPath) {
+        stats.emplace(*statsPath, context.description());
+    }
     for (int i = 0; i < frames; ++i) {
         RenderTarget target = context.target();
-        renderer.render(scene, gpu, camera, target);
+        FrameInput frame;
+        frame.scene = &scene;
+        frame.gpu = &gpu;
+        frame.camera = camera;
+        frame.target = target;
+        frame.settings = &settings;
+        frame.sceneSeconds = double(i) / double(fps);
+        renderer.render(frame);
+        if (stats) {
+            stats->add(renderer.stats());
+        }
         gl::checkErrors("render");
         if (gl::errorCount() > 0) {
             throw std::runtime_error("OpenGL reported errors while rendering frame " +
@@ -74,6 +102,9 @@ int runRender(const std::vector<std::string>& args) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", i);
         writePng(out / name, image);
+    }
+    if (stats) {
+        stats->write();
     }
     std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames, frames == 1 ? "" : "s",
                 size.width, size.height, out.string().c_str(), context.description().c_str());

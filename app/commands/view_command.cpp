@@ -2,6 +2,7 @@
 // frames and exits, saving the last one with --screenshot, so tests can drive it.
 
 #include "app/cli/command_line.h"
+#include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
 #include "app/gui/viewer_panel.h"
@@ -81,14 +82,16 @@ struct ImGuiSession {
 } // namespace
 
 int runView(const std::vector<std::string>& args) {
-    CommandLine cl("cliphud view", "[SCENE]",
-                   std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
-                               "road scene.\n\nhotkeys:\n") +
-                       viewerHotkeysText(),
-                   {{"size", "WxH", "initial window size (default 1280x720)"},
-                    {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
-                    {"screenshot", "FILE", "with --frames: save the last frame as a PNG"}},
-                   1);
+    CommandLine cl(
+        "cliphud view", "[SCENE]",
+        std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
+                    "road scene.\n\nhotkeys:\n") +
+            viewerHotkeysText(),
+        {{"size", "WxH", "initial window size (default 1280x720)"},
+         {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
+         {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
+         {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"}},
+        1);
     cl.parse(args);
     if (cl.helpRequested()) {
         std::fputs(cl.help().c_str(), stdout);
@@ -107,6 +110,8 @@ int runView(const std::vector<std::string>& args) {
     if (!cl.positionals().empty()) {
         scenePath = cl.positionals()[0];
     }
+    Settings settings;
+    applySettingOverrides(settings, cl.values("set"));
 
     // Load before opening the window, so a bad file fails fast with exit code 3.
     Scene scene = loadScene(scenePath);
@@ -131,9 +136,9 @@ int runView(const std::vector<std::string>& args) {
         for (const std::string& path : gDropped) {
             try {
                 Scene next = loadScene(path);
-                auto nextGpu = std::make_unique<GpuScene>(next);
+                gpu.reset(); // it points into the old scene
                 scene = std::move(next);
-                gpu = std::move(nextGpu);
+                gpu = std::make_unique<GpuScene>(scene);
                 describe(panel, scene);
                 start = defaultCamera(scene);
                 orbit.reset(start);
@@ -178,6 +183,13 @@ int runView(const std::vector<std::string>& args) {
             if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
                 panel.screenshotRequested = true;
             }
+            if (ImGui::IsKeyPressed(GLFW_KEY_F2)) {
+                settings.setNumber("ssr.enabled", settings.getBool("ssr.enabled") ? 0.0 : 1.0);
+            }
+            if (ImGui::IsKeyPressed(GLFW_KEY_F4)) {
+                int next = settings.getInt("render.msaa") * 2;
+                settings.setNumber("render.msaa", next > 8 ? 1 : next);
+            }
         }
         if (!io.WantCaptureMouse) {
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
@@ -193,7 +205,7 @@ int runView(const std::vector<std::string>& args) {
                 panel.sceneCamera = -1;
             }
         }
-        drawViewerPanel(panel, scene);
+        drawViewerPanel(panel, scene, settings, renderer.stats());
         drawHelpOverlay(panel);
         if (panel.resetCamera) {
             orbit.reset(start);
@@ -210,9 +222,13 @@ int runView(const std::vector<std::string>& args) {
         if (panel.sceneCamera >= 0) {
             camera = cameraFromScene(scene, panel.sceneCamera);
         }
-        RenderOptions options;
-        options.exposure = panel.exposure;
-        renderer.render(scene, *gpu, camera, target, options);
+        FrameInput input;
+        input.scene = &scene;
+        input.gpu = gpu.get();
+        input.camera = camera;
+        input.target = target;
+        input.settings = &settings;
+        renderer.render(input);
         ImGui::Render();
         glViewport(0, 0, target.width, target.height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -1,5 +1,7 @@
 #include "app/gui/viewer_panel.h"
 
+#include "app/gui/settings_panel.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -20,12 +22,15 @@ const char* viewerHotkeysText() {
            "  H             show or hide this help\n"
            "  R             reset the camera\n"
            "  V             toggle vsync\n"
+           "  F2            toggle screen-space reflections (ssr.enabled)\n"
+           "  F4            cycle MSAA: off, 2x, 4x, 8x (render.msaa)\n"
            "  F12           save a screenshot (cliphud_NNN.png in the current folder)\n"
            "  Esc           quit\n"
            "  drop a file   open a .gltf or .glb scene\n";
 }
 
-void drawViewerPanel(PanelState& s, const Scene& scene) {
+void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
+                     const FrameStats& stats) {
     if (!s.showPanel) {
         return;
     }
@@ -62,13 +67,18 @@ void drawViewerPanel(PanelState& s, const Scene& scene) {
             s.resetCamera = true;
         }
     }
-    if (ImGui::CollapsingHeader("Display", ImGuiTreeNodeFlags_DefaultOpen)) {
-        ImGui::SliderFloat("exposure", &s.exposure, 0.1f, 8.0f, "%.2f",
-                           ImGuiSliderFlags_Logarithmic);
+    if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) {
+        drawSettingsSection(settings, "render");
         ImGui::Checkbox("vsync (V)", &s.vsync);
         if (ImGui::Button("screenshot (F12)")) {
             s.screenshotRequested = true;
         }
+    }
+    if (ImGui::CollapsingHeader("SSR")) {
+        drawSettingsSection(settings, "ssr");
+    }
+    if (ImGui::CollapsingHeader("Overlay")) {
+        drawSettingsSection(settings, "overlay");
     }
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) {
         float sum = std::accumulate(s.frameMs.begin(), s.frameMs.end(), 0.0f);
@@ -78,6 +88,34 @@ void drawViewerPanel(PanelState& s, const Scene& scene) {
         ImGui::Text("frame %.2f ms (%.0f fps), CPU clock", mean, mean > 0 ? 1000.0f / mean : 0.0f);
         ImGui::PlotLines("##frametimes", s.frameMs.data(), int(s.frameMs.size()), s.frameMsHead,
                          nullptr, 0.0f, std::max(33.0f, mean * 2.0f), ImVec2(0, 50));
+        drawSettingsSection(settings, "stats");
+        if (ImGui::BeginTable("passes", 3, ImGuiTableFlags_SizingStretchProp)) {
+            for (const PassRecord& p : stats.passes) {
+                ImGui::TableNextRow();
+                ImGui::TableNextColumn();
+                if (p.culled) {
+                    ImGui::TextDisabled("%s", p.name.c_str());
+                } else {
+                    ImGui::TextUnformatted(p.name.c_str());
+                }
+                if (ImGui::IsItemHovered()) {
+                    ImGui::SetTooltip("%s", p.reason.c_str());
+                }
+                ImGui::TableNextColumn();
+                if (p.milliseconds >= 0.0) {
+                    ImGui::Text("%.2f ms", p.milliseconds);
+                } else {
+                    ImGui::TextDisabled(p.culled ? "culled" : "-");
+                }
+            }
+            ImGui::EndTable();
+        }
+        ImGui::Text("targets %.1f MiB, textures %.1f MiB", double(stats.poolBytes) / 1048576.0,
+                    double(stats.textureBytes) / 1048576.0);
+        ImGui::Text("draws %d visible, %d culled", stats.drawsVisible, stats.drawsCulled);
+        if (!stats.clock.empty()) {
+            ImGui::TextDisabled("pass clock: %s", stats.clock.c_str());
+        }
         ImGui::TextWrapped("%s", s.contextDescription.c_str());
     }
     if (!s.statusLine.empty()) {

@@ -2,7 +2,9 @@
 // The viewer's ImGui side panel and help overlay. Plain ImGui calls (no backend): it edits a
 // PanelState that the viewer loop reads back.
 
+#include "render/frame_stats.h"
 #include "render/scene/scene.h"
+#include "render/settings.h"
 
 #include <array>
 #include <string>
@@ -26,7 +28,6 @@ struct PanelState {
     bool showPanel = true;
     bool showHelp = false;
     bool vsync = true;
-    float exposure = 1.0f;
     float fovDegrees = 60.0f;
     int sceneCamera = -1; // chosen glTF camera, -1 = orbit
     bool resetCamera = false;
@@ -35,7 +36,8 @@ struct PanelState {
     void pushFrameTime(float ms);
 };
 
-void drawViewerPanel(PanelState& state, const Scene& scene);
+void drawViewerPanel(PanelState& state, const Scene& scene, Settings& settings,
+                     const FrameStats& stats);
 void drawHelpOverlay(PanelState& state);
 
 // The hotkeys, for the help overlay and `cliphud view --help`.

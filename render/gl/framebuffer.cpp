@@ -7,7 +7,7 @@
 
 namespace cliphud::gl {
 
-Framebuffer::Framebuffer(std::initializer_list<const Texture*> colours, const Texture* depth) {
+Framebuffer::Framebuffer(const std::vector<const Texture*>& colours, const Texture* depth) {
     GLuint name = 0;
     glCreateFramebuffers(1, &name);
     mHandle = FramebufferHandle(name);

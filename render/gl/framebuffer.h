@@ -5,7 +5,7 @@
 #include "render/gl/handle.h"
 #include "render/gl/texture.h"
 
-#include <initializer_list>
+#include <vector>
 
 namespace cliphud::gl {
 
@@ -13,7 +13,7 @@ class Framebuffer {
 public:
     Framebuffer() = default;
     // Colour attachments in order (GL_COLOR_ATTACHMENT0...), then an optional depth texture.
-    Framebuffer(std::initializer_list<const Texture*> colours, const Texture* depth);
+    Framebuffer(const std::vector<const Texture*>& colours, const Texture* depth);
 
     GLuint name() const { return mHandle.get(); }
     explicit operator bool() const { return bool(mHandle); }

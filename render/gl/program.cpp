@@ -80,9 +80,13 @@ Program Program::graphics(std::string_view vertexName, std::string_view fragment
     return p;
 }
 
-Program Program::compute(std::string_view computeName) {
-    ShaderHandle cs =
-        compileShader(GL_COMPUTE_SHADER, requireShader(computeName), std::string(computeName));
+Program Program::compute(std::string_view computeName, const std::string& defines) {
+    std::string source(requireShader(computeName));
+    if (!defines.empty()) {
+        std::size_t eol = source.find('\n');
+        source.insert(eol == std::string::npos ? source.size() : eol + 1, defines);
+    }
+    ShaderHandle cs = compileShader(GL_COMPUTE_SHADER, source, std::string(computeName));
     Program p;
     p.mHandle = link({cs.get()}, std::string(computeName));
     return p;

@@ -15,7 +15,8 @@ class Program {
 public:
     Program() = default;
     static Program graphics(std::string_view vertexName, std::string_view fragmentName);
-    static Program compute(std::string_view computeName);
+    // `defines` ("#define X 1\n" lines) go right after the #version line, for shader variants.
+    static Program compute(std::string_view computeName, const std::string& defines = {});
 
     GLuint name() const { return mHandle.get(); }
     void use() const { glUseProgram(mHandle.get()); }

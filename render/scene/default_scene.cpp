@@ -35,6 +35,7 @@ Primitive box(const glm::vec3& lo, const glm::vec3& hi, int material) {
     face({0, 0, 1}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z});
     face({0, 0, -1}, {hi.x, lo.y, lo.z}, {lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z},
          {hi.x, hi.y, lo.z});
+    p.updateBounds();
     return p;
 }
 

@@ -1,28 +1,71 @@
 #include "render/scene/gpu_scene.h"
 
+#include <cmath>
 #include <cstddef>
 
 namespace cliphud {
+namespace {
 
-GpuScene::GpuScene(const Scene& scene) {
-    // Primitive indices per mesh, so nodes sharing a mesh share its buffers.
+GLuint makeSampler(const SamplerInfo& info) {
+    GLuint s = 0;
+    glCreateSamplers(1, &s);
+    GLint mag = info.magFilter == GL_NEAREST ? GL_NEAREST : GL_LINEAR;
+    GLint min = GL_LINEAR_MIPMAP_LINEAR;
+    switch (info.minFilter) {
+    case GL_NEAREST:
+    case GL_LINEAR:
+    case GL_NEAREST_MIPMAP_NEAREST:
+    case GL_LINEAR_MIPMAP_NEAREST:
+    case GL_NEAREST_MIPMAP_LINEAR:
+    case GL_LINEAR_MIPMAP_LINEAR:
+        min = info.minFilter;
+        break;
+    default:
+        break;
+    }
+    auto wrap = [](int w) {
+        return (w == GL_CLAMP_TO_EDGE || w == GL_MIRRORED_REPEAT) ? GLint(w) : GLint(GL_REPEAT);
+    };
+    glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, mag);
+    glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER, min);
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_S, wrap(info.wrapS));
+    glSamplerParameteri(s, GL_TEXTURE_WRAP_T, wrap(info.wrapT));
+    return s;
+}
+
+} // namespace
+
+GpuScene::GpuScene(const Scene& scene) : mScene(scene) {
     std::vector<std::vector<int>> meshPrimitives(scene.meshes.size());
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         for (const Primitive& prim : scene.meshes[m].primitives) {
             GpuPrimitive gpu;
             gpu.vertices = gl::Buffer(prim.vertices.data(), prim.vertices.size() * sizeof(Vertex));
             gpu.indexed = !prim.indices.empty();
+            gpu.hasTangents = prim.hasTangents;
             gpu.count = GLsizei(gpu.indexed ? prim.indices.size() : prim.vertices.size());
+            if (prim.mode != PrimitiveMode::Triangles) {
+                gpu.count = 0; // points and lines are reported at import, not drawn
+            }
             GLuint vao = 0;
             glCreateVertexArrays(1, &vao);
             gpu.vao = gl::VertexArrayHandle(vao);
             glVertexArrayVertexBuffer(vao, 0, gpu.vertices.name(), 0, sizeof(Vertex));
-            glEnableVertexArrayAttrib(vao, 0);
-            glVertexArrayAttribFormat(vao, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
-            glVertexArrayAttribBinding(vao, 0, 0);
-            glEnableVertexArrayAttrib(vao, 1);
-            glVertexArrayAttribFormat(vao, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
-            glVertexArrayAttribBinding(vao, 1, 0);
+            struct Attribute {
+                GLuint location;
+                GLint size;
+                std::size_t offset;
+            } attributes[] = {{0, 3, offsetof(Vertex, position)},
+                              {1, 3, offsetof(Vertex, normal)},
+                              {2, 4, offsetof(Vertex, tangent)},
+                              {3, 2, offsetof(Vertex, uv0)},
+                              {4, 2, offsetof(Vertex, uv1)}};
+            for (const Attribute& a : attributes) {
+                glEnableVertexArrayAttrib(vao, a.location);
+                glVertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE,
+                                          GLuint(a.offset));
+                glVertexArrayAttribBinding(vao, a.location, 0);
+            }
             if (gpu.indexed) {
                 gpu.indices =
                     gl::Buffer(prim.indices.data(), prim.indices.size() * sizeof(std::uint32_t));
@@ -40,9 +83,50 @@ GpuScene::GpuScene(const Scene& scene) {
         const Mesh& m = scene.meshes[std::size_t(mesh)];
         for (std::size_t p = 0; p < m.primitives.size(); ++p) {
             mDraws.push_back(
-                {meshPrimitives[std::size_t(mesh)][p], m.primitives[p].material, int(n)});
+                {meshPrimitives[std::size_t(mesh)][p], m.primitives[p].material, int(n), int(p)});
         }
     }
+    mSamplers.push_back(makeSampler(SamplerInfo{}));
+    for (const SamplerInfo& s : scene.samplers) {
+        mSamplers.push_back(makeSampler(s));
+    }
+}
+
+GpuScene::~GpuScene() {
+    glDeleteSamplers(GLsizei(mSamplers.size()), mSamplers.data());
+}
+
+GLuint GpuScene::sampler(int index) const {
+    std::size_t i = index < 0 ? 0 : std::size_t(index) + 1;
+    return i < mSamplers.size() ? mSamplers[i] : mSamplers[0];
+}
+
+GLuint GpuScene::texture(int image, bool srgb) {
+    if (image < 0 || std::size_t(image) >= mScene.images.size()) {
+        return 0;
+    }
+    auto key = std::make_pair(image, srgb);
+    auto it = mTextures.find(key);
+    if (it != mTextures.end()) {
+        return it->second.get();
+    }
+    const ImageData& img = mScene.images[std::size_t(image)];
+    if (img.width <= 0 || img.height <= 0 ||
+        img.rgba.size() != std::size_t(img.width) * std::size_t(img.height) * 4) {
+        return 0;
+    }
+    int levels = 1 + int(std::floor(std::log2(double(std::max(img.width, img.height)))));
+    GLuint name = 0;
+    glCreateTextures(GL_TEXTURE_2D, 1, &name);
+    glTextureStorage2D(name, levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, img.width, img.height);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    // Image rows are top to bottom and glTF's uv (0,0) is the image's top-left: uploading row 0
+    // first puts it at t = 0, which is exactly that mapping.
+    glTextureSubImage2D(name, 0, 0, 0, img.width, img.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                        img.rgba.data());
+    glGenerateTextureMipmap(name);
+    mTextureBytes += img.rgba.size() * 4 / 3;
+    return mTextures.emplace(key, gl::TextureHandle(name)).first->second.get();
 }
 
 } // namespace cliphud

@@ -1,11 +1,15 @@
 #pragma once
-// The GPU copy of a Scene's geometry: one vertex array per primitive, and the list of draws
-// (primitive, material, world matrix) in node order. Built once per loaded scene.
+// The GPU copy of a Scene: one vertex array per primitive, textures for the images (made on
+// first use in the colour space a material asks for: sRGB for base colour and emissive, linear
+// for the rest), sampler objects, and the list of draws (primitive, material, node). Built once
+// per loaded scene; world matrices are read from the Scene every frame, so animation needs no
+// re-upload.
 
 #include "render/gl/buffer.h"
 #include "render/gl/handle.h"
 #include "render/scene/scene.h"
 
+#include <map>
 #include <vector>
 
 namespace cliphud {
@@ -16,24 +20,38 @@ struct GpuPrimitive {
     gl::Buffer indices;
     GLsizei count = 0; // indices, or vertices when not indexed
     bool indexed = false;
+    bool hasTangents = false;
 };
 
 struct GpuDraw {
     int primitive = 0; // into GpuScene::primitives
     int material = -1;
-    int node = 0; // into Scene::nodes, for the world matrix
+    int node = 0;          // into Scene::nodes, for the world matrix
+    int meshPrimitive = 0; // index within its mesh, for its bounds
 };
 
 class GpuScene {
 public:
     explicit GpuScene(const Scene& scene);
+    ~GpuScene();
+    GpuScene(const GpuScene&) = delete;
+    GpuScene& operator=(const GpuScene&) = delete;
 
     const std::vector<GpuPrimitive>& primitives() const { return mPrimitives; }
     const std::vector<GpuDraw>& draws() const { return mDraws; }
 
+    // Texture for image `index` (mipmapped), or 0 for none/invalid. Made on first request.
+    GLuint texture(int image, bool srgb);
+    GLuint sampler(int index) const; // -1: the default (linear, mipmapped, repeat)
+    std::size_t textureBytes() const { return mTextureBytes; }
+
 private:
+    const Scene& mScene;
     std::vector<GpuPrimitive> mPrimitives;
     std::vector<GpuDraw> mDraws;
+    std::map<std::pair<int, bool>, gl::TextureHandle> mTextures;
+    std::vector<GLuint> mSamplers; // [0] is the default
+    std::size_t mTextureBytes = 0;
 };
 
 } // namespace cliphud

@@ -44,6 +44,9 @@ TEST(Cli, UsageErrorsExitWith2) {
         {"render --out", "needs a value"},
         {"info a.gltf b.gltf", "unexpected argument"},
         {"view --screenshot x.png", "--screenshot needs --frames"},
+        {"render --out x --set ssr.maxSteps=lots", "ssr.maxSteps"},
+        {"render --out x --set bogus.key=1", "unknown setting 'bogus.key'"},
+        {"info --set render.msaa=3", "one of 1 2 4 8"},
     };
     for (const Case& c : cases) {
         CommandResult r = runCliphud(c.args, kNoDisplay);
@@ -136,6 +139,49 @@ TEST(Cli, RenderOfAGltfFileUsesItsCamera) {
         }
     }
     EXPECT_GT(red, 10);
+}
+
+TEST(Cli, InfoPrintsThePassesAndWhy) {
+    CommandResult r = runCliphud("info", kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("yes ssr"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("wet asphalt"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no  msaa-resolve  render.msaa=1"), std::string::npos) << r.out;
+    CommandResult off = runCliphud("info --set ssr.enabled=false --set render.msaa=4", kNoDisplay);
+    ASSERT_EQ(off.exitCode, 0) << off.err;
+    EXPECT_NE(off.out.find("no  ssr           ssr.enabled=false"), std::string::npos) << off.out;
+    EXPECT_NE(off.out.find("yes msaa-resolve"), std::string::npos) << off.out;
+    CommandResult list = runCliphud("info --settings", kNoDisplay);
+    EXPECT_NE(list.out.find("ssr.maxSteps"), std::string::npos);
+}
+
+TEST(Cli, StatsFileListsPassesTimesAndTargets) {
+    std::string dir = freshDir("stats");
+    CommandResult r = runCliphud("render --out " + dir + " --size 64x36 --frames 2 --stats " + dir +
+                                     "/stats.json --set render.msaa=4",
+                                 kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(dir + "/stats.json");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    ASSERT_EQ(doc["frames"].size(), 2u);
+    const auto& f = doc["frames"][1];
+    EXPECT_EQ(f["clock"], "glfinish-steady-clock");
+    std::vector<std::string> ran;
+    for (const auto& p : f["passes"]) {
+        if (p["ran"].get<bool>()) {
+            ran.push_back(p["name"]);
+            EXPECT_GE(p["ms"].get<double>(), 0.0);
+        }
+    }
+    EXPECT_EQ(ran,
+              (std::vector<std::string>{"forward", "msaa-resolve", "ssr", "tonemap", "present"}));
+    std::size_t bytes = 0;
+    for (const auto& t : f["targets"]) {
+        bytes += t["bytes"].get<std::size_t>();
+    }
+    EXPECT_GT(bytes, 0u);
+    EXPECT_EQ(f["targetPoolBytes"].get<std::size_t>() > 0, true);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/stats.json.partial"));
 }
 
 TEST(Cli, UnwritableOutputIsARuntimeFailure) {

@@ -2,8 +2,12 @@
 add_executable(test_render
     gl_context_test.cpp
     gltf_import_test.cpp
+    frame_graph_test.cpp
+    frame_plan_test.cpp
     golden_render_test.cpp
     orbit_camera_test.cpp
+    renderer_test.cpp
+    settings_test.cpp
 )
 target_link_libraries(test_render PRIVATE cliphud_test_support GTest::gtest_main)
 cliphud_warnings(test_render)

@@ -25,13 +25,19 @@ namespace {
 
 class GoldenRender : public GlTest {};
 
-Image renderDefaultScene(int width, int height) {
+Image renderDefaultScene(int width, int height, const Settings& settings = Settings()) {
     EglContext& context = sharedContext();
     context.resize(width, height);
     Scene scene = makeDefaultScene();
     GpuScene gpu(scene);
     Renderer renderer;
-    renderer.render(scene, gpu, defaultCamera(scene), context.target());
+    FrameInput frame;
+    frame.scene = &scene;
+    frame.gpu = &gpu;
+    frame.camera = defaultCamera(scene);
+    frame.target = context.target();
+    frame.settings = &settings;
+    renderer.render(frame);
     RenderTarget t = context.target();
     return gl::readPixels(t.framebuffer, t.width, t.height);
 }
@@ -64,16 +70,9 @@ TEST_F(GoldenRender, ReferenceComparisonCatchesAWrongPicture) {
     // The thresholds above must reject a real change: the same scene with exposure doubled.
     Image expected =
         readPng(std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "default_scene_320x180.png");
-    EglContext& context = sharedContext();
-    context.resize(320, 180);
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer renderer;
-    RenderOptions brighter;
-    brighter.exposure = 2.0f;
-    renderer.render(scene, gpu, defaultCamera(scene), context.target(), brighter);
-    RenderTarget t = context.target();
-    ImageDifference d = compareImages(expected, gl::readPixels(t.framebuffer, t.width, t.height));
+    Settings brighter;
+    brighter.set("render.exposure", "2");
+    ImageDifference d = compareImages(expected, renderDefaultScene(320, 180, brighter));
     EXPECT_GT(d.meanChannel, 0.5);
     EXPECT_GT(d.fractionOver, 0.005);
 }

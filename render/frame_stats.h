@@ -1,0 +1,28 @@
+#pragma once
+// What one frame did: the passes the graph ran or culled (with why and how long), the clock
+// that timed them, the targets that were alive and the memory they held. Written per frame by
+// `cliphud render --stats`, shown in the viewer's Stats panel.
+
+#include "render/graph/frame_graph.h"
+
+#include <string>
+#include <vector>
+
+namespace cliphud {
+
+struct FrameStats {
+    int frame = 0;
+    double sceneSeconds = 0.0;
+    int width = 0;
+    int height = 0;
+    std::string clock; // empty when not timed
+    std::vector<PassRecord> passes;
+    std::vector<TargetRecord> targets; // transient targets that a running pass used
+    std::size_t transientPeakBytes = 0;
+    std::size_t poolBytes = 0;    // render-target memory held after the frame
+    std::size_t textureBytes = 0; // scene textures
+    int drawsVisible = 0;
+    int drawsCulled = 0;
+};
+
+} // namespace cliphud

@@ -1,0 +1,42 @@
+#include "render/graph/texture_desc.h"
+
+#include "render/gl/texture.h"
+
+namespace cliphud {
+
+std::size_t TextureDesc::byteSize() const {
+    std::size_t texels = 0;
+    int w = width;
+    int h = height;
+    for (int level = 0; level < levels; ++level) {
+        texels += std::size_t(w) * std::size_t(h);
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+    }
+    return texels * std::size_t(samples) * gl::bytesPerTexel(format);
+}
+
+const char* formatName(GLenum format) {
+    switch (format) {
+    case GL_RGBA8:
+        return "RGBA8";
+    case GL_RGBA16F:
+        return "RGBA16F";
+    case GL_RGBA32F:
+        return "RGBA32F";
+    case GL_R32F:
+        return "R32F";
+    case GL_RG16F:
+        return "RG16F";
+    case GL_DEPTH_COMPONENT32F:
+        return "DEPTH32F";
+    case GL_DEPTH_COMPONENT24:
+        return "DEPTH24";
+    case GL_R11F_G11F_B10F:
+        return "R11G11B10F";
+    default:
+        return "other";
+    }
+}
+
+} // namespace cliphud

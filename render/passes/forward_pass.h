@@ -1,0 +1,58 @@
+#pragma once
+// The forward pass: opaque and alpha-masked draws front to back, the sky where nothing was
+// drawn, then alpha-blended draws back to front, into HDR colour + depth (+ view-space
+// normal/roughness when a screen-space pass will read it), multisampled when MSAA is on.
+// Nodes outside the view frustum are skipped when culling is on.
+
+#include "render/camera.h"
+#include "render/gl/program.h"
+#include "render/graph/frame_graph.h"
+#include "render/scene/gpu_scene.h"
+#include "render/scene/scene.h"
+
+namespace cliphud {
+
+struct ForwardOutputs {
+    ResourceId colour = -1;
+    ResourceId depth = -1;
+    ResourceId normalRoughness = -1; // -1 unless requested
+};
+
+struct ForwardFrame {
+    const Scene* scene = nullptr;
+    GpuScene* gpu = nullptr;
+    Camera camera;
+    float aspect = 1.0f;
+    int width = 0;
+    int height = 0;
+    int samples = 1;
+    bool culling = true;
+    bool writeNormals = false;
+    float roughnessCutoff = 0.3f;
+};
+
+struct CullResult {
+    std::vector<int> visibleDraws; // indices into GpuScene::draws()
+    std::vector<int> visibleMaterials;
+    int culled = 0;
+};
+
+// Frustum culling on the CPU, done before the graph is built so the plan can use what is seen.
+CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const Camera& camera, float aspect,
+                     bool enabled);
+
+class ForwardPass {
+public:
+    ForwardPass();
+    ForwardOutputs add(FrameGraph& graph, const ForwardFrame& frame, const CullResult& cull,
+                       const std::string& reason);
+
+private:
+    void draw(const ForwardFrame& frame, const CullResult& cull, GLuint framebuffer,
+              bool withNormals);
+    gl::Program mMaterial;
+    gl::Program mSky;
+    gl::VertexArrayHandle mEmptyVao;
+};
+
+} // namespace cliphud

@@ -1,0 +1,292 @@
+#include "render/settings.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace cliphud {
+namespace {
+
+std::vector<SettingSpec> makeTable() {
+    using T = SettingType;
+    return {
+        {"render.msaa",
+         T::Int,
+         1,
+         1,
+         8,
+         {"1", "2", "4", "8"},
+         "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory"},
+        {"render.exposure",
+         T::Float,
+         1.0,
+         0.01,
+         64.0,
+         {},
+         "exposure multiplier before tone mapping"},
+        {"render.culling",
+         T::Bool,
+         1,
+         0,
+         1,
+         {},
+         "skip nodes outside the view frustum (off: draw everything, for comparison)"},
+        {"ssr.enabled",
+         T::Bool,
+         1,
+         0,
+         1,
+         {},
+         "screen-space reflections on reflective materials (wet roads); off saves the pass"},
+        {"ssr.roughnessCutoff",
+         T::Float,
+         0.3,
+         0.0,
+         1.0,
+         {},
+         "materials rougher than this get no reflection: lower is cheaper, fewer surfaces"},
+        {"ssr.maxSteps",
+         T::Int,
+         64,
+         1,
+         512,
+         {},
+         "march steps per ray: more reach and fewer misses, linear cost per pixel"},
+        {"ssr.stepSize",
+         T::Float,
+         0.5,
+         0.01,
+         10.0,
+         {},
+         "view-space metres per step: longer reaches further but skips thin objects"},
+        {"ssr.thickness",
+         T::Float,
+         0.6,
+         0.01,
+         10.0,
+         {},
+         "how far behind the depth buffer a ray may pass and still hit: more hits, more halos"},
+        {"ssr.maxDistance",
+         T::Float,
+         120.0,
+         1.0,
+         10000.0,
+         {},
+         "longest reflected ray in metres: shorter is cheaper and fades distant reflections"},
+        {"ssr.edgeFade",
+         T::Float,
+         0.12,
+         0.0,
+         0.5,
+         {},
+         "fraction of the screen at its border where reflections fade out (hides the cut-off)"},
+        {"ssr.facingFade",
+         T::Float,
+         0.3,
+         0.0,
+         1.0,
+         {},
+         "fade for rays turning back toward the camera, which the screen cannot contain"},
+        {"ssr.intensity", T::Float, 1.0, 0.0, 4.0, {}, "strength of the reflection"},
+        {"overlay.enabled", T::Bool, 1, 0, 1, {}, "draw the HUD markers for tracked objects"},
+        {"stats.timing",
+         T::Bool,
+         0,
+         0,
+         1,
+         {},
+         "time every pass (GPU timer queries, or glFinish + CPU clock on llvmpipe); costs a stall"},
+    };
+}
+
+bool parseBool(const std::string& v, bool& out) {
+    if (v == "true" || v == "1" || v == "on" || v == "yes") {
+        out = true;
+        return true;
+    }
+    if (v == "false" || v == "0" || v == "off" || v == "no") {
+        out = false;
+        return true;
+    }
+    return false;
+}
+
+bool parseNumber(const std::string& v, double& out) {
+    if (v.empty() || std::isspace(static_cast<unsigned char>(v[0]))) {
+        return false;
+    }
+    errno = 0;
+    char* end = nullptr;
+    out = std::strtod(v.c_str(), &end);
+    return end != nullptr && *end == '\0' && errno == 0 && std::isfinite(out);
+}
+
+std::string formatNumber(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+} // namespace
+
+const std::vector<SettingSpec>& settingSpecs() {
+    static const std::vector<SettingSpec> table = makeTable();
+    return table;
+}
+
+const SettingSpec* findSetting(const std::string& key) {
+    for (const SettingSpec& s : settingSpecs()) {
+        if (s.key == key) {
+            return &s;
+        }
+    }
+    return nullptr;
+}
+
+Settings::Settings() {
+    for (const SettingSpec& s : settingSpecs()) {
+        mValues.push_back(s.defaultValue);
+    }
+}
+
+std::size_t Settings::index(const std::string& key, SettingType expected) const {
+    const auto& table = settingSpecs();
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        if (table[i].key == key) {
+            if (table[i].type != expected) {
+                throw SettingError(key + ": read with the wrong type");
+            }
+            return i;
+        }
+    }
+    throw SettingError("unknown setting '" + key + "'");
+}
+
+bool Settings::getBool(const std::string& key) const {
+    return mValues[index(key, SettingType::Bool)] != 0.0;
+}
+int Settings::getInt(const std::string& key) const {
+    return int(mValues[index(key, SettingType::Int)]);
+}
+float Settings::getFloat(const std::string& key) const {
+    return float(mValues[index(key, SettingType::Float)]);
+}
+const std::string& Settings::getChoice(const std::string& key) const {
+    std::size_t i = index(key, SettingType::Choice);
+    return settingSpecs()[i].choices[std::size_t(mValues[i])];
+}
+
+double Settings::number(const std::string& key) const {
+    const SettingSpec* spec = findSetting(key);
+    if (spec == nullptr) {
+        throw SettingError("unknown setting '" + key + "'");
+    }
+    return mValues[std::size_t(spec - settingSpecs().data())];
+}
+
+void Settings::setNumber(const std::string& key, double value) {
+    const SettingSpec* spec = findSetting(key);
+    if (spec == nullptr) {
+        throw SettingError("unknown setting '" + key + "'");
+    }
+    std::size_t i = std::size_t(spec - settingSpecs().data());
+    if (spec->type == SettingType::Int || spec->type == SettingType::Float) {
+        value = std::clamp(value, spec->minimum, spec->maximum);
+    }
+    if (mValues[i] != value) {
+        mValues[i] = value;
+        ++mVersion;
+    }
+}
+
+void Settings::set(const std::string& key, const std::string& value) {
+    const SettingSpec* spec = findSetting(key);
+    if (spec == nullptr) {
+        std::string known;
+        for (const SettingSpec& s : settingSpecs()) {
+            known += (known.empty() ? "" : ", ") + s.key;
+        }
+        throw SettingError("unknown setting '" + key + "' (known: " + known + ")");
+    }
+    std::size_t i = std::size_t(spec - settingSpecs().data());
+    double parsed = 0.0;
+    switch (spec->type) {
+    case SettingType::Bool: {
+        bool b = false;
+        if (!parseBool(value, b)) {
+            throw SettingError(key + ": expected true or false, got '" + value + "'");
+        }
+        parsed = b ? 1.0 : 0.0;
+        break;
+    }
+    case SettingType::Int: {
+        bool ok = parseNumber(value, parsed) && parsed == std::floor(parsed) &&
+                  parsed >= spec->minimum && parsed <= spec->maximum;
+        if (ok && !spec->choices.empty()) {
+            ok = std::find(spec->choices.begin(), spec->choices.end(), formatNumber(parsed)) !=
+                 spec->choices.end();
+        }
+        if (!ok) {
+            std::string accepted = spec->choices.empty()
+                                       ? "a whole number from " + formatNumber(spec->minimum) +
+                                             " to " + formatNumber(spec->maximum)
+                                       : "one of";
+            for (const std::string& c : spec->choices) {
+                accepted += " " + c;
+            }
+            throw SettingError(key + ": expected " + accepted + ", got '" + value + "'");
+        }
+        break;
+    }
+    case SettingType::Float:
+        if (!parseNumber(value, parsed) || parsed < spec->minimum || parsed > spec->maximum) {
+            throw SettingError(key + ": expected a number from " + formatNumber(spec->minimum) +
+                               " to " + formatNumber(spec->maximum) + ", got '" + value + "'");
+        }
+        break;
+    case SettingType::Choice: {
+        auto it = std::find(spec->choices.begin(), spec->choices.end(), value);
+        if (it == spec->choices.end()) {
+            std::string accepted;
+            for (const std::string& c : spec->choices) {
+                accepted += (accepted.empty() ? "" : ", ") + c;
+            }
+            throw SettingError(key + ": expected one of " + accepted + ", got '" + value + "'");
+        }
+        parsed = double(it - spec->choices.begin());
+        break;
+    }
+    }
+    if (mValues[i] != parsed) {
+        mValues[i] = parsed;
+        ++mVersion;
+    }
+}
+
+void Settings::assign(const std::string& keyEqualsValue) {
+    auto eq = keyEqualsValue.find('=');
+    if (eq == std::string::npos || eq == 0) {
+        throw SettingError("expected KEY=VALUE, got '" + keyEqualsValue + "'");
+    }
+    set(keyEqualsValue.substr(0, eq), keyEqualsValue.substr(eq + 1));
+}
+
+std::string Settings::text(const std::string& key) const {
+    const SettingSpec* spec = findSetting(key);
+    if (spec == nullptr) {
+        throw SettingError("unknown setting '" + key + "'");
+    }
+    double v = mValues[std::size_t(spec - settingSpecs().data())];
+    switch (spec->type) {
+    case SettingType::Bool:
+        return v != 0.0 ? "true" : "false";
+    case SettingType::Choice:
+        return spec->choices[std::size_t(v)];
+    default:
+        return formatNumber(v);
+    }
+}
+
+} // namespace cliphud

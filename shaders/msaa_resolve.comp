@@ -1,0 +1,45 @@
+#version 450 core
+// MSAA resolve for the screen-space passes. Colour: the samples averaged with 1/(1+luma)
+// weights (Karis 2014), so a bright sample does not bleed a halo across an edge after tone
+// mapping. Depth: the closest sample, never an average (an average is a depth where no surface
+// is, which is what makes SSR halo along silhouettes). Normal and roughness: from that closest
+// sample, so they describe the same surface as the depth.
+layout(local_size_x = 8, local_size_y = 8) in;
+
+layout(binding = 0) uniform sampler2DMS uColour;
+layout(binding = 1) uniform sampler2DMS uDepth;
+layout(binding = 2) uniform sampler2DMS uNormal;
+uniform int uSamples;
+
+layout(binding = 0, rgba16f) uniform writeonly image2D oColour;
+layout(binding = 1, r32f) uniform writeonly image2D oDepth;
+#ifdef WITH_NORMALS
+layout(binding = 2, rgba16f) uniform writeonly image2D oNormal;
+#endif
+
+void main() {
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(p, imageSize(oColour)))) {
+        return;
+    }
+    vec3 sum = vec3(0.0);
+    float weights = 0.0;
+    float closest = 2.0;
+    int closestSample = 0;
+    for (int s = 0; s < uSamples; ++s) {
+        vec3 c = texelFetch(uColour, p, s).rgb;
+        float w = 1.0 / (1.0 + max(dot(c, vec3(0.2126, 0.7152, 0.0722)), 0.0));
+        sum += c * w;
+        weights += w;
+        float d = texelFetch(uDepth, p, s).r;
+        if (d < closest) {
+            closest = d;
+            closestSample = s;
+        }
+    }
+    imageStore(oColour, p, vec4(sum / max(weights, 1e-8), 1.0));
+    imageStore(oDepth, p, vec4(closest));
+#ifdef WITH_NORMALS
+    imageStore(oNormal, p, texelFetch(uNormal, p, closestSample));
+#endif
+}

@@ -1,0 +1,120 @@
+// Which passes a frame calls for: each setting toggled adds or removes exactly the passes
+// expected, and scene content decides SSR and the overlay.
+
+#include "render/frame_plan.h"
+#include "render/scene/default_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace cliphud::test {
+namespace {
+
+std::set<std::string> running(const FramePlan& plan) {
+    std::set<std::string> names;
+    for (const PassDecision& d : plan.decisions) {
+        if (d.runs) {
+            names.insert(d.pass);
+        }
+    }
+    return names;
+}
+
+Scene sceneWithRoughness(float roughness) {
+    Scene s;
+    Material m;
+    m.name = "road";
+    m.roughness = roughness;
+    s.materials.push_back(m);
+    Mesh mesh;
+    Primitive p;
+    p.material = 0;
+    mesh.primitives.push_back(p);
+    s.meshes.push_back(mesh);
+    Node n;
+    n.mesh = 0;
+    s.nodes.push_back(n);
+    return s;
+}
+
+const std::set<std::string> kBase{"forward", "tonemap", "present"};
+
+TEST(FramePlan, MatteSceneRunsNoSsr) {
+    Settings settings;
+    FramePlan plan = planFrame(sceneWithRoughness(0.9f), settings, nullptr, 0);
+    EXPECT_EQ(running(plan), kBase);
+    EXPECT_FALSE(plan.ssr);
+    EXPECT_NE(plan.reason("ssr").find("no used material is reflective"), std::string::npos);
+}
+
+TEST(FramePlan, WetSceneRunsSsrAndSaysWhy) {
+    Settings settings;
+    FramePlan plan = planFrame(sceneWithRoughness(0.1f), settings, nullptr, 0);
+    std::set<std::string> expected = kBase;
+    expected.insert("ssr");
+    EXPECT_EQ(running(plan), expected);
+    EXPECT_NE(plan.reason("ssr").find("'road'"), std::string::npos) << plan.reason("ssr");
+}
+
+TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
+    Scene wet = sceneWithRoughness(0.1f);
+    Settings s;
+    std::set<std::string> before = running(planFrame(wet, s, nullptr, 3));
+    struct Toggle {
+        const char* key;
+        const char* value;
+        const char* pass;
+        bool adds;
+    } toggles[] = {
+        {"render.msaa", "4", "msaa-resolve", true},
+        {"ssr.enabled", "false", "ssr", false},
+        {"overlay.enabled", "false", "overlay", false},
+        {"ssr.roughnessCutoff", "0.05", "ssr", false},
+    };
+    for (const Toggle& t : toggles) {
+        Settings changed;
+        changed.set(t.key, t.value);
+        std::set<std::string> after = running(planFrame(wet, changed, nullptr, 3));
+        std::set<std::string> expected = before;
+        if (t.adds) {
+            expected.insert(t.pass);
+        } else {
+            expected.erase(t.pass);
+        }
+        EXPECT_EQ(after, expected) << t.key << "=" << t.value;
+    }
+}
+
+TEST(FramePlan, OverlayOnlyWithTrackedObjects) {
+    Settings s;
+    EXPECT_FALSE(planFrame(sceneWithRoughness(0.9f), s, nullptr, 0).overlay);
+    EXPECT_TRUE(planFrame(sceneWithRoughness(0.9f), s, nullptr, 2).overlay);
+}
+
+TEST(FramePlan, OnlyVisibleMaterialsCount) {
+    Scene wet = sceneWithRoughness(0.1f);
+    Settings s;
+    std::vector<int> nothingVisible;
+    EXPECT_FALSE(planFrame(wet, s, &nothingVisible, 0).ssr);
+    std::vector<int> roadVisible{0};
+    EXPECT_TRUE(planFrame(wet, s, &roadVisible, 0).ssr);
+}
+
+TEST(FramePlan, ExtrasOverrideRoughness) {
+    Scene rough = sceneWithRoughness(0.9f);
+    rough.materials[0].reflective = true;
+    Settings s;
+    EXPECT_TRUE(planFrame(rough, s, nullptr, 0).ssr);
+    Scene wet = sceneWithRoughness(0.1f);
+    wet.materials[0].reflective = false;
+    EXPECT_FALSE(planFrame(wet, s, nullptr, 0).ssr);
+}
+
+TEST(FramePlan, BuiltInRoadCallsForSsr) {
+    Settings s;
+    EXPECT_TRUE(planFrame(makeDefaultScene(), s, nullptr, 0).ssr);
+}
+
+} // namespace
+} // namespace cliphud::test

@@ -1,0 +1,150 @@
+// The renderer's frame graph on a real context: passes that ran, targets that exist, memory
+// freed when an effect is turned off, MSAA resolves, and culling.
+
+#include "render/gl/readback.h"
+#include "render/renderer.h"
+#include "render/scene/default_scene.h"
+#include "tests/support/gl_test.h"
+#include "tests/support/image_compare.h"
+
+#include <algorithm>
+
+namespace cliphud::test {
+namespace {
+
+class RendererTest : public GlTest {
+protected:
+    void SetUp() override {
+        GlTest::SetUp();
+        sharedContext().resize(96, 54);
+    }
+    const FrameStats& frame(Renderer& r, Scene& scene, GpuScene& gpu, const Settings& s) {
+        FrameInput in;
+        in.scene = &scene;
+        in.gpu = &gpu;
+        in.camera = defaultCamera(scene);
+        in.target = sharedContext().target();
+        in.settings = &s;
+        r.render(in);
+        return r.stats();
+    }
+};
+
+std::vector<std::string> ran(const FrameStats& f) {
+    std::vector<std::string> out;
+    for (const PassRecord& p : f.passes) {
+        if (!p.culled) {
+            out.push_back(p.name);
+        }
+    }
+    return out;
+}
+
+bool hasTarget(const FrameStats& f, const std::string& name) {
+    return std::any_of(f.targets.begin(), f.targets.end(),
+                       [&](const TargetRecord& t) { return t.name == name; });
+}
+
+Scene matteScene() {
+    Scene s = makeDefaultScene();
+    for (Material& m : s.materials) {
+        m.roughness = 0.9f;
+    }
+    return s;
+}
+
+TEST_F(RendererTest, MatteSceneRunsNoSsrAndAllocatesNoSsrTarget) {
+    Scene scene = matteScene();
+    GpuScene gpu(scene);
+    Renderer r;
+    Settings s;
+    const FrameStats& f = frame(r, scene, gpu, s);
+    EXPECT_EQ(ran(f), (std::vector<std::string>{"forward", "tonemap", "present"}));
+    EXPECT_FALSE(hasTarget(f, "normal+roughness"));
+    EXPECT_FALSE(hasTarget(f, "hdr + reflections"));
+}
+
+TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer r;
+    Settings s;
+    const FrameStats on = frame(r, scene, gpu, s); // a copy: the next frame replaces stats()
+    EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "ssr", "tonemap", "present"}));
+    EXPECT_TRUE(hasTarget(on, "normal+roughness"));
+    std::size_t withSsr = on.poolBytes;
+    s.set("ssr.enabled", "false");
+    const FrameStats& off = frame(r, scene, gpu, s);
+    EXPECT_EQ(ran(off), (std::vector<std::string>{"forward", "tonemap", "present"}));
+    EXPECT_FALSE(hasTarget(off, "normal+roughness"));
+    // A 96x54 RGBA16F target is 41472 bytes; SSR needed two more of them.
+    EXPECT_EQ(withSsr - off.poolBytes, 2u * 96u * 54u * 8u);
+}
+
+TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer r;
+    Settings s;
+    s.set("render.msaa", "4");
+    const FrameStats& f = frame(r, scene, gpu, s);
+    EXPECT_EQ(ran(f),
+              (std::vector<std::string>{"forward", "msaa-resolve", "ssr", "tonemap", "present"}));
+    for (const TargetRecord& t : f.targets) {
+        if (t.name == "hdr colour" || t.name == "depth") {
+            EXPECT_EQ(t.desc.samples, 4) << t.name;
+        }
+        if (t.name == "resolved depth") {
+            EXPECT_EQ(t.desc.samples, 1);
+            EXPECT_EQ(t.desc.format, GLenum(GL_R32F));
+        }
+    }
+    RenderTarget t = sharedContext().target();
+    ImageVariety v = measureVariety(gl::readPixels(t.framebuffer, t.width, t.height));
+    EXPECT_GT(v.distinctColours, 50);
+}
+
+TEST_F(RendererTest, EveryMsaaLevelRendersWithoutErrors) {
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer r;
+    for (const char* samples : {"1", "2", "4", "8"}) {
+        Settings s;
+        s.set("render.msaa", samples);
+        frame(r, scene, gpu, s);
+    }
+}
+
+TEST_F(RendererTest, FrustumCullingSkipsNodesBehindTheCamera) {
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer r;
+    Settings s;
+    const FrameStats culled = frame(r, scene, gpu, s); // a copy: the next frame replaces stats()
+    s.set("render.culling", "false");
+    const FrameStats& all = frame(r, scene, gpu, s);
+    EXPECT_EQ(all.drawsCulled, 0);
+    EXPECT_GT(culled.drawsCulled, 0);
+    EXPECT_EQ(all.drawsVisible, culled.drawsVisible + culled.drawsCulled);
+}
+
+TEST_F(RendererTest, TimingUsesTheSoftwareClockOnLlvmpipe) {
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Renderer r;
+    Settings s;
+    s.set("stats.timing", "true");
+    const FrameStats& f = frame(r, scene, gpu, s);
+    std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    if (renderer.find("llvmpipe") != std::string::npos) {
+        EXPECT_EQ(f.clock, "glfinish-steady-clock");
+    }
+    for (const PassRecord& p : f.passes) {
+        if (!p.culled) {
+            EXPECT_GE(p.milliseconds, 0.0) << p.name;
+        }
+    }
+}
+
+} // namespace
+} // namespace cliphud::test
