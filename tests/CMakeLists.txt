@@ -32,7 +32,7 @@ endif()
 add_subdirectory(overlay)
 add_subdirectory(render)
 add_subdirectory(app)
-#TMP add_subdirectory(bench)
+add_subdirectory(bench)
 
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
