@@ -18,5 +18,7 @@ cliphud_warnings(cliphud_overlay)
 target_compile_options(cliphud_overlay PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
 # The batch loop carries "#pragma omp simd"; -fopenmp-simd honours it without the OpenMP runtime.
 # GCC 12 if-converts the loop body only at -O3, so that file gets -O3 in every optimised build.
+# Clang does not vectorise this loop (it reports so, which -Werror would make fatal); it still
+# builds and gives the same results, only slower.
 set_source_files_properties(projection_batch.cpp PROPERTIES COMPILE_OPTIONS
-    "-fopenmp-simd;$<$<NOT:$<CONFIG:Debug>>:-O3>")
+    "-fopenmp-simd;$<$<NOT:$<CONFIG:Debug>>:-O3>;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

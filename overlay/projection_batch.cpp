@@ -156,8 +156,13 @@ void packedBaseline(const glm::vec3* p, std::size_t n, const Job& j) {
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define CLIPHUD_AVX2 __attribute__((target("avx2")))
+#if defined(__clang__)
+#define CLIPHUD_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq")))
+#else
+// GCC's generic tuning would stay at 256-bit vectors; 512 is 1.6x faster on the README machine.
 #define CLIPHUD_AVX512                                                                             \
     __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
+#endif
 CLIPHUD_AVX2 void soaAvx2(const float* x, const float* y, const float* z, std::size_t n,
                           const Job& j) {
     clipSoA(x, y, z, n, j);

@@ -172,19 +172,25 @@ void BM_BatchSoA(benchmark::State& state) {
     setRates(state, state.range(0));
 }
 
-// Memory bandwidth of this run. Read: a sum over the input. Streams: exactly the batch kernel's
-// traffic (packed vec3 in, five float arrays and a byte array out) with no arithmetic to speak
-// of, so at 16M points it is the floor the batch kernel can reach; bytes_per_second counts the
-// 33 logical bytes per point, as the bound does.
+// Memory bandwidth of this run, in the batch kernel's own mix: per point 12 bytes read (packed
+// vec3) and 21 written (five floats and a flag byte), block by block, with next to no arithmetic
+// (integer sums and plain stores, which vectorise even for baseline x86-64). At 16M points this is
+// the floor for the batch kernel: bytes_per_second counts the same 33 logical bytes per point.
+// MemoryRead is the read half alone (12 bytes per point).
+std::uint32_t sumWords(const std::uint32_t* __restrict words, std::size_t n) {
+    std::uint32_t sum = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sum += words[i];
+    }
+    return sum;
+}
+
 void BM_MemoryRead(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const std::vector<glm::vec3> in = scenePoints(n);
+    const auto* words = reinterpret_cast<const std::uint32_t*>(in.data());
     for (auto _ : state) {
-        float a = 0, b = 0, c = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            a += in[i].x, b += in[i].y, c += in[i].z;
-        }
-        benchmark::DoNotOptimize(a + b + c);
+        benchmark::DoNotOptimize(sumWords(words, 3 * n));
     }
     setRates(state, state.range(0));
     state.SetBytesProcessed(state.iterations() * state.range(0) * 12);
@@ -193,16 +199,28 @@ void BM_MemoryRead(benchmark::State& state) {
 void BM_MemoryStreams(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const std::vector<glm::vec3> in = scenePoints(n);
+    const auto* words = reinterpret_cast<const std::uint32_t*>(in.data());
     BatchStorage s(n);
+    constexpr std::size_t kBlock = 256;
     for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const glm::vec3 p = in[i];
-            s.sx[i] = p.x;
-            s.sy[i] = p.y;
-            s.dx[i] = p.z;
-            s.dy[i] = p.x + p.y;
-            s.depth[i] = p.z + 1.0f;
-            s.flags[i] = std::uint8_t(p.x > 0.0f);
+        for (std::size_t base = 0; base < n; base += kBlock) {
+            const std::size_t m = std::min(kBlock, n - base);
+            const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
+            const float v = float(sum & 0xffu);
+            float* __restrict sx = s.sx.data() + base;
+            float* __restrict sy = s.sy.data() + base;
+            float* __restrict dx = s.dx.data() + base;
+            float* __restrict dy = s.dy.data() + base;
+            float* __restrict depth = s.depth.data() + base;
+            std::uint8_t* __restrict flags = s.flags.data() + base;
+            for (std::size_t i = 0; i < m; ++i) {
+                sx[i] = v;
+                sy[i] = v;
+                dx[i] = v;
+                dy[i] = v;
+                depth[i] = v;
+                flags[i] = std::uint8_t(sum);
+            }
         }
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
@@ -265,6 +283,53 @@ void BM_LargeWorldFloat(benchmark::State& state) {
     }
     setRates(state, state.range(0));
     state.counters["max_err_px"] = worstError(out, w);
+}
+
+// The same float inputs through the batch kernel: its filter sends nearly every point to the
+// exact path here, because the coordinates (1e7) dwarf the distances to the camera.
+void BM_LargeWorldFloatBatch(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const LargeWorld w = largeWorld(n);
+    std::vector<glm::vec3> in(n);
+    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
+                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    const glm::mat4 viewProj(w.projection * w.view);
+    BatchStorage storage(n);
+    const ClipBatchOutput out = storage.out();
+    for (auto _ : state) {
+        projectAndClipBatch(in.data(), n, viewProj, kViewport, {}, out);
+        benchmark::DoNotOptimize(out.screenX);
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    std::vector<ClipResult> results(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        results[i] = clipResultAt(out, i);
+    }
+    state.counters["max_err_px"] = worstError(results, w);
+}
+
+void BM_LargeWorldSeed(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const LargeWorld w = largeWorld(n);
+    std::vector<glm::vec3> in(n);
+    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
+                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    const glm::mat4 viewProj(w.projection * w.view);
+    std::vector<SeedResult> out(n);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < n; ++i) {
+            out[i] = projectAndClipSeed(in[i], viewProj, kViewport);
+        }
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    std::vector<ClipResult> results(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        results[i].screen = out[i].screen;
+    }
+    state.counters["max_err_px"] = worstError(results, w);
 }
 
 void BM_LargeWorldCameraRelative(benchmark::State& state) {
@@ -342,7 +407,9 @@ BENCHMARK(BM_Batch)->Apply(batchSizes);
 BENCHMARK(BM_BatchSoA)->Apply(sizes);
 BENCHMARK(BM_MemoryRead)->Apply(sizes);
 BENCHMARK(BM_MemoryStreams)->Apply(sizes);
+BENCHMARK(BM_LargeWorldSeed)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloat)->Arg(kInCache);
+BENCHMARK(BM_LargeWorldFloatBatch)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldCameraRelative)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldCameraRelativeBatch)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldDouble)->Arg(kInCache);

@@ -254,13 +254,16 @@ void fail(std::size_t& counter, const char* what, const glm::vec3& p, const Scen
     ++counter;
     if (t.examples.size() < 10) {
         const glm::dvec4 c = glm::dmat4(s.viewProj) * glm::dvec4(glm::dvec3(p), 1.0);
-        char line[512];
+        const SafeRect safe = safeRectangle(s.viewport, s.options.safeArea);
+        char line[768];
         std::snprintf(line, sizeof line,
                       "%s: kind %d p (%g %g %g) clip (%g %g %g %g) got screen (%.9g %.9g) dir "
-                      "(%.9g %.9g) inside %d; reference (%.9Lg %.9Lg) dir (%.9Lg %.9Lg) inside %d",
+                      "(%.9g %.9g) inside %d; reference (%.9Lg %.9Lg) dir (%.9Lg %.9Lg) inside %d; "
+                      "safe x [%.9g, %.9g] y [%.9g, %.9g]",
                       what, int(s.kind), p.x, p.y, p.z, c.x, c.y, c.z, c.w, r.screen.x, r.screen.y,
                       r.direction.x, r.direction.y, int(r.wasInside), ref.screenX, ref.screenY,
-                      ref.dirX, ref.dirY, int(ref.wasInside));
+                      ref.dirX, ref.dirY, int(ref.wasInside), safe.left, safe.right, safe.top,
+                      safe.bottom);
         t.examples.push_back(line);
     }
 }
@@ -341,11 +344,11 @@ void checkPoint(const glm::vec3& p, const Scene& s, const ClipResult& r, Tally& 
         ++t.directionSkipped;
     }
     // A safe rectangle collapsed to a line is met at its centre by every ray except one exactly
-    // parallel to it, and float cannot tell a component below 1e-38 from zero: no position check
-    // there.
+    // parallel to it: there a direction error within the 6.1e-5 rad allowed can move the point
+    // along the whole line, so no position check for rays that close to parallel.
     const SafeRect sr = safe;
     const bool collapsed = sr.left == sr.right || sr.top == sr.bottom;
-    const bool nearlyAxial = std::fabs(ref.dirX) < 1e-30L || std::fabs(ref.dirY) < 1e-30L;
+    const bool nearlyAxial = std::fabs(ref.dirX) < 1e-4L || std::fabs(ref.dirY) < 1e-4L;
     if (unambiguous && r.wasInside == ref.wasInside && (r.wasInside || wellConditioned) &&
         !(collapsed && nearlyAxial && !r.wasInside)) {
         // Float-level tolerances: the fast path computes in float (the exact path is far better
