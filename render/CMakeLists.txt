@@ -20,6 +20,7 @@ add_library(cliphud_render STATIC
     graph/texture_desc.cpp
     passes/forward_pass.cpp
     passes/screen_passes.cpp
+    passes/ssr_pass.cpp
     scene/default_scene.cpp
     scene/gltf_import.cpp
     scene/gpu_scene.cpp

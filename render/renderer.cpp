@@ -4,6 +4,32 @@
 
 namespace cliphud {
 
+float reflectionPlaneHeight(const Scene& scene, const Settings& settings) {
+    // The widest flat, horizontal, reflective primitive is the road: its height is the plane.
+    const float cutoff = settings.getFloat("ssr.roughnessCutoff");
+    float bestArea = -1.0f;
+    float height = 0.0f;
+    for (const Node& node : scene.nodes) {
+        if (node.mesh < 0) {
+            continue;
+        }
+        for (const Primitive& p : scene.meshes[std::size_t(node.mesh)].primitives) {
+            if (p.material < 0 ||
+                !materialReflects(scene.materials[std::size_t(p.material)], cutoff)) {
+                continue;
+            }
+            Bounds b = p.bounds.transformed(node.world);
+            glm::vec3 e = b.max - b.min;
+            float area = e.x * e.z;
+            if (!b.empty && e.y < 1e-3f * std::max(1.0f, std::max(e.x, e.z)) && area > bestArea) {
+                bestArea = area;
+                height = b.centre().y;
+            }
+        }
+    }
+    return height;
+}
+
 Renderer::Renderer() {
     // Every multisampled target kind must take the sample count: the smallest limit wins.
     GLint colour = 1;
@@ -20,8 +46,10 @@ void Renderer::render(const FrameInput& in) {
         return; // a minimised window: nothing to draw into
     }
     const float aspect = float(target.width) / float(target.height);
-    CullResult cull =
-        cullDraws(*in.scene, *in.gpu, in.camera, aspect, settings.getBool("render.culling"));
+    const bool culling = settings.getBool("render.culling");
+    const glm::mat4 proj = in.camera.projection(aspect);
+    const bool infiniteFar = in.camera.zFar <= 0.0f;
+    CullResult cull = cullDraws(*in.scene, *in.gpu, proj * in.camera.view(), infiniteFar, culling);
     mPlan = planFrame(*in.scene, settings, &cull.visibleMaterials,
                       in.overlay ? in.trackedObjects : 0, mMaxSamples);
 
@@ -51,9 +79,26 @@ void Renderer::render(const FrameInput& in) {
         depth = r.depth;
         normals = r.normalRoughness;
     }
+    CullResult mirroredCull;
     if (mPlan.ssr) {
-        colour = mSsr.add(graph, colour, depth, normals, in.camera.projection(aspect),
-                          SsrParameters::fromSettings(settings), mPlan.reason("ssr"));
+        SsrFrame sf;
+        sf.colour = colour;
+        sf.depth = depth;
+        sf.normalRoughness = normals;
+        sf.camera = in.camera;
+        sf.aspect = aspect;
+        sf.width = target.width;
+        sf.height = target.height;
+        sf.frameIndex = mFrame;
+        sf.planeHeight = reflectionPlaneHeight(*in.scene, settings);
+        sf.forward = ff;
+        mirroredCull = cullDraws(*in.scene, *in.gpu,
+                                 proj * in.camera.view() * mirrorAboutHeight(sf.planeHeight),
+                                 infiniteFar, culling);
+        sf.mirroredCull = &mirroredCull;
+        colour = mSsr.add(graph, sf, settings, mForward, mPlan.reason("ssr"));
+    } else {
+        mSsr.releaseHistory();
     }
     ResourceId display =
         mTonemap.add(graph, colour, settings.getFloat("render.exposure"), mPlan.reason("tonemap"));
@@ -91,7 +136,7 @@ void Renderer::render(const FrameInput& in) {
     }
     mStats.transientPeakBytes = graph.peakTransientBytes();
     mPool.endFrame();
-    mStats.poolBytes = mPool.byteSize();
+    mStats.poolBytes = mPool.byteSize() + mSsr.historyBytes();
     mStats.textureBytes = in.gpu->textureBytes();
     mStats.drawsVisible = int(cull.visibleDraws.size());
     mStats.drawsCulled = cull.culled;

@@ -11,6 +11,7 @@
 #include "render/graph/target_pool.h"
 #include "render/passes/forward_pass.h"
 #include "render/passes/screen_passes.h"
+#include "render/passes/ssr_pass.h"
 #include "render/render_target.h"
 #include "render/scene/gpu_scene.h"
 #include "render/settings.h"
@@ -33,6 +34,10 @@ struct FrameInput {
     std::size_t trackedObjects = 0; // the overlay pass runs only when there are some
     OverlayDraw overlay;
 };
+
+// Height of the horizontal plane that planar reflections mirror about: the largest flat
+// reflective surface (the road), 0 when there is none.
+float reflectionPlaneHeight(const Scene& scene, const Settings& settings);
 
 class Renderer {
 public:

@@ -11,6 +11,7 @@ namespace {
 
 std::vector<SettingSpec> makeTable() {
     using T = SettingType;
+    // clang-format off
     return {
         {"render.msaa",
          T::Int,
@@ -61,6 +62,22 @@ std::vector<SettingSpec> makeTable() {
          10.0,
          {},
          "view-space metres per step: longer reaches further but skips thin objects"},
+        {"ssr.method", T::Choice, 2, 0, 0, {"linear", "refine", "dda", "hiz", "planar"},
+         "linear: the seed's march; refine: + binary search; dda: per-pixel screen DDA; hiz: "
+         "depth-pyramid traversal; planar: exact mirror render (a second scene pass)"},
+        {"ssr.stride", T::Float, 2.0, 1.0, 32.0, {},
+         "dda: pixels per step; larger reaches further for the same steps, misses thin objects"},
+        {"ssr.jitter", T::Float, 1.0, 0.0, 1.0, {},
+         "per-pixel random start offset: trades banding for noise"},
+        {"ssr.resolution", T::Choice, 0, 0, 0, {"full", "half"},
+         "trace at full or half resolution: half is about 4x cheaper, softer and less exact"},
+        {"ssr.source", T::Choice, 0, 0, 0, {"current", "previous"},
+         "current: this frame's colour and depth; previous: last frame's copies, as the seed did"},
+        {"ssr.reprojection", T::Bool, 1, 0, 1, {},
+         "with source=previous: reproject rays into last frame's view (off: the seed's error)"},
+        {"ssr.debug", T::Choice, 0, 0, 0,
+         {"none", "reflection", "confidence", "steps", "difference"},
+         "show the reflection only, the hit mask, steps per pixel, or |result - planar reference|"},
         {"ssr.thickness",
          T::Float,
          0.6,
@@ -99,6 +116,7 @@ std::vector<SettingSpec> makeTable() {
          {},
          "time every pass (GPU timer queries, or glFinish + CPU clock on llvmpipe); costs a stall"},
     };
+    // clang-format on
 }
 
 bool parseBool(const std::string& v, bool& out) {

@@ -9,6 +9,7 @@ layout(location = 4) in vec2 aUv1;
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
 uniform mat4 uViewProj;
+uniform vec4 uClipPlane; // world-space plane; only used with GL_CLIP_DISTANCE0 enabled
 
 out vec3 vWorldPos;
 out vec3 vNormal;
@@ -23,5 +24,6 @@ void main() {
     vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
     vUv0 = aUv0;
     vUv1 = aUv1;
+    gl_ClipDistance[0] = dot(vec4(world.xyz, 1.0), uClipPlane);
     gl_Position = uViewProj * world;
 }

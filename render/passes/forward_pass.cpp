@@ -71,10 +71,17 @@ void setLights(const gl::Program& p, const Scene& scene) {
 
 } // namespace
 
-CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const Camera& camera, float aspect,
-                     bool enabled) {
+glm::mat4 mirrorAboutHeight(float height) {
+    glm::mat4 m(1.0f);
+    m[1][1] = -1.0f;
+    m[3][1] = 2.0f * height;
+    return m;
+}
+
+CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& viewProj,
+                     bool infiniteFar, bool enabled) {
     CullResult result;
-    Frustum frustum(camera.projection(aspect) * camera.view(), camera.zFar <= 0.0f);
+    Frustum frustum(viewProj, infiniteFar);
     std::vector<char> seen(scene.materials.size() + 1, 0);
     const auto& draws = gpu.draws();
     for (std::size_t i = 0; i < draws.size(); ++i) {
@@ -105,13 +112,15 @@ ForwardPass::ForwardPass()
 }
 
 ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
-                                const CullResult& cull, const std::string& reason) {
+                                const CullResult& cull, const std::string& reason,
+                                const std::string& passName) {
     ForwardOutputs out;
-    graph.addPass("forward", reason, [&](PassBuilder& b) {
+    graph.addPass(passName, reason, [&](PassBuilder& b) {
         TextureDesc colour{GL_RGBA16F, frame.width, frame.height, frame.samples, 1};
         TextureDesc depth{GL_DEPTH_COMPONENT32F, frame.width, frame.height, frame.samples, 1};
-        out.colour = b.create("hdr colour", colour);
-        out.depth = b.create("depth", depth);
+        std::string prefix = frame.mirrored ? "planar " : "";
+        out.colour = b.create(prefix + "hdr colour", colour);
+        out.depth = b.create(prefix + "depth", depth);
         if (frame.writeNormals) {
             out.normalRoughness = b.create("normal+roughness", colour);
         }
@@ -142,9 +151,16 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
                        bool withNormals) {
     const Scene& scene = *f.scene;
     GpuScene& gpu = *f.gpu;
-    const glm::mat4 view = f.camera.view();
+    // Mirroring: view * M with M the reflection about y = h, which flips the winding.
+    const glm::mat4 mirror = f.mirrored ? mirrorAboutHeight(f.mirrorHeight) : glm::mat4(1.0f);
+    const glm::mat4 view = f.camera.view() * mirror;
     const glm::mat4 proj = f.camera.projection(f.aspect);
     const glm::mat4 viewProj = proj * view;
+    const glm::vec3 eye = glm::vec3(mirror * glm::vec4(f.camera.eye, 1.0f));
+    if (f.mirrored) {
+        glFrontFace(GL_CW);
+        glEnable(GL_CLIP_DISTANCE0);
+    }
 
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, f.width, f.height);
@@ -159,7 +175,10 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
     mMaterial.use();
     mMaterial.set("uViewProj", viewProj);
     mMaterial.set("uView", view);
-    mMaterial.set("uEye", f.camera.eye);
+    mMaterial.set("uEye", eye);
+    // Keep only what is above the mirror plane (a hair below, so the plane's own edge is kept).
+    mMaterial.set("uClipPlane", f.mirrored ? glm::vec4(0.0f, 1.0f, 0.0f, -f.mirrorHeight + 1e-3f)
+                                           : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     mMaterial.set("uSkyZenith", scene.skyZenith);
     mMaterial.set("uSkyHorizon", scene.skyHorizon);
     setLights(mMaterial, scene);
@@ -183,7 +202,7 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
         const GpuDraw& d = gpu.draws()[std::size_t(i)];
         const Material& m = d.material >= 0 ? scene.materials[std::size_t(d.material)] : fallback;
         glm::vec3 centre = glm::vec3(scene.nodes[std::size_t(d.node)].world[3]);
-        items.push_back({i, glm::distance(centre, f.camera.eye), m.alphaMode == AlphaMode::Blend});
+        items.push_back({i, glm::distance(centre, eye), m.alphaMode == AlphaMode::Blend});
     }
     std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
         if (a.blend != b.blend) {
@@ -288,6 +307,8 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+    glDisable(GL_CLIP_DISTANCE0);
     if (withNormals) {
         glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }

@@ -29,6 +29,9 @@ struct ForwardFrame {
     bool culling = true;
     bool writeNormals = false;
     float roughnessCutoff = 0.3f;
+    // Planar reflection: the scene mirrored about y = mirrorHeight, clipped below the plane.
+    bool mirrored = false;
+    float mirrorHeight = 0.0f;
 };
 
 struct CullResult {
@@ -38,14 +41,17 @@ struct CullResult {
 };
 
 // Frustum culling on the CPU, done before the graph is built so the plan can use what is seen.
-CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const Camera& camera, float aspect,
-                     bool enabled);
+CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& viewProj,
+                     bool infiniteFar, bool enabled);
+
+// The reflection about the horizontal plane y = height (its own inverse).
+glm::mat4 mirrorAboutHeight(float height);
 
 class ForwardPass {
 public:
     ForwardPass();
     ForwardOutputs add(FrameGraph& graph, const ForwardFrame& frame, const CullResult& cull,
-                       const std::string& reason);
+                       const std::string& reason, const std::string& passName = "forward");
 
 private:
     void draw(const ForwardFrame& frame, const CullResult& cull, GLuint framebuffer,

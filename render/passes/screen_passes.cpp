@@ -62,54 +62,6 @@ ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, Resou
     return out;
 }
 
-SsrParameters SsrParameters::fromSettings(const Settings& s) {
-    SsrParameters p;
-    p.maxSteps = s.getInt("ssr.maxSteps");
-    p.stepSize = s.getFloat("ssr.stepSize");
-    p.thickness = s.getFloat("ssr.thickness");
-    p.maxDistance = s.getFloat("ssr.maxDistance");
-    p.edgeFade = s.getFloat("ssr.edgeFade");
-    p.facingFade = s.getFloat("ssr.facingFade");
-    p.intensity = s.getFloat("ssr.intensity");
-    p.roughnessCutoff = s.getFloat("ssr.roughnessCutoff");
-    return p;
-}
-
-ResourceId SsrPass::add(FrameGraph& graph, ResourceId colour, ResourceId depth,
-                        ResourceId normalRoughness, const glm::mat4& proj,
-                        const SsrParameters& params, const std::string& reason) {
-    ResourceId out = -1;
-    graph.addPass("ssr", reason, [&](PassBuilder& b) {
-        b.read(colour);
-        b.read(depth);
-        b.read(normalRoughness);
-        out = b.create("hdr + reflections", b.desc(colour));
-        ResourceId o = out;
-        const gl::Program* program = &mLinear;
-        return [=](PassContext& ctx) {
-            program->use();
-            program->set("uProj", proj);
-            program->set("uInvProj", glm::inverse(proj));
-            program->set("uMaxSteps", params.maxSteps);
-            program->set("uStepSize", params.stepSize);
-            program->set("uThickness", params.thickness);
-            program->set("uMaxDistance", params.maxDistance);
-            program->set("uEdgeFade", params.edgeFade);
-            program->set("uFacingFade", params.facingFade);
-            program->set("uIntensity", params.intensity);
-            program->set("uRoughnessCutoff", params.roughnessCutoff);
-            glBindTextureUnit(0, ctx.texture(colour));
-            glBindTextureUnit(1, ctx.texture(depth));
-            glBindTextureUnit(2, ctx.texture(normalRoughness));
-            glBindImageTexture(0, ctx.texture(o), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-            const TextureDesc& d = ctx.desc(o);
-            dispatchOver(d.width, d.height);
-            unbindUnits(3);
-        };
-    });
-    return out;
-}
-
 ResourceId TonemapPass::add(FrameGraph& graph, ResourceId hdr, float exposure,
                             const std::string& reason) {
     ResourceId out = -1;

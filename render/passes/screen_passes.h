@@ -2,13 +2,11 @@
 // The screen-space passes after the forward pass, all compute shaders (on the H100 the same
 // screen loop ran 15-30x faster as compute than as a fragment shader, see TOOLCHAIN.md):
 //   MsaaResolvePass  multisampled colour/depth/normals -> single-sample (closest-depth rule)
-//   SsrPass          screen-space reflections on reflective pixels (the seed's linear march)
 //   TonemapPass      HDR -> display RGBA8 (exposure, ACES fit, sRGB)
 //   PresentPass      copies the display image into the output framebuffer
 
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
-#include "render/settings.h"
 
 #include <glm/glm.hpp>
 
@@ -29,28 +27,6 @@ private:
     gl::Program mWithNormals =
         gl::Program::compute("msaa_resolve.comp", "#define WITH_NORMALS 1\n");
     gl::Program mColourDepth = gl::Program::compute("msaa_resolve.comp");
-};
-
-struct SsrParameters {
-    int maxSteps = 64;
-    float stepSize = 0.5f;
-    float thickness = 0.6f;
-    float maxDistance = 120.0f;
-    float edgeFade = 0.12f;
-    float facingFade = 0.3f;
-    float intensity = 1.0f;
-    float roughnessCutoff = 0.3f;
-    static SsrParameters fromSettings(const Settings& s);
-};
-
-class SsrPass {
-public:
-    ResourceId add(FrameGraph& graph, ResourceId colour, ResourceId depth,
-                   ResourceId normalRoughness, const glm::mat4& proj, const SsrParameters& params,
-                   const std::string& reason);
-
-private:
-    gl::Program mLinear = gl::Program::compute("ssr_linear.comp");
 };
 
 class TonemapPass {

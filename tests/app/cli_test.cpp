@@ -173,8 +173,8 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
             EXPECT_GE(p["ms"].get<double>(), 0.0);
         }
     }
-    EXPECT_EQ(ran,
-              (std::vector<std::string>{"forward", "msaa-resolve", "ssr", "tonemap", "present"}));
+    EXPECT_EQ(ran, (std::vector<std::string>{"forward", "msaa-resolve", "ssr-trace",
+                                             "ssr-composite", "tonemap", "present"}));
     std::size_t bytes = 0;
     for (const auto& t : f["targets"]) {
         bytes += t["bytes"].get<std::size_t>();

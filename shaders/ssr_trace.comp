@@ -1,0 +1,354 @@
+#version 450 core
+// Screen-space reflection rays, one per pixel of the reflection target (full or half
+// resolution). METHOD picks the march:
+//   1 linear  the seed's RLR: fixed view-space steps along the reflected ray, first hit wins
+//   2 refine  linear, then a binary search between the last miss and the first hit
+//   3 dda     perspective-correct screen-space DDA with pixel stride, jitter and thickness
+//             (McGuire & Mara, JCGT 3(4) 2014)
+//   4 hiz     traversal of a closest-depth mip pyramid: skip whole cells the ray passes in front
+//             of, descend where it might hit (Uludag, GPU Pro 5)
+// Writes the reflected colour and a confidence (hit x screen-edge fade x facing fade) in alpha;
+// with DEBUG_STEPS also the steps taken. A miss is confidence 0.
+#ifdef FRAGMENT
+// The same march as a fragment shader, kept to measure against the compute version.
+layout(location = 0) out vec4 oReflectionFragment;
+uniform ivec2 uOutSize;
+#else
+layout(local_size_x = 8, local_size_y = 8) in;
+#endif
+
+layout(binding = 0) uniform sampler2D uColour;          // what reflections show
+layout(binding = 1) uniform sampler2D uDepth;           // window depth the rays march against
+layout(binding = 2) uniform sampler2D uNormalRoughness; // view-space normal, roughness (2: none)
+layout(binding = 3) uniform sampler2D uOriginDepth;     // this frame's depth (ray origins)
+layout(binding = 4) uniform sampler2D uHiZ;             // closest depth, all mips (hiz only)
+#ifndef FRAGMENT
+layout(binding = 0, rgba16f) uniform writeonly image2D oReflection;
+#endif
+#ifdef DEBUG_STEPS
+layout(binding = 1, r32f) uniform writeonly image2D oSteps;
+#endif
+
+uniform mat4 uProj;
+uniform mat4 uInvProj;
+uniform mat4 uReproject; // this frame's view space -> the marched buffers' clip space
+uniform int uMaxSteps;
+uniform float uStepSize;  // linear/refine: metres per step
+uniform float uStride;    // dda: pixels per step
+uniform float uThickness; // metres
+uniform float uMaxDistance;
+uniform float uEdgeFade;
+uniform float uFacingFade;
+uniform float uRoughnessCutoff;
+uniform float uJitter; // 0..1 strength
+uniform int uFrame;
+uniform int uHiZLevels;
+
+ivec2 gFullSize;
+
+vec3 viewFromWindow(vec2 uv, float depth) {
+    vec4 v = uInvProj * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+    return v.xyz / v.w;
+}
+
+// View-space z (negative in front) of a window depth.
+float viewZ(float depth) {
+    vec4 v = uInvProj * vec4(0.0, 0.0, depth * 2.0 - 1.0, 1.0);
+    return v.z / v.w;
+}
+
+// The marched buffers' uv and window depth of a view-space point of this frame.
+vec3 toMarched(vec3 viewPos) {
+    vec4 c = uReproject * vec4(viewPos, 1.0);
+    return vec3(c.xy / c.w * 0.5 + 0.5, c.z / c.w * 0.5 + 0.5);
+}
+
+float sceneDepthAt(vec2 uv) {
+    ivec2 q = clamp(ivec2(uv * vec2(gFullSize)), ivec2(0), gFullSize - 1);
+    return texelFetch(uDepth, q, 0).r;
+}
+
+bool onScreen(vec2 uv) { return all(greaterThanEqual(uv, vec2(0.0))) && all(lessThan(uv, vec2(1.0))); }
+
+float interleavedGradientNoise(vec2 p) {
+    p += float(uFrame % 64) * vec2(5.588238);
+    return fract(52.9829189 * fract(dot(p, vec2(0.06711056, 0.00583715))));
+}
+
+// How far behind the visible surface at uv a view-space point is (> 0 behind), in metres.
+float behindSurface(vec3 viewPos, vec2 uv) {
+    float d = sceneDepthAt(uv);
+    if (d >= 1.0) {
+        return -1e30; // sky: nothing to hit
+    }
+    vec3 marched = toMarched(viewPos);
+    return viewZ(d) - viewZ(clamp(marched.z, 0.0, 1.0));
+}
+
+struct Hit {
+    bool found;
+    vec2 uv;
+    float steps;
+};
+
+Hit marchLinear(vec3 origin, vec3 dir, float jitter) {
+    Hit h = Hit(false, vec2(0.0), 0.0);
+    float step = max(uStepSize, 1e-3);
+    int steps = min(uMaxSteps, int(uMaxDistance / step) + 1);
+    float prevT = 0.0;
+    for (int i = 0; i < steps; ++i) {
+        float t = step * (float(i) + jitter + 1.0);
+        vec3 q = origin + dir * t;
+        h.steps = float(i + 1);
+        if (q.z >= -1e-4) {
+            break; // crossed the eye plane
+        }
+        vec2 uv = toMarched(q).xy;
+        if (!onScreen(uv)) {
+            break;
+        }
+        float behind = behindSurface(q, uv);
+        if (behind > 0.0 && behind < uThickness) {
+#if METHOD == 2
+            float lo = prevT;
+            float hi = t;
+            for (int b = 0; b < 8; ++b) {
+                float mid = 0.5 * (lo + hi);
+                vec3 m = origin + dir * mid;
+                vec2 muv = toMarched(m).xy;
+                float mb = behindSurface(m, muv);
+                if (mb > 0.0 && mb < uThickness) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            uv = toMarched(origin + dir * hi).xy;
+            h.steps += 8.0;
+#endif
+            h.found = true;
+            h.uv = uv;
+            return h;
+        }
+        prevT = t;
+    }
+    return h;
+}
+
+Hit marchDda(vec3 origin, vec3 dir, float jitter) {
+    Hit h = Hit(false, vec2(0.0), 0.0);
+    // Clip the ray at the near plane (view z = -near), found from the projection.
+    float nearZ = viewZ(0.0);
+    float rayLength = (origin.z + dir.z * uMaxDistance) > nearZ ? (nearZ - origin.z) / dir.z
+                                                                 : uMaxDistance;
+    vec3 end = origin + dir * max(rayLength, 1e-4);
+    vec2 size = vec2(gFullSize);
+    vec4 h0 = uReproject * vec4(origin, 1.0);
+    vec4 h1 = uReproject * vec4(end, 1.0);
+    float k0 = 1.0 / h0.w;
+    float k1 = 1.0 / h1.w;
+    vec3 q0 = origin * k0;
+    vec3 q1 = end * k1;
+    vec2 p0 = (h0.xy * k0 * 0.5 + 0.5) * size;
+    vec2 p1 = (h1.xy * k1 * 0.5 + 0.5) * size;
+    // Clip the screen-space segment to the image so the loop never walks off it.
+    vec2 dp = p1 - p0;
+    float tEnd = 1.0;
+    for (int axis = 0; axis < 2; ++axis) {
+        if (dp[axis] > 1e-6) {
+            tEnd = min(tEnd, (size[axis] - 0.5 - p0[axis]) / dp[axis]);
+        } else if (dp[axis] < -1e-6) {
+            tEnd = min(tEnd, (0.5 - p0[axis]) / dp[axis]);
+        }
+    }
+    tEnd = clamp(tEnd, 0.0, 1.0);
+    p1 = p0 + dp * tEnd;
+    q1 = mix(q0, q1, tEnd);
+    k1 = mix(k0, k1, tEnd);
+    if (dot(p1 - p0, p1 - p0) < 1e-4) {
+        p1 += vec2(0.01);
+    }
+    vec2 delta = p1 - p0;
+    bool permute = abs(delta.x) < abs(delta.y);
+    if (permute) {
+        delta = delta.yx;
+        p0 = p0.yx;
+        p1 = p1.yx;
+    }
+    float stepDir = sign(delta.x);
+    float invdx = stepDir / delta.x;
+    vec3 dq = (q1 - q0) * invdx;
+    float dk = (k1 - k0) * invdx;
+    vec2 dP = vec2(stepDir, delta.y * invdx);
+    float stride = max(uStride, 1.0);
+    dP *= stride;
+    dq *= stride;
+    dk *= stride;
+    vec2 p = p0 + dP * jitter;
+    float qz = q0.z + dq.z * jitter;
+    float k = k0 + dk * jitter;
+    float endX = p1.x * stepDir;
+    float prevZ = origin.z;
+    for (int i = 0; i < uMaxSteps && p.x * stepDir <= endX; ++i) {
+        float rayZMin = prevZ;
+        float rayZMax = (dq.z * 0.5 + qz) / (dk * 0.5 + k);
+        prevZ = rayZMax;
+        if (rayZMin > rayZMax) {
+            float t = rayZMin;
+            rayZMin = rayZMax;
+            rayZMax = t;
+        }
+        vec2 pixel = permute ? p.yx : p;
+        h.steps = float(i + 1);
+        float d = texelFetch(uDepth, clamp(ivec2(pixel), ivec2(0), gFullSize - 1), 0).r;
+        if (d < 1.0) {
+            float sceneZ = viewZ(d);
+            // Hit when the ray's depth span over this step overlaps [scene - thickness, scene].
+            if (rayZMin <= sceneZ && rayZMax >= sceneZ - uThickness) {
+                h.found = true;
+                h.uv = pixel / size;
+                return h;
+            }
+        }
+        p += dP;
+        qz += dq.z;
+        k += dk;
+    }
+    return h;
+}
+
+Hit marchHiZ(vec3 origin, vec3 dir) {
+    Hit h = Hit(false, vec2(0.0), 0.0);
+    float nearZ = viewZ(0.0);
+    float rayLength = (origin.z + dir.z * uMaxDistance) > nearZ ? (nearZ - origin.z) / dir.z
+                                                                 : uMaxDistance;
+    vec3 s = toMarched(origin);
+    vec3 e = toMarched(origin + dir * max(rayLength, 1e-4));
+    vec3 d = e - s; // window depth is affine in screen space: the ray is a line in (uv, z)
+    vec2 size = vec2(gFullSize);
+    // Clip to the screen.
+    float tMax = 1.0;
+    for (int axis = 0; axis < 2; ++axis) {
+        if (d[axis] > 1e-9) {
+            tMax = min(tMax, (1.0 - s[axis]) / d[axis]);
+        } else if (d[axis] < -1e-9) {
+            tMax = min(tMax, -s[axis] / d[axis]);
+        }
+    }
+    int level = 0;
+    // Leave the origin pixel first, so the surface the ray starts on is not its own hit.
+    float pixelT = 1.5 / max(length(d.xy * size), 1e-6);
+    float t = pixelT;
+    for (int i = 0; i < uMaxSteps && t < tMax && level >= 0; ++i) {
+        h.steps = float(i + 1);
+        vec3 pos = s + d * t;
+        vec2 cellCount = max(floor(size / exp2(float(level))), vec2(1.0));
+        vec2 cell = floor(pos.xy * cellCount);
+        float minDepth = texelFetch(uHiZ, ivec2(cell), level).r;
+        // t at which the ray leaves this cell.
+        vec2 boundary = (cell + step(0.0, d.xy)) / cellCount;
+        vec2 tCell = vec2(1e30);
+        for (int axis = 0; axis < 2; ++axis) {
+            if (abs(d[axis]) > 1e-12) {
+                tCell[axis] = (boundary[axis] - s[axis]) / d[axis];
+            }
+        }
+        float tExit = min(tCell.x, tCell.y) + 1e-5 / max(cellCount.x, cellCount.y);
+        if (pos.z < minDepth) {
+            // In front of everything in the cell: does it dip below the closest depth inside it?
+            float tDepth = d.z > 0.0 ? (minDepth - s.z) / d.z : 1e30;
+            if (tDepth < tExit) {
+                t = max(t, tDepth);
+                level = max(level - 1, 0);
+                if (level == 0 && tDepth < tExit) {
+                    // At the finest level, reaching the depth inside the cell is a candidate.
+                    vec3 hp = s + d * t;
+                    float behind = viewZ(sceneDepthAt(hp.xy)) - viewZ(clamp(hp.z, 0.0, 1.0));
+                    if (behind >= -1e-3 && behind < uThickness) {
+                        h.found = true;
+                        h.uv = hp.xy;
+                        return h;
+                    }
+                    t = tExit;
+                }
+            } else {
+                t = tExit;
+                level = min(level + 1, uHiZLevels - 1);
+            }
+        } else if (level == 0) {
+            // Behind the closest surface of the pixel: a hit if not too far behind it.
+            float behind = viewZ(minDepth >= 1.0 ? 1.0 : minDepth) - viewZ(clamp(pos.z, 0.0, 1.0));
+            if (minDepth < 1.0 && behind < uThickness) {
+                h.found = true;
+                h.uv = pos.xy;
+                return h;
+            }
+            t = tExit; // passed behind a thin object: keep going
+        } else {
+            level -= 1;
+        }
+    }
+    return h;
+}
+
+void main() {
+#ifdef FRAGMENT
+    ivec2 p = ivec2(gl_FragCoord.xy);
+    ivec2 outSize = uOutSize;
+#else
+    ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 outSize = imageSize(oReflection);
+    if (any(greaterThanEqual(p, outSize))) {
+        return;
+    }
+#endif
+    gFullSize = textureSize(uDepth, 0);
+    vec2 uv = (vec2(p) + 0.5) / vec2(outSize);
+    ivec2 fp = clamp(ivec2(uv * vec2(textureSize(uOriginDepth, 0))), ivec2(0),
+                     textureSize(uOriginDepth, 0) - 1);
+    vec4 nr = texelFetch(uNormalRoughness, fp, 0);
+    float depth = texelFetch(uOriginDepth, fp, 0).r;
+    vec4 result = vec4(0.0);
+    float steps = 0.0;
+    if (nr.w < uRoughnessCutoff && depth < 1.0) {
+        vec3 origin = viewFromWindow(uv, depth);
+        vec3 v = normalize(origin);
+        vec3 n = normalize(nr.xyz);
+        vec3 r = normalize(reflect(v, n));
+        // View space looks down -Z: r.z > 0 heads back toward the camera.
+        float facing = 1.0 - smoothstep(0.0, max(uFacingFade, 1e-4), r.z);
+        if (facing > 0.0) {
+            float jitter = uJitter * interleavedGradientNoise(vec2(p));
+            // Start a hair off the surface so it does not hit itself.
+            origin += n * 0.01;
+#if METHOD == 1 || METHOD == 2
+            Hit hit = marchLinear(origin, r, jitter);
+#elif METHOD == 3
+            Hit hit = marchDda(origin, r, jitter);
+#else
+            Hit hit = marchHiZ(origin, r);
+#endif
+            steps = hit.steps;
+            if (hit.found) {
+                vec2 edge = min(hit.uv, 1.0 - hit.uv);
+                float fade = uEdgeFade > 0.0 ? clamp(min(edge.x, edge.y) / uEdgeFade, 0.0, 1.0)
+                                             : 1.0;
+                vec3 c = textureLod(uColour, hit.uv, 0.0).rgb;
+                float confidence = fade * facing;
+                if (any(isnan(c)) || any(isinf(c))) {
+                    confidence = 0.0;
+                    c = vec3(0.0);
+                }
+                result = vec4(c, confidence);
+            }
+        }
+    }
+#ifdef FRAGMENT
+    oReflectionFragment = result;
+#else
+    imageStore(oReflection, p, result);
+#endif
+#ifdef DEBUG_STEPS
+    imageStore(oSteps, p, vec4(steps / float(max(uMaxSteps, 1))));
+#endif
+}
