@@ -21,6 +21,7 @@ add_library(cliphud_render STATIC
     passes/forward_pass.cpp
     passes/screen_passes.cpp
     passes/ssr_pass.cpp
+    scene/animation.cpp
     scene/default_scene.cpp
     scene/gltf_import.cpp
     scene/gpu_scene.cpp
