@@ -23,12 +23,23 @@ add_library(cliphud_render STATIC
     passes/ssr_pass.cpp
     scene/animation.cpp
     scene/default_scene.cpp
+    scene/gltf_accessor.cpp
+    scene/gltf_animation.cpp
+    scene/gltf_camera.cpp
+    scene/gltf_context.cpp
+    scene/gltf_extras.cpp
+    scene/gltf_glb.cpp
+    scene/gltf_image.cpp
     scene/gltf_import.cpp
+    scene/gltf_light.cpp
+    scene/gltf_material.cpp
+    scene/gltf_mesh.cpp
+    scene/gltf_node.cpp
     scene/gpu_scene.cpp
     scene/scene.cpp
 )
 target_include_directories(cliphud_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cliphud_render
     PUBLIC glm::glm PkgConfig::EPOXY
-    PRIVATE cliphud_shaders TinyGLTF::TinyGLTF)
+    PRIVATE cliphud_shaders TinyGLTF::TinyGLTF PkgConfig::STB nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_render)

@@ -3,6 +3,8 @@
 // children following an animated parent.
 
 #include "render/scene/animation.h"
+#include "render/scene/gltf_import.h"
+#include "tests/support/gltf_samples.h"
 
 #include <gtest/gtest.h>
 
@@ -207,6 +209,27 @@ TEST(Animation, EveryAnimationPlaysOnItsOwnLoop) {
     animateScene(scene, 1.5f, true); // car: 1.5 of 2 s; lift: 0.5 of 1 s
     EXPECT_NEAR(scene.nodes[0].translation.x, 1.5f, kEps);
     EXPECT_NEAR(scene.nodes[1].scale.y, 2.0f, kEps);
+}
+
+TEST(Animation, ImportedAnimationMovesItsNode) {
+    GltfBuilder b;
+    int in = b.addFloats({0.0f, 1.0f}, "SCALAR");
+    int out = b.addFloats({0, 0, 0, 0, 0, -10}, "VEC3");
+    b.add("nodes", {{"name", "car"}});
+    b.addRootNode({{"name", "road"}, {"translation", {100, 0, 0}}, {"children", {0}}});
+    b.add("animations",
+          {{"samplers", {{{"input", in}, {"output", out}}}},
+           {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}}});
+    std::string text = b.gltf().dump();
+    GltfSource src;
+    src.displayName = "drive.gltf";
+    src.bytes.assign(text.begin(), text.end());
+    Scene scene = importGltf(src);
+    animateScene(scene, 0.25f);
+    ASSERT_EQ(scene.nodes[1].name, "car");
+    glm::vec3 at = glm::vec3(scene.nodes[1].world[3]);
+    EXPECT_NEAR(at.x, 100.0f, kEps);
+    EXPECT_NEAR(at.z, -2.5f, kEps);
 }
 
 } // namespace

@@ -1,0 +1,54 @@
+#pragma once
+// Typed reads out of glTF accessors (internal to render/scene). Before a single element is read
+// or allocated, the accessor, its buffer view and its buffer are checked to exist and to hold
+// every byte the accessor claims; the output size is then taken from the decode budget. Float
+// data must be finite; normalised integers are converted as the glTF spec defines.
+//
+// `what` names the use in messages: "POSITION accessor 3 ...".
+
+#include "render/scene/gltf_context.h"
+
+#include <tiny_gltf.h>
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace cliphud::gltf {
+
+// Where an accessor's elements live, checked to be inside its buffer.
+struct AccessorView {
+    const unsigned char* data = nullptr;
+    std::size_t stride = 0;
+    std::size_t count = 0;
+    int componentType = 0;
+    bool normalized = false;
+    const unsigned char* element(std::size_t i) const { return data + i * stride; }
+};
+
+// `components`: the element's number of components the use requires (1 for SCALAR, ...).
+AccessorView viewAccessor(const ImportContext& ctx, const tinygltf::Model& model, int index,
+                          int components, const char* what);
+
+// Float elements only (POSITION, NORMAL, TANGENT, animation times and vec3 outputs).
+std::vector<float> readScalars(ImportContext& ctx, const tinygltf::Model& model, int index,
+                               const char* what);
+std::vector<glm::vec3> readVec3(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                const char* what);
+std::vector<glm::vec4> readVec4(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                const char* what);
+
+// TEXCOORD_n: floats, or normalised unsigned bytes or shorts.
+std::vector<glm::vec2> readTexCoords(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                     const char* what);
+
+// Rotation keyframes: floats, or normalised (signed or unsigned) bytes or shorts; (x, y, z, w).
+std::vector<glm::vec4> readQuaternions(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                       const char* what);
+
+// Unsigned byte, short or int indices, each checked to be below `vertexCount`.
+std::vector<std::uint32_t> readIndices(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                       std::size_t vertexCount);
+
+} // namespace cliphud::gltf

@@ -1,0 +1,155 @@
+#include "render/scene/gltf_animation.h"
+
+#include "render/scene/gltf_accessor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace cliphud::gltf {
+namespace {
+
+AnimationSampler importSampler(ImportContext& ctx, const tinygltf::Model& model,
+                               const tinygltf::AnimationSampler& src, AnimationPath path,
+                               const std::string& where) {
+    AnimationSampler out;
+    if (src.interpolation == "LINEAR") {
+        out.interpolation = Interpolation::Linear;
+    } else if (src.interpolation == "STEP") {
+        out.interpolation = Interpolation::Step;
+    } else if (src.interpolation == "CUBICSPLINE") {
+        out.interpolation = Interpolation::CubicSpline;
+    } else {
+        ctx.fail(where + " has interpolation '" + src.interpolation +
+                 "'; expected LINEAR, STEP or CUBICSPLINE");
+    }
+    out.times = readScalars(ctx, model, src.input, "animation input");
+    if (out.times.empty()) {
+        ctx.fail(where + " has no keyframes");
+    }
+    if (out.times[0] < 0.0f) {
+        ctx.fail(where + " starts at a negative time (" + std::to_string(out.times[0]) + " s)");
+    }
+    for (std::size_t k = 1; k < out.times.size(); ++k) {
+        if (!(out.times[k] > out.times[k - 1])) {
+            ctx.fail(where + " key " + std::to_string(k) + " at " + std::to_string(out.times[k]) +
+                     " s does not come after key " + std::to_string(k - 1) + " at " +
+                     std::to_string(out.times[k - 1]) + " s; times must strictly increase");
+        }
+    }
+    bool cubic = out.interpolation == Interpolation::CubicSpline;
+    if (path == AnimationPath::Rotation) {
+        out.values = readQuaternions(ctx, model, src.output, "animation output");
+    } else {
+        std::vector<glm::vec3> v = readVec3(ctx, model, src.output, "animation output");
+        ctx.reserveDecoded(v.size() * sizeof(glm::vec4), where);
+        out.values.reserve(v.size());
+        for (const glm::vec3& x : v) {
+            out.values.emplace_back(x, 0.0f);
+        }
+    }
+    std::size_t perKey = cubic ? 3 : 1;
+    if (out.values.size() != out.times.size() * perKey) {
+        ctx.fail(where + " has " + std::to_string(out.values.size()) + " output values for " +
+                 std::to_string(out.times.size()) + " keys; " + src.interpolation + " needs " +
+                 std::to_string(perKey) + " per key");
+    }
+    if (path == AnimationPath::Rotation) {
+        // Tangents are derivatives, not orientations: only the key values are unit quaternions.
+        for (std::size_t k = 0; k < out.times.size(); ++k) {
+            glm::vec4& q = out.values[k * perKey + (cubic ? 1 : 0)];
+            float len = glm::length(q);
+            if (!(len > 1e-6f) || !std::isfinite(len)) {
+                ctx.fail(where + " rotation key " + std::to_string(k) +
+                         " cannot be normalised to a unit quaternion");
+            }
+            q /= len;
+        }
+    }
+    return out;
+}
+
+bool pathOf(const std::string& name, AnimationPath& path) {
+    if (name == "translation") {
+        path = AnimationPath::Translation;
+    } else if (name == "rotation") {
+        path = AnimationPath::Rotation;
+    } else if (name == "scale") {
+        path = AnimationPath::Scale;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+Animation importAnimation(ImportContext& ctx, const tinygltf::Model& model, std::size_t index,
+                          const std::vector<int>& nodeMap, const std::vector<Node>& nodes) {
+    const tinygltf::Animation& src = model.animations[index];
+    std::string where = describe("animation", index, src.name);
+    Animation anim;
+    anim.name = src.name;
+    // A glTF sampler may serve several channels; it is converted once per kind of output.
+    std::map<std::pair<int, bool>, int> converted;
+    for (std::size_t c = 0; c < src.channels.size(); ++c) {
+        const tinygltf::AnimationChannel& ch = src.channels[c];
+        std::string cw = where + " channel " + std::to_string(c);
+        if (ch.sampler < 0 || std::size_t(ch.sampler) >= src.samplers.size()) {
+            ctx.fail(cw + " refers to missing sampler " + std::to_string(ch.sampler));
+        }
+        AnimationPath path;
+        if (!pathOf(ch.target_path, path)) {
+            ctx.warnOnce("anim-path", cw + " animates '" + ch.target_path +
+                                          "', which is not supported; skipped");
+            continue;
+        }
+        if (ch.target_node < 0) {
+            ctx.warnOnce("anim-no-node", cw + " has no target node; skipped");
+            continue;
+        }
+        if (std::size_t(ch.target_node) >= model.nodes.size()) {
+            ctx.fail(cw + " targets missing node " + std::to_string(ch.target_node));
+        }
+        int node = nodeMap[std::size_t(ch.target_node)];
+        std::string nodeName = describe("node", std::size_t(ch.target_node),
+                                        model.nodes[std::size_t(ch.target_node)].name);
+        if (node < 0) {
+            ctx.warnOnce("anim-outside", cw + " targets " + nodeName +
+                                             ", which is not in the default scene; skipped");
+            continue;
+        }
+        if (nodes[std::size_t(node)].hasMatrix) {
+            ctx.warnOnce("anim-matrix", cw + " targets " + nodeName +
+                                            ", which has a matrix and cannot be animated; skipped");
+            continue;
+        }
+        auto key = std::make_pair(ch.sampler, path == AnimationPath::Rotation);
+        auto it = converted.find(key);
+        if (it == converted.end()) {
+            std::string sw = where + " sampler " + std::to_string(ch.sampler);
+            anim.samplers.push_back(
+                importSampler(ctx, model, src.samplers[std::size_t(ch.sampler)], path, sw));
+            anim.duration = std::max(anim.duration, anim.samplers.back().times.back());
+            it = converted.emplace(key, int(anim.samplers.size()) - 1).first;
+        }
+        AnimationChannel channel;
+        channel.sampler = it->second;
+        channel.node = node;
+        channel.path = path;
+        anim.channels.push_back(channel);
+    }
+    return anim;
+}
+
+} // namespace
+
+std::vector<Animation> importAnimations(ImportContext& ctx, const tinygltf::Model& model,
+                                        const std::vector<int>& nodeMap,
+                                        const std::vector<Node>& nodes) {
+    std::vector<Animation> out;
+    for (std::size_t i = 0; i < model.animations.size(); ++i) {
+        out.push_back(importAnimation(ctx, model, i, nodeMap, nodes));
+    }
+    return out;
+}
+
+} // namespace cliphud::gltf

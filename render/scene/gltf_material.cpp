@@ -1,0 +1,246 @@
+#include "render/scene/gltf_material.h"
+
+#include "render/scene/gltf_extras.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace cliphud::gltf {
+namespace {
+
+constexpr double kMaxFloat = double(std::numeric_limits<float>::max());
+
+bool finiteFloat(double v) {
+    return std::isfinite(v) && std::fabs(v) <= kMaxFloat;
+}
+
+// A number member of a tinygltf object value; false when absent, fails when not a number.
+bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                  const std::string& where, double& out) {
+    if (!object.Has(key)) {
+        return false;
+    }
+    const tinygltf::Value& v = object.Get(key);
+    if (!v.IsNumber() || !finiteFloat(v.GetNumberAsDouble())) {
+        ctx.fail(where + " " + key + " must be a finite number");
+    }
+    out = v.GetNumberAsDouble();
+    return true;
+}
+
+bool vec2Member(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                const std::string& where, glm::vec2& out) {
+    if (!object.Has(key)) {
+        return false;
+    }
+    const tinygltf::Value& v = object.Get(key);
+    bool ok = v.IsArray() && v.ArrayLen() == 2;
+    for (int i = 0; ok && i < 2; ++i) {
+        ok = v.Get(i).IsNumber() && finiteFloat(v.Get(i).GetNumberAsDouble());
+        out[i] = ok ? float(v.Get(i).GetNumberAsDouble()) : 0.0f;
+    }
+    if (!ok) {
+        ctx.fail(where + " " + key + " must be two finite numbers");
+    }
+    return true;
+}
+
+const char* unsupportedImageExtension(const tinygltf::Texture& texture) {
+    for (const char* ext : {"EXT_texture_webp", "KHR_texture_basisu", "MSFT_texture_dds"}) {
+        if (texture.extensions.count(ext) != 0) {
+            return ext;
+        }
+    }
+    return nullptr;
+}
+
+TextureRef textureRef(const ImportContext& ctx, const tinygltf::Model& model, int index,
+                      int texCoord, const tinygltf::ExtensionMap& extensions,
+                      const std::string& where) {
+    TextureRef ref;
+    if (index == -1) {
+        return ref;
+    }
+    if (index < 0 || std::size_t(index) >= model.textures.size()) {
+        ctx.fail(where + " refers to missing texture " + std::to_string(index));
+    }
+    const tinygltf::Texture& texture = model.textures[std::size_t(index)];
+    std::string textureName = describe("texture", std::size_t(index), texture.name);
+    if (texture.source == -1) {
+        const char* ext = unsupportedImageExtension(texture);
+        ctx.fail(
+            textureName + " has no PNG or JPEG source" +
+            (ext ? std::string(" (its image comes through ") + ext + ", which is not supported)"
+                 : std::string()));
+    }
+    if (texture.source < 0 || std::size_t(texture.source) >= model.images.size()) {
+        ctx.fail(textureName + " refers to missing image " + std::to_string(texture.source));
+    }
+    if (texture.sampler < -1 || texture.sampler >= int(model.samplers.size())) {
+        ctx.fail(textureName + " refers to missing sampler " + std::to_string(texture.sampler));
+    }
+    ref.image = texture.source;
+    ref.sampler = texture.sampler;
+    ref.texCoord = texCoord;
+    auto transform = extensions.find("KHR_texture_transform");
+    if (transform != extensions.end() && transform->second.IsObject()) {
+        const tinygltf::Value& t = transform->second;
+        std::string tw = where + " KHR_texture_transform";
+        vec2Member(ctx, t, "offset", tw, ref.offset);
+        vec2Member(ctx, t, "scale", tw, ref.scale);
+        double rotation = 0.0;
+        if (numberMember(ctx, t, "rotation", tw, rotation)) {
+            ref.rotation = float(rotation);
+        }
+        double set = 0.0;
+        if (numberMember(ctx, t, "texCoord", tw, set)) {
+            if (set != std::floor(set)) {
+                ctx.fail(tw + " texCoord must be an integer");
+            }
+            ref.texCoord = int(std::clamp(set, -1.0, 1e6));
+        }
+    }
+    if (ref.texCoord != 0 && ref.texCoord != 1) {
+        ctx.fail(where + " uses TEXCOORD_" + std::to_string(ref.texCoord) +
+                 "; only TEXCOORD_0 and TEXCOORD_1 are supported");
+    }
+    return ref;
+}
+
+float clampedFactor(ImportContext& ctx, double value, const std::string& where, const char* name) {
+    if (!finiteFloat(value)) {
+        ctx.fail(where + " has a non-finite " + name);
+    }
+    if (value < 0.0 || value > 1.0) {
+        ctx.warnOnce("factor-range", where + " has " + name + " " + std::to_string(value) +
+                                         " outside [0, 1]; clamped");
+    }
+    return float(std::clamp(value, 0.0, 1.0));
+}
+
+Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::size_t index) {
+    const tinygltf::Material& m = model.materials[index];
+    std::string where = describe("material", index, m.name);
+    Material mat;
+    mat.name = m.name;
+    const tinygltf::PbrMetallicRoughness& pbr = m.pbrMetallicRoughness;
+    if (pbr.baseColorFactor.size() != 4) {
+        ctx.fail(where + " has a baseColorFactor of " + std::to_string(pbr.baseColorFactor.size()) +
+                 " values, expected 4");
+    }
+    for (int c = 0; c < 4; ++c) {
+        mat.baseColor[c] =
+            clampedFactor(ctx, pbr.baseColorFactor[std::size_t(c)], where, "baseColorFactor");
+    }
+    mat.metallic = clampedFactor(ctx, pbr.metallicFactor, where, "metallicFactor");
+    mat.roughness = clampedFactor(ctx, pbr.roughnessFactor, where, "roughnessFactor");
+    if (!m.emissiveFactor.empty()) {
+        if (m.emissiveFactor.size() != 3) {
+            ctx.fail(where + " has an emissiveFactor of " +
+                     std::to_string(m.emissiveFactor.size()) + " values, expected 3");
+        }
+        for (int c = 0; c < 3; ++c) {
+            mat.emissive[c] =
+                clampedFactor(ctx, m.emissiveFactor[std::size_t(c)], where, "emissiveFactor");
+        }
+    }
+    auto strength = m.extensions.find("KHR_materials_emissive_strength");
+    if (strength != m.extensions.end() && strength->second.IsObject()) {
+        double s = 1.0;
+        if (numberMember(ctx, strength->second, "emissiveStrength",
+                         where + " KHR_materials_emissive_strength", s)) {
+            if (s < 0.0) {
+                ctx.fail(where + " has a negative emissiveStrength");
+            }
+            mat.emissiveStrength = float(s);
+        }
+    }
+
+    mat.baseColorTexture =
+        textureRef(ctx, model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+                   pbr.baseColorTexture.extensions, where + " baseColorTexture");
+    mat.metallicRoughnessTexture = textureRef(
+        ctx, model, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+        pbr.metallicRoughnessTexture.extensions, where + " metallicRoughnessTexture");
+    mat.normalTexture = textureRef(ctx, model, m.normalTexture.index, m.normalTexture.texCoord,
+                                   m.normalTexture.extensions, where + " normalTexture");
+    if (!finiteFloat(m.normalTexture.scale)) {
+        ctx.fail(where + " has a non-finite normalTexture scale");
+    }
+    mat.normalScale = float(m.normalTexture.scale);
+    mat.occlusionTexture =
+        textureRef(ctx, model, m.occlusionTexture.index, m.occlusionTexture.texCoord,
+                   m.occlusionTexture.extensions, where + " occlusionTexture");
+    mat.occlusionStrength =
+        clampedFactor(ctx, m.occlusionTexture.strength, where, "occlusionTexture strength");
+    mat.emissiveTexture =
+        textureRef(ctx, model, m.emissiveTexture.index, m.emissiveTexture.texCoord,
+                   m.emissiveTexture.extensions, where + " emissiveTexture");
+
+    if (m.alphaMode == "OPAQUE") {
+        mat.alphaMode = AlphaMode::Opaque;
+    } else if (m.alphaMode == "MASK") {
+        mat.alphaMode = AlphaMode::Mask;
+    } else if (m.alphaMode == "BLEND") {
+        mat.alphaMode = AlphaMode::Blend;
+    } else {
+        ctx.fail(where + " has alphaMode '" + m.alphaMode + "'; expected OPAQUE, MASK or BLEND");
+    }
+    if (!finiteFloat(m.alphaCutoff) || m.alphaCutoff < 0.0) {
+        ctx.fail(where + " has an alphaCutoff that is not a finite number >= 0");
+    }
+    mat.alphaCutoff = float(m.alphaCutoff);
+    mat.doubleSided = m.doubleSided;
+    mat.reflective = readMaterialReflective(ctx, m.extras_json_string, where);
+    return mat;
+}
+
+bool oneOf(int value, std::initializer_list<int> allowed) {
+    return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
+}
+
+} // namespace
+
+std::vector<SamplerInfo> importSamplers(const ImportContext& ctx, const tinygltf::Model& model) {
+    std::vector<SamplerInfo> out;
+    for (std::size_t i = 0; i < model.samplers.size(); ++i) {
+        const tinygltf::Sampler& s = model.samplers[i];
+        std::string where = describe("sampler", i, s.name);
+        if (!oneOf(s.magFilter,
+                   {-1, TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR})) {
+            ctx.fail(where + " has an invalid magFilter " + std::to_string(s.magFilter));
+        }
+        if (!oneOf(s.minFilter,
+                   {-1, TINYGLTF_TEXTURE_FILTER_NEAREST, TINYGLTF_TEXTURE_FILTER_LINEAR,
+                    TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST,
+                    TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST,
+                    TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR,
+                    TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR})) {
+            ctx.fail(where + " has an invalid minFilter " + std::to_string(s.minFilter));
+        }
+        for (int wrap : {s.wrapS, s.wrapT}) {
+            if (!oneOf(wrap, {TINYGLTF_TEXTURE_WRAP_REPEAT, TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE,
+                              TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT})) {
+                ctx.fail(where + " has an invalid wrap mode " + std::to_string(wrap));
+            }
+        }
+        SamplerInfo info;
+        info.magFilter = s.magFilter < 0 ? 0 : s.magFilter;
+        info.minFilter = s.minFilter < 0 ? 0 : s.minFilter;
+        info.wrapS = s.wrapS;
+        info.wrapT = s.wrapT;
+        out.push_back(info);
+    }
+    return out;
+}
+
+std::vector<Material> importMaterials(ImportContext& ctx, const tinygltf::Model& model) {
+    std::vector<Material> out;
+    for (std::size_t i = 0; i < model.materials.size(); ++i) {
+        out.push_back(importMaterial(ctx, model, i));
+    }
+    return out;
+}
+
+} // namespace cliphud::gltf

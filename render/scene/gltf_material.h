@@ -1,0 +1,25 @@
+#pragma once
+// glTF samplers and metallic-roughness materials (internal to render/scene).
+//
+// A material's five textures resolve through glTF's texture objects straight to Scene::images
+// and Scene::samplers (glTF image i is Scene image i, sampler j is Scene sampler j), with their
+// texCoord set and KHR_texture_transform (offset, rotation, scale, and the texCoord override).
+// KHR_materials_emissive_strength, alpha modes, double-sidedness and our extras
+// {"cliphud": {"reflective": bool}} are read too. Factors must be finite; those that glTF
+// bounds to [0, 1] are clamped there with a warning. Only TEXCOORD_0 and TEXCOORD_1 exist in
+// Vertex, so a texture on any other set is an error.
+
+#include "render/scene/gltf_context.h"
+#include "render/scene/scene.h"
+
+#include <tiny_gltf.h>
+
+#include <vector>
+
+namespace cliphud::gltf {
+
+std::vector<SamplerInfo> importSamplers(const ImportContext& ctx, const tinygltf::Model& model);
+
+std::vector<Material> importMaterials(ImportContext& ctx, const tinygltf::Model& model);
+
+} // namespace cliphud::gltf

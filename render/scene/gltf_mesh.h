@@ -1,0 +1,23 @@
+#pragma once
+// glTF meshes to Scene meshes (internal to render/scene).
+//
+// Every primitive keeps its glTF order. TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN all become
+// PrimitiveMode::Triangles with an index list (strips and fans are unrolled with the winding
+// the glTF spec gives, degenerate triangles dropped). POINTS stay PrimitiveMode::Points and
+// LINES, LINE_STRIP and LINE_LOOP become PrimitiveMode::Lines with an index pair per segment;
+// they are not triangles, and the file gets one warning naming the first such mesh and mode.
+//
+// Attributes: POSITION (required), NORMAL (computed from the faces where missing or zero),
+// TANGENT (sets Primitive::hasTangents; w is made exactly +1 or -1), TEXCOORD_0 and TEXCOORD_1.
+// Morph targets are ignored with a warning.
+
+#include "render/scene/gltf_context.h"
+#include "render/scene/scene.h"
+
+#include <tiny_gltf.h>
+
+namespace cliphud::gltf {
+
+Mesh importMesh(ImportContext& ctx, const tinygltf::Model& model, std::size_t meshIndex);
+
+} // namespace cliphud::gltf

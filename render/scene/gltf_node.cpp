@@ -1,0 +1,157 @@
+#include "render/scene/gltf_node.h"
+
+#include "render/scene/gltf_extras.h"
+#include "render/scene/gltf_light.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace cliphud::gltf {
+namespace {
+
+// Fills the node's TRS (or its matrix), refusing non-finite values.
+void readNodeTransform(const ImportContext& ctx, const tinygltf::Node& src,
+                       const std::string& where, Node& node) {
+    auto finite = [&](const std::vector<double>& v, const char* what) {
+        for (double d : v) {
+            if (!std::isfinite(d) || std::fabs(d) > double(std::numeric_limits<float>::max())) {
+                ctx.fail(where + " has a non-finite " + what);
+            }
+        }
+    };
+    if (!src.matrix.empty()) {
+        if (src.matrix.size() != 16) {
+            ctx.fail(where + " has a matrix of " + std::to_string(src.matrix.size()) +
+                     " values, expected 16");
+        }
+        finite(src.matrix, "matrix");
+        for (int i = 0; i < 16; ++i) {
+            glm::value_ptr(node.local)[i] = float(src.matrix[std::size_t(i)]);
+        }
+        node.hasMatrix = true;
+        return;
+    }
+    if (!src.translation.empty()) {
+        if (src.translation.size() != 3) {
+            ctx.fail(where + " has a translation of " + std::to_string(src.translation.size()) +
+                     " values, expected 3");
+        }
+        finite(src.translation, "translation");
+        node.translation = glm::vec3(float(src.translation[0]), float(src.translation[1]),
+                                     float(src.translation[2]));
+    }
+    if (!src.rotation.empty()) {
+        if (src.rotation.size() != 4) {
+            ctx.fail(where + " has a rotation of " + std::to_string(src.rotation.size()) +
+                     " values, expected 4");
+        }
+        finite(src.rotation, "rotation");
+        glm::quat q(float(src.rotation[3]), float(src.rotation[0]), float(src.rotation[1]),
+                    float(src.rotation[2]));
+        float len = glm::length(q);
+        if (!(len > 1e-6f) || !std::isfinite(len)) {
+            ctx.fail(where + " has a rotation quaternion that cannot be normalised");
+        }
+        node.rotation = q / len;
+    }
+    if (!src.scale.empty()) {
+        if (src.scale.size() != 3) {
+            ctx.fail(where + " has a scale of " + std::to_string(src.scale.size()) +
+                     " values, expected 3");
+        }
+        finite(src.scale, "scale");
+        node.scale = glm::vec3(float(src.scale[0]), float(src.scale[1]), float(src.scale[2]));
+    }
+}
+
+// The nodes to start from: the default scene's roots, or, in a file without scenes, every node
+// that is nobody's child.
+std::vector<int> rootNodes(const ImportContext& ctx, const tinygltf::Model& model) {
+    if (!model.scenes.empty()) {
+        int sceneIndex = model.defaultScene >= 0 ? model.defaultScene : 0;
+        if (std::size_t(sceneIndex) >= model.scenes.size()) {
+            ctx.fail("default scene " + std::to_string(sceneIndex) + " does not exist (" +
+                     std::to_string(model.scenes.size()) + " scenes)");
+        }
+        return model.scenes[std::size_t(sceneIndex)].nodes;
+    }
+    std::vector<char> isChild(model.nodes.size(), 0);
+    for (const tinygltf::Node& n : model.nodes) {
+        for (int c : n.children) {
+            if (c >= 0 && std::size_t(c) < model.nodes.size()) {
+                isChild[std::size_t(c)] = 1;
+            }
+        }
+    }
+    std::vector<int> roots;
+    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+        if (!isChild[i]) {
+            roots.push_back(int(i));
+        }
+    }
+    if (roots.empty() && !model.nodes.empty()) {
+        ctx.fail("every node is a child of another: the node graph has a cycle");
+    }
+    return roots;
+}
+
+} // namespace
+
+std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, Scene& scene) {
+    std::vector<int> nodeMap(model.nodes.size(), -1);
+    std::vector<int> roots = rootNodes(ctx, model);
+    std::vector<std::pair<int, int>> stack; // (glTF node, parent index in scene.nodes)
+    for (auto it = roots.rbegin(); it != roots.rend(); ++it) {
+        stack.emplace_back(*it, -1);
+    }
+    while (!stack.empty()) {
+        auto [gi, parent] = stack.back();
+        stack.pop_back();
+        if (gi < 0 || std::size_t(gi) >= model.nodes.size()) {
+            ctx.fail("node " + std::to_string(gi) + " does not exist (" +
+                     std::to_string(model.nodes.size()) + " nodes)");
+        }
+        const tinygltf::Node& src = model.nodes[std::size_t(gi)];
+        std::string where = describe("node", std::size_t(gi), src.name);
+        if (nodeMap[std::size_t(gi)] >= 0) {
+            ctx.fail(where + " is reached twice: the node graph has a cycle or a shared child");
+        }
+        Node node;
+        node.name = src.name;
+        node.parent = parent;
+        readNodeTransform(ctx, src, where, node);
+        if (src.mesh < -1 || src.mesh >= int(model.meshes.size())) {
+            ctx.fail(where + " refers to missing mesh " + std::to_string(src.mesh));
+        }
+        node.mesh = src.mesh;
+        if (src.camera < -1 || src.camera >= int(model.cameras.size())) {
+            ctx.fail(where + " refers to missing camera " + std::to_string(src.camera));
+        }
+        node.camera = src.camera;
+        node.light = nodeLight(ctx, model, src, std::size_t(gi));
+        if (src.skin >= 0) {
+            ctx.warnOnce("skin", where + " is skinned; skins are not supported, so it is drawn "
+                                         "in its bind pose");
+        }
+        readNodeExtras(ctx, src.extras_json_string, std::size_t(gi), node);
+
+        int self = int(scene.nodes.size());
+        nodeMap[std::size_t(gi)] = self;
+        if (node.camera >= 0 && scene.cameras[std::size_t(node.camera)].node < 0) {
+            scene.cameras[std::size_t(node.camera)].node = self;
+        }
+        if (node.light >= 0 && scene.lights[std::size_t(node.light)].node < 0) {
+            scene.lights[std::size_t(node.light)].node = self;
+        }
+        scene.nodes.push_back(std::move(node));
+        for (auto c = src.children.rbegin(); c != src.children.rend(); ++c) {
+            stack.emplace_back(*c, self);
+        }
+    }
+    return nodeMap;
+}
+
+} // namespace cliphud::gltf
