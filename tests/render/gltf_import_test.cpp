@@ -1,6 +1,7 @@
 // glTF import: a valid file gives the expected scene, and each kind of broken file gives one
 // line that names the file and the problem (never a crash or a huge allocation).
 
+#include "app/io/scene_file.h"
 #include "render/log.h"
 #include "render/scene/gltf_import.h"
 #include "tests/support/gltf_samples.h"
@@ -658,6 +659,22 @@ TEST(GltfImport, RequiredExtensionsWeDoNotSupportAreRefused) {
     doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
     doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
     expectOneLineNamingFile(importError(doc), "KHR_draco_mesh_compression");
+}
+
+TEST(GltfImport, CheckedInSamplesLoadFromDisk) {
+    // Real files through app/'s reader: external .bin and .png next to a .gltf, and a .glb.
+    std::string dir = std::string(CLIPHUD_GOLDEN_DIR) + "/gltf/";
+    Scene textured = loadScene(dir + "textured_quad.gltf");
+    ASSERT_EQ(textured.images.size(), 1u);
+    EXPECT_EQ(textured.images[0].width, 4);
+    EXPECT_EQ(textured.images[0].height, 4);
+    EXPECT_TRUE(textured.materials[0].baseColorTexture.valid());
+    EXPECT_EQ(textured.triangleCount(), 2u);
+    Scene animated = loadScene(dir + "animated_cube.glb");
+    ASSERT_EQ(animated.animations.size(), 1u);
+    EXPECT_GT(animated.animations[0].duration, 0.0f);
+    EXPECT_EQ(animated.lights.size(), 1u);
+    EXPECT_TRUE(animated.nodes[0].track.has_value());
 }
 
 // --- what a broken file gives ---------------------------------------------------------------
