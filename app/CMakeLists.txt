@@ -26,6 +26,7 @@ cliphud_warnings(cliphud_appcore)
 
 add_executable(cliphud
     main.cpp
+    commands/bench_command.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp
@@ -33,6 +34,6 @@ add_executable(cliphud
     gui/viewer_panel.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cliphud PRIVATE cliphud_appcore cliphud_platform cliphud_overlay
+target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_appcore cliphud_platform cliphud_overlay
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

@@ -21,7 +21,8 @@ and a HUD that projects tracked objects and clamps off-screen ones to the edge.
 commands:
   view [SCENE]     open the viewer window (the default when no command is given)
   render [SCENE]   render frames headless into PNG files (no display needed)
-  info [SCENE]     print what a scene holds
+  info [SCENE]     print what a scene holds and the passes it calls for
+  bench [ssr]      measure what accuracy costs in time (reflection methods vs the exact reference)
 
 SCENE is a .gltf or .glb file; without one, the built-in road scene is used.
 Run 'cliphud COMMAND --help' for a command's options.
@@ -60,6 +61,9 @@ int main(int argc, char** argv) {
         }
         if (command == "info") {
             return runInfo(args);
+        }
+        if (command == "bench") {
+            return runBench(args);
         }
         // A scene file given without a command opens the viewer on it.
         if (command.size() > 5 && (command.rfind(".gltf") == command.size() - 5 ||

@@ -65,6 +65,8 @@ std::vector<SettingSpec> makeTable() {
         {"ssr.method", T::Choice, 2, 0, 0, {"linear", "refine", "dda", "hiz", "planar"},
          "linear: the seed's march; refine: + binary search; dda: per-pixel screen DDA; hiz: "
          "depth-pyramid traversal; planar: exact mirror render (a second scene pass)"},
+        {"ssr.stage", T::Choice, 0, 0, 0, {"compute", "fragment"},
+         "run the march as a compute or a fragment shader (same code; kept to measure both)"},
         {"ssr.stride", T::Float, 2.0, 1.0, 32.0, {},
          "dda: pixels per step; larger reaches further for the same steps, misses thin objects"},
         {"ssr.jitter", T::Float, 1.0, 0.0, 1.0, {},

@@ -2,7 +2,8 @@
 // Forward pass: glTF metallic-roughness (GGX, height-correlated Smith, Schlick) with all five
 // textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and a
 // sky/ground hemisphere. Writes linear HDR radiance, and for the screen-space passes the
-// view-space normal with the roughness (2.0 marks a pixel that must not reflect).
+// view-space normal (octahedral), the roughness (2.0 marks a pixel that must not reflect) and
+// the weight of its environment specular.
 in vec3 vWorldPos;
 in vec3 vNormal;
 in vec4 vTangent;
@@ -31,6 +32,9 @@ uniform int uAlphaMode; // 0 opaque, 1 mask, 2 blend
 uniform float uAlphaCutoff;
 uniform float uReflective; // 1: may reflect (SSR), 0: never
 uniform bool uHasTangents;
+// SSR is on: reflective pixels leave their environment specular out of the colour and write its
+// weight instead, and the SSR composite adds the reflection (or the sky where rays miss).
+uniform bool uDeferReflections;
 
 // Texture slots: 0 base colour, 1 metallic-roughness, 2 normal, 3 occlusion, 4 emissive.
 layout(binding = 0) uniform sampler2D uTextures[5];
@@ -160,11 +164,17 @@ void main() {
     vec3 ambientLight = mix(uSkyHorizon * 0.15, mix(uSkyHorizon, uSkyZenith, 0.5), up);
     vec3 ambientSpecular = mix(uSkyHorizon, uSkyZenith, clamp(reflect(-v, n).y, 0.0, 1.0));
     vec3 fresnelAmbient = f0 + (1.0 - f0) * pow(1.0 - nDotV, 5.0) * (1.0 - roughness);
-    vec3 ambient = (diffuseColour * ambientLight +
-                    fresnelAmbient * ambientSpecular * (1.0 - 0.7 * roughness)) * occlusion;
+    vec3 specularWeight = fresnelAmbient * (1.0 - 0.7 * roughness) * occlusion;
+    bool deferred = uDeferReflections && uReflective > 0.5 && uAlphaMode != 2;
+    vec3 ambient = diffuseColour * ambientLight * occlusion +
+                   (deferred ? vec3(0.0) : specularWeight * ambientSpecular);
 
     float outAlpha = uAlphaMode == 2 ? base.a : 1.0;
     oColour = vec4(direct + ambient + emissive, outAlpha);
-    vec3 viewNormal = normalize(mat3(uView) * n);
-    oNormalRoughness = vec4(viewNormal, uReflective > 0.5 ? roughness : 2.0);
+    // View-space normal, octahedral-encoded (Cigolle et al. 2014) to leave room for the weight.
+    vec3 vn = normalize(mat3(uView) * n);
+    vn /= abs(vn.x) + abs(vn.y) + abs(vn.z);
+    vec2 oct = vn.z >= 0.0 ? vn.xy : (1.0 - abs(vn.yx)) * vec2(vn.x >= 0.0 ? 1.0 : -1.0,
+                                                                 vn.y >= 0.0 ? 1.0 : -1.0);
+    oNormalRoughness = vec4(oct, deferred ? roughness : 2.0, dot(specularWeight, vec3(1.0 / 3.0)));
 }

@@ -1,13 +1,14 @@
 #version 450 core
-// Adds reflections to the lit colour on reflective pixels, weighted by Schlick Fresnel, by
-// gloss (1 - roughness / cut-off) and by the trace's confidence; or shows a debug view.
-// Reflections come from the screen-space trace (possibly at half resolution: sampled
-// bilinearly) or, for the planar method, from the mirrored render of the scene.
+// Adds the reflected environment to reflective pixels: the traced reflection where the ray hit
+// (blended by its confidence), the sky along the reflected direction where it missed, or for
+// the planar method the mirrored render on pixels of the mirror plane. Weighted by the
+// environment-specular weight the forward pass wrote (Fresnel, roughness, occlusion); or shows
+// a debug view.
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler2D uColour;
 layout(binding = 1) uniform sampler2D uReflection;      // rgb colour, a confidence
-layout(binding = 2) uniform sampler2D uNormalRoughness;
+layout(binding = 2) uniform sampler2D uNormalRoughness; // oct normal, roughness, weight
 layout(binding = 3) uniform sampler2D uDepth;
 layout(binding = 4) uniform sampler2D uPlanar;          // planar: mirrored scene colour
 layout(binding = 5) uniform sampler2D uSteps;           // debug: steps / maxSteps
@@ -15,12 +16,35 @@ layout(binding = 0, rgba16f) uniform writeonly image2D oColour;
 
 uniform float uIntensity;
 uniform float uRoughnessCutoff;
-uniform int uView;      // 0 composite, 1 reflection, 2 confidence, 3 steps, 4 difference
+uniform int uView;       // 0 composite, 1 reflection, 2 confidence, 3 steps, 4 difference
 uniform bool uUsePlanar; // reflections from uPlanar on pixels of the mirror plane
 uniform bool uHavePlanar;
 uniform mat4 uInvProj;
 uniform mat4 uInvView;
 uniform float uPlaneHeight;
+uniform vec3 uSkyZenith;
+uniform vec3 uSkyHorizon;
+uniform vec3 uSunDirection;
+uniform vec3 uSunRadiance;
+
+vec3 octDecode(vec2 e) {
+    vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (v.z < 0.0) {
+        v.xy = (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+    }
+    return normalize(v);
+}
+
+// The same sky as sky.frag, so a ray that leaves the screen upward shows what the sky would.
+vec3 sky(vec3 dir) {
+    float elevation = clamp(dir.y, -1.0, 1.0);
+    float t = pow(clamp(elevation, 0.0, 1.0), 0.45);
+    vec3 c = mix(uSkyHorizon, uSkyZenith, t);
+    c = mix(c, uSkyHorizon * 0.25, clamp(-elevation * 4.0, 0.0, 1.0));
+    float sunCos = dot(dir, -normalize(uSunDirection));
+    c += uSunRadiance * (pow(max(sunCos, 0.0), 2000.0) * 20.0 + pow(max(sunCos, 0.0), 24.0) * 0.12);
+    return c;
+}
 
 vec3 heat(float t) {
     t = clamp(t, 0.0, 1.0);
@@ -38,41 +62,40 @@ void main() {
     vec4 base = texelFetch(uColour, p, 0);
     vec4 nr = texelFetch(uNormalRoughness, p, 0);
     float depth = texelFetch(uDepth, p, 0).r;
-    bool reflective = nr.w < uRoughnessCutoff && depth < 1.0;
+    bool reflective = nr.z < uRoughnessCutoff && depth < 1.0;
 
     vec4 viewPos = uInvProj * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
     viewPos /= viewPos.w;
     vec3 v = normalize(viewPos.xyz);
-    vec3 n = normalize(nr.xyz);
-    float cosTheta = clamp(dot(-v, n), 0.0, 1.0);
-    float fresnel = 0.04 + 0.96 * pow(1.0 - cosTheta, 5.0);
-    float gloss = 1.0 - nr.w / max(uRoughnessCutoff, 1e-4);
-    float weight = reflective ? clamp(fresnel * gloss * uIntensity, 0.0, 1.0) : 0.0;
+    vec3 n = octDecode(nr.xy);
+    vec3 rWorld = normalize(mat3(uInvView) * reflect(v, n));
+    vec3 environment = sky(rWorld);
+    float weight = reflective ? nr.w : 0.0;
 
     // Pixels on the mirror plane: where the planar reference is exact.
     float worldY = (uInvView * viewPos).y;
     bool onPlane = reflective && abs(worldY - uPlaneHeight) < 0.02;
 
     vec4 traced = textureLod(uReflection, uv, 0.0);
-    vec4 reflection = traced;
+    float confidence = clamp(traced.a * uIntensity, 0.0, 1.0);
+    vec3 reflection = mix(environment, traced.rgb, confidence);
     if (uUsePlanar) {
-        reflection = onPlane ? vec4(texelFetch(uPlanar, p, 0).rgb, 1.0) : vec4(0.0);
+        reflection = onPlane ? texelFetch(uPlanar, p, 0).rgb : environment;
+        confidence = onPlane ? 1.0 : 0.0;
     }
-    vec3 composite = base.rgb + reflection.rgb * reflection.a * weight;
+    vec3 composite = base.rgb + reflection * weight;
 
     vec3 outColour = composite;
     if (uView == 1) {
-        outColour = reflective ? reflection.rgb * reflection.a : vec3(0.0);
+        outColour = reflective ? reflection : vec3(0.0);
     } else if (uView == 2) {
-        outColour = reflective ? mix(vec3(0.6, 0.05, 0.05), vec3(0.05, 0.7, 0.1), reflection.a)
+        outColour = reflective ? mix(vec3(0.6, 0.05, 0.05), vec3(0.05, 0.7, 0.1), confidence)
                                : base.rgb * 0.15;
     } else if (uView == 3) {
         outColour = reflective ? heat(texelFetch(uSteps, p, 0).r) : base.rgb * 0.15;
     } else if (uView == 4) {
-        vec3 reference = base.rgb;
-        if (uHavePlanar && onPlane) {
-            reference += texelFetch(uPlanar, p, 0).rgb * weight;
-        }
+        vec3 reference = base.rgb + (uHavePlanar && onPlane ? texelFetch(uPlanar, p, 0).rgb
+                                                            : environment) * weight;
         // Scaled up 4x so small errors show; only where the reference is exact.
         outColour = onPlane ? abs(composite - reference) * 4.0 : base.rgb * 0.15;
     }

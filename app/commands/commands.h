@@ -10,5 +10,6 @@ namespace cliphud {
 int runView(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
 
 } // namespace cliphud

@@ -55,6 +55,8 @@ ProgramHandle link(std::initializer_list<GLuint> shaders, const std::string& lab
 
 } // namespace
 
+std::string withDefines(std::string_view source, const std::string& defines);
+
 ShaderHandle compileShader(GLenum stage, std::string_view source, const std::string& label) {
     ShaderHandle shader(glCreateShader(stage));
     const char* text = source.data();
@@ -69,11 +71,22 @@ ShaderHandle compileShader(GLenum stage, std::string_view source, const std::str
     return shader;
 }
 
-Program Program::graphics(std::string_view vertexName, std::string_view fragmentName) {
+std::string withDefines(std::string_view source, const std::string& defines) {
+    std::string text(source);
+    if (!defines.empty()) {
+        std::size_t eol = text.find('\n');
+        text.insert(eol == std::string::npos ? text.size() : eol + 1, defines);
+    }
+    return text;
+}
+
+Program Program::graphics(std::string_view vertexName, std::string_view fragmentName,
+                          const std::string& fragmentDefines) {
     ShaderHandle vs =
         compileShader(GL_VERTEX_SHADER, requireShader(vertexName), std::string(vertexName));
     ShaderHandle fs =
-        compileShader(GL_FRAGMENT_SHADER, requireShader(fragmentName), std::string(fragmentName));
+        compileShader(GL_FRAGMENT_SHADER, withDefines(requireShader(fragmentName), fragmentDefines),
+                      std::string(fragmentName));
     Program p;
     p.mHandle =
         link({vs.get(), fs.get()}, std::string(vertexName) + "+" + std::string(fragmentName));
@@ -81,12 +94,9 @@ Program Program::graphics(std::string_view vertexName, std::string_view fragment
 }
 
 Program Program::compute(std::string_view computeName, const std::string& defines) {
-    std::string source(requireShader(computeName));
-    if (!defines.empty()) {
-        std::size_t eol = source.find('\n');
-        source.insert(eol == std::string::npos ? source.size() : eol + 1, defines);
-    }
-    ShaderHandle cs = compileShader(GL_COMPUTE_SHADER, source, std::string(computeName));
+    ShaderHandle cs = compileShader(GL_COMPUTE_SHADER,
+                                    withDefines(requireShader(computeName), defines),
+                                    std::string(computeName));
     Program p;
     p.mHandle = link({cs.get()}, std::string(computeName));
     return p;
@@ -100,6 +110,9 @@ void Program::set(const char* u, float v) const {
 }
 void Program::set(const char* u, const glm::vec2& v) const {
     glProgramUniform2fv(name(), location(u), 1, glm::value_ptr(v));
+}
+void Program::set(const char* u, const glm::ivec2& v) const {
+    glProgramUniform2i(name(), location(u), v.x, v.y);
 }
 void Program::set(const char* u, const glm::vec3& v) const {
     glProgramUniform3fv(name(), location(u), 1, glm::value_ptr(v));

@@ -14,7 +14,9 @@ namespace cliphud::gl {
 class Program {
 public:
     Program() = default;
-    static Program graphics(std::string_view vertexName, std::string_view fragmentName);
+    // `fragmentDefines` go after the fragment shader's #version line.
+    static Program graphics(std::string_view vertexName, std::string_view fragmentName,
+                            const std::string& fragmentDefines = {});
     // `defines` ("#define X 1\n" lines) go right after the #version line, for shader variants.
     static Program compute(std::string_view computeName, const std::string& defines = {});
 
@@ -25,6 +27,7 @@ public:
     void set(const char* uniform, int value) const;
     void set(const char* uniform, float value) const;
     void set(const char* uniform, const glm::vec2& value) const;
+    void set(const char* uniform, const glm::ivec2& value) const;
     void set(const char* uniform, const glm::vec3& value) const;
     void set(const char* uniform, const glm::vec4& value) const;
     void set(const char* uniform, const glm::mat3& value) const;

@@ -71,6 +71,20 @@ void setLights(const gl::Program& p, const Scene& scene) {
 
 } // namespace
 
+SkyParameters skyParameters(const Scene& scene) {
+    SkyParameters sky{scene.skyZenith, scene.skyHorizon, glm::normalize(scene.sun.direction),
+                      scene.sun.colour * scene.sun.intensity};
+    for (const Light& l : scene.lights) {
+        if (l.type == Light::Type::Directional && l.node >= 0) {
+            sky.sunDirection =
+                glm::normalize(-glm::vec3(scene.nodes[std::size_t(l.node)].world[2]));
+            sky.sunRadiance = l.colour * l.intensity;
+            break;
+        }
+    }
+    return sky;
+}
+
 glm::mat4 mirrorAboutHeight(float height) {
     glm::mat4 m(1.0f);
     m[1][1] = -1.0f;
@@ -134,7 +148,7 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
             }
             GLuint fb = ctx.framebuffer(colours, ids.depth);
             const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
-            const float noReflection[4] = {0.0f, 0.0f, 1.0f, 2.0f};
+            const float noReflection[4] = {0.0f, 0.0f, 2.0f, 0.0f};
             const float far = 1.0f;
             glClearNamedFramebufferfv(fb, GL_COLOR, 0, black);
             if (ids.normalRoughness >= 0) {
@@ -181,6 +195,7 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
                                            : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     mMaterial.set("uSkyZenith", scene.skyZenith);
     mMaterial.set("uSkyHorizon", scene.skyHorizon);
+    mMaterial.set("uDeferReflections", withNormals ? 1 : 0);
     setLights(mMaterial, scene);
     static const char* kHas[5] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
                                   "uHasTexture[3]", "uHasTexture[4]"};
@@ -221,17 +236,9 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
         }
         mSky.use();
         mSky.set("uInvViewProj", glm::inverse(proj * glm::mat4(glm::mat3(view))));
-        glm::vec3 sunDir = scene.sun.direction;
-        glm::vec3 sunRadiance = scene.sun.colour * scene.sun.intensity;
-        for (const Light& l : scene.lights) {
-            if (l.type == Light::Type::Directional && l.node >= 0) {
-                sunDir = -glm::vec3(scene.nodes[std::size_t(l.node)].world[2]);
-                sunRadiance = l.colour * l.intensity;
-                break;
-            }
-        }
-        mSky.set("uSunDirection", glm::normalize(sunDir));
-        mSky.set("uSunRadiance", sunRadiance);
+        SkyParameters sky = skyParameters(scene);
+        mSky.set("uSunDirection", sky.sunDirection);
+        mSky.set("uSunRadiance", sky.sunRadiance);
         mSky.set("uSkyZenith", scene.skyZenith);
         mSky.set("uSkyHorizon", scene.skyHorizon);
         glBindVertexArray(mEmptyVao.get());

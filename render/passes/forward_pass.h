@@ -44,6 +44,16 @@ struct CullResult {
 CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& viewProj,
                      bool infiniteFar, bool enabled);
 
+// The sky the forward pass draws: gradient colours and the sun (the scene's first directional
+// light, or its built-in sun).
+struct SkyParameters {
+    glm::vec3 zenith;
+    glm::vec3 horizon;
+    glm::vec3 sunDirection; // direction the light travels
+    glm::vec3 sunRadiance;
+};
+SkyParameters skyParameters(const Scene& scene);
+
 // The reflection about the horizontal plane y = height (its own inverse).
 glm::mat4 mirrorAboutHeight(float height);
 

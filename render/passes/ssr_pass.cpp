@@ -50,18 +50,30 @@ SsrMethod ssrMethodFromSettings(const Settings& settings) {
 SsrPass::SsrPass()
     : mHiZ(gl::Program::compute("hiz_build.comp")),
       mComposite(gl::Program::compute("ssr_composite.comp")),
-      mCopyDepth(gl::Program::compute("copy_depth.comp")) {}
+      mCopyDepth(gl::Program::compute("copy_depth.comp")) {
+    GLuint vao = 0;
+    glCreateVertexArrays(1, &vao);
+    mEmptyVao = gl::VertexArrayHandle(vao);
+}
 
-const gl::Program& SsrPass::traceProgram(SsrMethod method, bool steps) {
+const gl::Program& SsrPass::traceProgram(SsrMethod method, bool steps, bool fragment) {
     int index = int(method);
+    std::string defines = "#define METHOD " + std::to_string(index + 1) + "\n";
+    if (fragment) {
+        gl::Program& p = mTraceFragment[index];
+        if (!p.name()) {
+            p = gl::Program::graphics("fullscreen.vert", "ssr_trace.glsl",
+                                      defines + "#define FRAGMENT 1\n");
+        }
+        return p;
+    }
     gl::Program& p = steps ? mTraceSteps[index] : mTrace[index];
     if (!p.name()) {
         // Variants compile on first use: most runs need one method only.
-        std::string defines = "#define METHOD " + std::to_string(index + 1) + "\n";
         if (steps) {
             defines += "#define DEBUG_STEPS 1\n";
         }
-        p = gl::Program::compute("ssr_trace.comp", defines);
+        p = gl::Program::compute("ssr_trace.glsl", defines);
     }
     return p;
 }
@@ -156,7 +168,10 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
             if (view == 3) {
                 steps = b.create("ssr steps", {GL_R32F, w, h, 1, 1});
             }
-            const gl::Program* program = &traceProgram(method, view == 3);
+            // The steps view needs image stores: it always runs as compute.
+            const bool fragment = settings.getChoice("ssr.stage") == "fragment" && view != 3;
+            const gl::Program* program = &traceProgram(method, view == 3, fragment);
+            GLuint vao = mEmptyVao.get();
             glm::mat4 reproject = proj;
             if (useHistory && settings.getBool("ssr.reprojection")) {
                 reproject = mHistoryViewProj * glm::inverse(viewMatrix);
@@ -198,13 +213,28 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
                 glBindTextureUnit(2, ctx.texture(fr.normalRoughness));
                 glBindTextureUnit(3, ctx.texture(fr.depth));
                 glBindTextureUnit(4, pyramid >= 0 ? ctx.texture(pyramid) : 0);
-                glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-                if (stepsOut >= 0) {
-                    glBindImageTexture(1, ctx.texture(stepsOut), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                       GL_R32F);
-                }
                 const TextureDesc& d = ctx.desc(out);
-                dispatchOver(d.width, d.height);
+                if (fragment) {
+                    program->set("uOutSize", glm::ivec2(d.width, d.height));
+                    glBindFramebuffer(GL_FRAMEBUFFER, ctx.framebuffer({out}, -1));
+                    glViewport(0, 0, d.width, d.height);
+                    glDisable(GL_DEPTH_TEST);
+                    glDisable(GL_BLEND);
+                    glDisable(GL_CULL_FACE);
+                    glBindVertexArray(vao);
+                    glDrawArrays(GL_TRIANGLES, 0, 3);
+                    glBindVertexArray(0);
+                    glEnable(GL_DEPTH_TEST);
+                    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+                } else {
+                    glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                                       GL_RGBA16F);
+                    if (stepsOut >= 0) {
+                        glBindImageTexture(1, ctx.texture(stepsOut), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                                           GL_R32F);
+                    }
+                    dispatchOver(d.width, d.height);
+                }
                 unbindUnits(5);
             };
         });
@@ -237,6 +267,7 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
                       float intensity = settings.getFloat("ssr.intensity");
                       float cutoff = settings.getFloat("ssr.roughnessCutoff");
                       bool usePlanar = method == SsrMethod::Planar;
+                      SkyParameters sky = skyParameters(*f.forward.scene);
                       return [=](PassContext& ctx) {
                           program->use();
                           program->set("uIntensity", intensity);
@@ -247,6 +278,10 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
                           program->set("uInvProj", glm::inverse(proj));
                           program->set("uInvView", glm::inverse(viewMatrix));
                           program->set("uPlaneHeight", fr.planeHeight);
+                          program->set("uSkyZenith", sky.zenith);
+                          program->set("uSkyHorizon", sky.horizon);
+                          program->set("uSunDirection", sky.sunDirection);
+                          program->set("uSunRadiance", sky.sunRadiance);
                           glBindTextureUnit(0, ctx.texture(fr.colour));
                           glBindTextureUnit(1, refl >= 0 ? ctx.texture(refl) : 0);
                           glBindTextureUnit(2, ctx.texture(fr.normalRoughness));

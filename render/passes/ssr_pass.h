@@ -49,10 +49,12 @@ public:
     }
 
 private:
-    const gl::Program& traceProgram(SsrMethod method, bool steps);
+    const gl::Program& traceProgram(SsrMethod method, bool steps, bool fragment);
 
     gl::Program mTrace[4];
     gl::Program mTraceSteps[4];
+    gl::Program mTraceFragment[4];
+    gl::VertexArrayHandle mEmptyVao;
     gl::Program mHiZ;
     gl::Program mComposite;
     gl::Program mCopyDepth;

@@ -19,7 +19,7 @@ layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = 0) uniform sampler2D uColour;          // what reflections show
 layout(binding = 1) uniform sampler2D uDepth;           // window depth the rays march against
-layout(binding = 2) uniform sampler2D uNormalRoughness; // view-space normal, roughness (2: none)
+layout(binding = 2) uniform sampler2D uNormalRoughness; // oct normal, roughness (2: none), weight
 layout(binding = 3) uniform sampler2D uOriginDepth;     // this frame's depth (ray origins)
 layout(binding = 4) uniform sampler2D uHiZ;             // closest depth, all mips (hiz only)
 #ifndef FRAGMENT
@@ -44,7 +44,17 @@ uniform float uJitter; // 0..1 strength
 uniform int uFrame;
 uniform int uHiZLevels;
 
-ivec2 gFullSize;
+
+vec3 octDecode(vec2 e) {
+    vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+    if (v.z < 0.0) {
+        v.xy = (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+    }
+    return normalize(v);
+}
+
+// Size of the marched depth buffer (the reflection target may be half of it).
+ivec2 fullSize() { return textureSize(uDepth, 0); }
 
 vec3 viewFromWindow(vec2 uv, float depth) {
     vec4 v = uInvProj * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
@@ -64,7 +74,7 @@ vec3 toMarched(vec3 viewPos) {
 }
 
 float sceneDepthAt(vec2 uv) {
-    ivec2 q = clamp(ivec2(uv * vec2(gFullSize)), ivec2(0), gFullSize - 1);
+    ivec2 q = clamp(ivec2(uv * vec2(fullSize())), ivec2(0), fullSize() - 1);
     return texelFetch(uDepth, q, 0).r;
 }
 
@@ -142,7 +152,7 @@ Hit marchDda(vec3 origin, vec3 dir, float jitter) {
     float rayLength = (origin.z + dir.z * uMaxDistance) > nearZ ? (nearZ - origin.z) / dir.z
                                                                  : uMaxDistance;
     vec3 end = origin + dir * max(rayLength, 1e-4);
-    vec2 size = vec2(gFullSize);
+    vec2 size = vec2(fullSize());
     vec4 h0 = uReproject * vec4(origin, 1.0);
     vec4 h1 = uReproject * vec4(end, 1.0);
     float k0 = 1.0 / h0.w;
@@ -200,7 +210,7 @@ Hit marchDda(vec3 origin, vec3 dir, float jitter) {
         }
         vec2 pixel = permute ? p.yx : p;
         h.steps = float(i + 1);
-        float d = texelFetch(uDepth, clamp(ivec2(pixel), ivec2(0), gFullSize - 1), 0).r;
+        float d = texelFetch(uDepth, clamp(ivec2(pixel), ivec2(0), fullSize() - 1), 0).r;
         if (d < 1.0) {
             float sceneZ = viewZ(d);
             // Hit when the ray's depth span over this step overlaps [scene - thickness, scene].
@@ -225,7 +235,7 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
     vec3 s = toMarched(origin);
     vec3 e = toMarched(origin + dir * max(rayLength, 1e-4));
     vec3 d = e - s; // window depth is affine in screen space: the ray is a line in (uv, z)
-    vec2 size = vec2(gFullSize);
+    vec2 size = vec2(fullSize());
     // Clip to the screen.
     float tMax = 1.0;
     for (int axis = 0; axis < 2; ++axis) {
@@ -302,7 +312,6 @@ void main() {
         return;
     }
 #endif
-    gFullSize = textureSize(uDepth, 0);
     vec2 uv = (vec2(p) + 0.5) / vec2(outSize);
     ivec2 fp = clamp(ivec2(uv * vec2(textureSize(uOriginDepth, 0))), ivec2(0),
                      textureSize(uOriginDepth, 0) - 1);
@@ -310,10 +319,10 @@ void main() {
     float depth = texelFetch(uOriginDepth, fp, 0).r;
     vec4 result = vec4(0.0);
     float steps = 0.0;
-    if (nr.w < uRoughnessCutoff && depth < 1.0) {
+    if (nr.z < uRoughnessCutoff && depth < 1.0) {
         vec3 origin = viewFromWindow(uv, depth);
         vec3 v = normalize(origin);
-        vec3 n = normalize(nr.xyz);
+        vec3 n = octDecode(nr.xy);
         vec3 r = normalize(reflect(v, n));
         // View space looks down -Z: r.z > 0 heads back toward the camera.
         float facing = 1.0 - smoothstep(0.0, max(uFacingFade, 1e-4), r.z);
