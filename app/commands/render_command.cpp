@@ -11,6 +11,7 @@
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
 #include "render/renderer.h"
+#include "render/scene/animation.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -56,12 +57,23 @@ int runRender(const std::vector<std::string>& args) {
 
     Scene scene = loadScene(scenePath);
     Camera camera = defaultCamera(scene);
+    int cameraIndex = -1;
+    for (std::size_t c = 0; c < scene.cameras.size() && cameraIndex < 0; ++c) {
+        if (scene.cameras[c].node >= 0) {
+            cameraIndex = int(c);
+        }
+    }
     if (cl.has("camera")) {
         int index = parseInt("camera", cl.value("camera"), 0, 1 << 20);
         if (std::size_t(index) >= scene.cameras.size()) {
             throw UsageError("--camera: the scene has " + std::to_string(scene.cameras.size()) +
                              " cameras, there is no camera " + std::to_string(index));
         }
+        if (scene.cameras[std::size_t(index)].node < 0) {
+            throw UsageError("--camera: camera " + std::to_string(index) +
+                             " is not placed by any node of the scene");
+        }
+        cameraIndex = index;
         camera = cameraFromScene(scene, index);
     }
 
@@ -89,6 +101,10 @@ int runRender(const std::vector<std::string>& args) {
         frame.target = target;
         frame.settings = &settings;
         frame.sceneSeconds = double(i) / double(fps);
+        animateScene(scene, float(frame.sceneSeconds));
+        if (cameraIndex >= 0) {
+            frame.camera = cameraFromScene(scene, cameraIndex); // follows an animated node
+        }
         renderer.render(frame);
         if (stats) {
             stats->add(renderer.stats());

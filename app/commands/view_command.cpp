@@ -14,6 +14,7 @@
 #include "render/log.h"
 #include "render/orbit_camera.h"
 #include "render/renderer.h"
+#include "render/scene/animation.h"
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -131,6 +132,8 @@ int runView(const std::vector<std::string>& args) {
     OrbitCamera orbit(start);
 
     auto last = std::chrono::steady_clock::now();
+    double sceneClock = 0.0;
+    bool paused = false;
     for (int frame = 0; !window.shouldClose(); ++frame) {
         glfwPollEvents();
         for (const std::string& path : gDropped) {
@@ -183,6 +186,9 @@ int runView(const std::vector<std::string>& args) {
             if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
                 panel.screenshotRequested = true;
             }
+            if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {
+                paused = !paused;
+            }
             if (ImGui::IsKeyPressed(GLFW_KEY_F2)) {
                 settings.setNumber("ssr.enabled", settings.getBool("ssr.enabled") ? 0.0 : 1.0);
             }
@@ -217,6 +223,8 @@ int runView(const std::vector<std::string>& args) {
             window.setVsync(panel.vsync);
         }
 
+        sceneClock += paused ? 0.0 : double(io.DeltaTime);
+        animateScene(scene, float(sceneClock));
         Camera camera = orbit.camera();
         camera.fovY = glm::radians(panel.fovDegrees);
         if (panel.sceneCamera >= 0) {
@@ -228,6 +236,7 @@ int runView(const std::vector<std::string>& args) {
         input.camera = camera;
         input.target = target;
         input.settings = &settings;
+        input.sceneSeconds = sceneClock;
         renderer.render(input);
         ImGui::Render();
         glViewport(0, 0, target.width, target.height);

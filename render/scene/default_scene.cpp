@@ -1,5 +1,6 @@
 #include "render/scene/default_scene.h"
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace cliphud {
@@ -74,6 +75,14 @@ int addNode(Scene& s, const char* name, Mesh mesh, const glm::vec3& translation)
     return int(s.nodes.size()) - 1;
 }
 
+void track(Scene& s, int node, const char* label, const char* kind, int priority) {
+    TrackInfo t;
+    t.label = label;
+    t.kind = kind;
+    t.priority = priority;
+    s.nodes[std::size_t(node)].track = t;
+}
+
 Mesh vehicle(int bodyMaterial, int glassMaterial, float length) {
     Mesh m;
     m.primitives.push_back(
@@ -98,6 +107,8 @@ Scene makeDefaultScene() {
     const int steel = addMaterial(s, "steel", {0.6f, 0.6f, 0.62f}, 1.0f, 0.4f);
     const int lamp = addMaterial(s, "lamp", {1.0f, 0.8f, 0.5f}, 0.0f, 0.5f, {8.0f, 6.0f, 3.0f});
     const int concrete = addMaterial(s, "concrete", {0.35f, 0.33f, 0.3f}, 0.0f, 0.8f);
+    const int hazardPaint =
+        addMaterial(s, "hazard orange", {0.9f, 0.25f, 0.02f}, 0.0f, 0.5f, {0.4f, 0.08f, 0.0f});
 
     const float roadStart = 30.0f;
     const float roadEnd = -600.0f;
@@ -118,9 +129,44 @@ Scene makeDefaultScene() {
     addNode(s, "lane markings", markings, glm::vec3(0.0f));
 
     auto at = [](float x, float z) { return glm::vec3(x, 0.0f, z); };
-    addNode(s, "car red", vehicle(red, glass, 4.4f), at(1.9f, -22.0f));
-    addNode(s, "car blue", vehicle(blue, glass, 4.2f), at(-1.9f, -48.0f));
-    addNode(s, "van white", vehicle(white, glass, 5.5f), at(1.9f, -75.0f));
+    const int carRed = addNode(s, "car red", vehicle(red, glass, 4.4f), at(1.9f, -22.0f));
+    const int carBlue = addNode(s, "car blue", vehicle(blue, glass, 4.2f), at(-1.9f, -160.0f));
+    const int van = addNode(s, "van white", vehicle(white, glass, 5.5f), at(1.9f, -75.0f));
+    // The oncoming car faces +Z.
+    s.nodes[std::size_t(carBlue)].rotation = glm::angleAxis(glm::pi<float>(), glm::vec3(0, 1, 0));
+    track(s, carRed, "Car 12", "vehicle", 2);
+    track(s, carBlue, "Oncoming 7", "vehicle", 1);
+    track(s, van, "Van 3", "vehicle", 1);
+
+    // The waypoint ahead and the hazard behind the driver: what the HUD's edge arrows are for.
+    Mesh cone;
+    cone.primitives.push_back(box({-0.25f, 0.0f, -0.25f}, {0.25f, 0.7f, 0.25f}, hazardPaint));
+    int hazard = addNode(s, "hazard cone", cone, at(-1.6f, 24.0f));
+    track(s, hazard, "Debris", "hazard", 3);
+    Node waypoint;
+    waypoint.name = "waypoint exit 4";
+    waypoint.translation = glm::vec3(1.9f, 0.0f, -320.0f);
+    s.nodes.push_back(waypoint);
+    track(s, int(s.nodes.size()) - 1, "Exit 4", "waypoint", 2);
+
+    // Traffic on a 20 s loop: the red car pulls away, the oncoming car passes the driver and
+    // ends behind, the van creeps.
+    Animation traffic;
+    traffic.name = "traffic";
+    auto drive = [&](int node, glm::vec3 from, glm::vec3 to) {
+        AnimationSampler sampler;
+        sampler.times = {0.0f, 20.0f};
+        sampler.values = {glm::vec4(from, 0.0f), glm::vec4(to, 0.0f)};
+        sampler.interpolation = Interpolation::Linear;
+        traffic.samplers.push_back(sampler);
+        traffic.channels.push_back(
+            {int(traffic.samplers.size()) - 1, node, AnimationPath::Translation});
+    };
+    drive(carRed, at(1.9f, -22.0f), at(1.9f, -262.0f));
+    drive(carBlue, at(-1.9f, -160.0f), at(-1.9f, 60.0f));
+    drive(van, at(1.9f, -75.0f), at(1.9f, -115.0f));
+    traffic.duration = 20.0f;
+    s.animations.push_back(traffic);
 
     for (int i = 0; i < 14; ++i) {
         float z = 10.0f - 30.0f * float(i);
