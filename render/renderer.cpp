@@ -112,6 +112,30 @@ void Renderer::render(const FrameInput& in) {
             return [draw, t](PassContext&) { draw(t); };
         });
     }
+    if (in.readback) {
+        std::vector<std::pair<ResourceId, std::vector<float>*>> wanted;
+        for (auto& [name, data] : *in.readback) {
+            data.clear();
+            ResourceId id = graph.find(name);
+            if (id >= 0) {
+                wanted.emplace_back(id, &data);
+            }
+        }
+        graph.addPass("readback", "requested by the caller", [&](PassBuilder& b) {
+            for (auto& w : wanted) {
+                b.read(w.first);
+            }
+            b.markOutput();
+            return [wanted](PassContext& ctx) {
+                for (const auto& [id, data] : wanted) {
+                    const TextureDesc& d = ctx.desc(id);
+                    data->resize(std::size_t(d.width) * std::size_t(d.height) * 4);
+                    glGetTextureImage(ctx.texture(id), 0, GL_RGBA, GL_FLOAT,
+                                      GLsizei(data->size() * sizeof(float)), data->data());
+                }
+            };
+        });
+    }
     graph.compile();
 
     bool timing = settings.getBool("stats.timing");

@@ -17,6 +17,9 @@
 #include "render/settings.h"
 
 #include <functional>
+#include <map>
+#include <string>
+#include <vector>
 #include <memory>
 
 namespace cliphud {
@@ -33,6 +36,9 @@ struct FrameInput {
     double sceneSeconds = 0.0;
     std::size_t trackedObjects = 0; // the overlay pass runs only when there are some
     OverlayDraw overlay;
+    // Tests: targets to read back as RGBA floats after the frame, by name ("hdr colour",
+    // "ssr reflection", "hdr + reflections"); a name the frame did not create stays empty.
+    std::map<std::string, std::vector<float>>* readback = nullptr;
 };
 
 // Height of the horizontal plane that planar reflections mirror about: the largest flat

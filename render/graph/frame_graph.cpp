@@ -67,6 +67,15 @@ void FrameGraph::addPass(const std::string& name, const std::string& reason,
     mCompiled = false;
 }
 
+ResourceId FrameGraph::find(const std::string& name) const {
+    for (std::size_t i = mResources.size(); i-- > 0;) {
+        if (!mResources[i].imported && mResources[i].name == name) {
+            return ResourceId(i);
+        }
+    }
+    return -1;
+}
+
 void FrameGraph::compile() {
     // Walk backwards: a pass lives if it is an output or writes something a living pass reads.
     std::vector<char> needed(mResources.size(), 0);

@@ -85,6 +85,9 @@ public:
     void addPass(const std::string& name, const std::string& reason,
                  const std::function<PassExecute(PassBuilder&)>& setup);
 
+    // The most recently created target of that name, or -1.
+    ResourceId find(const std::string& name) const;
+
     void compile();
     void execute(TargetPool& pool, PassTimer* timer);
 
