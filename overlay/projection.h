@@ -29,8 +29,9 @@
 //    (0, 1), i.e. the marker sits at the bottom edge pointing down ("behind you").
 //  * Outside points always lie exactly on the border of the safe rectangle: one coordinate equals
 //    an edge value, the other is within the edge's extent.
-//  * valid is false for a non-finite point, matrix, viewport or option, and for a viewport of zero
-//    or negative size. An invalid result has screen = safe centre (or (0, 0) when the viewport
+//  * valid is false for a non-finite point, matrix, viewport or option, for a viewport of zero
+//    or negative size, and where the clip point is (0, 0, 0, 0), which is no point (a zero
+//    matrix). An invalid result has screen = safe centre (or (0, 0) when the viewport
 //    itself is not finite), direction (0, 1), depth 0 and all flags false: never NaN or Inf.
 //  * Insets larger than the viewport collapse the safe rectangle to its centre line.
 
