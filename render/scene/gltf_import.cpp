@@ -12,6 +12,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <cstring>
 #include <exception>
 
@@ -78,8 +79,18 @@ bool writeWhole(std::string* err, const std::string&, const std::vector<unsigned
     return false;
 }
 
+bool mentions(const std::vector<unsigned char>& bytes, const std::string& text) {
+    return std::search(bytes.begin(), bytes.end(), text.begin(), text.end()) != bytes.end();
+}
+
 // tinygltf's message for a failed load, made specific where its own is vague.
-std::string explainLoaderError(const std::string& err, const gltf::ResourceLog& log) {
+std::string explainLoaderError(const std::string& err, const gltf::ResourceLog& log,
+                               const std::vector<unsigned char>& bytes) {
+    if (mentions(bytes, "KHR_draco_mesh_compression")) {
+        // Compressed meshes have accessors without buffer views, on which tinygltf fails before
+        // extensionsRequired can be looked at.
+        return "uses KHR_draco_mesh_compression, which is not supported (" + err + ")";
+    }
     if (err.empty()) {
         return "not a valid glTF file";
     }
@@ -165,7 +176,7 @@ Scene importGltf(const GltfSource& source) {
         ctx.fail(std::string("the glTF loader gave up: ") + e.what());
     }
     if (!ok) {
-        ctx.fail(explainLoaderError(err, io.log));
+        ctx.fail(explainLoaderError(err, io.log, source.bytes));
     }
     if (!err.empty()) {
         // tinygltf reports some problems (a factor array of the wrong length, say) and goes on

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <map>
 
@@ -661,6 +662,17 @@ TEST(GltfImport, RequiredExtensionsWeDoNotSupportAreRefused) {
     expectOneLineNamingFile(importError(doc), "KHR_draco_mesh_compression");
 }
 
+TEST(GltfImport, DracoCompressedMeshesAreRefusedByName) {
+    // A compressed mesh's accessors have no buffer view; tinygltf fails on that first.
+    json doc = triangleGltf();
+    doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    doc["accessors"][1].erase("bufferView");
+    doc["meshes"][0]["primitives"][0]["extensions"] = {
+        {"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}};
+    expectOneLineNamingFile(importError(doc), "uses KHR_draco_mesh_compression");
+}
+
 TEST(GltfImport, CheckedInSamplesLoadFromDisk) {
     // Real files through app/'s reader: external .bin and .png next to a .gltf, and a .glb.
     std::string dir = std::string(CLIPHUD_GOLDEN_DIR) + "/gltf/";
@@ -675,6 +687,66 @@ TEST(GltfImport, CheckedInSamplesLoadFromDisk) {
     EXPECT_GT(animated.animations[0].duration, 0.0f);
     EXPECT_EQ(animated.lights.size(), 1u);
     EXPECT_TRUE(animated.nodes[0].track.has_value());
+}
+
+// Khronos sample models as Debian's assimp-testmodels package ships them: files this project did
+// not write. Skipped where the package is not installed.
+const char* const kThirdPartyModels = "/usr/share/assimp/models/glTF2/";
+
+bool haveThirdPartyModels() {
+    return std::ifstream(std::string(kThirdPartyModels) + "BoxTextured-glTF/BoxTextured.gltf")
+        .good();
+}
+
+TEST(GltfImport, ThirdPartySampleModelsLoad) {
+    if (!haveThirdPartyModels()) {
+        GTEST_SKIP() << "assimp-testmodels is not installed";
+    }
+    std::string dir = kThirdPartyModels;
+    for (const char* box :
+         {"BoxTextured-glTF/BoxTextured.gltf", "BoxTextured-glTF-Binary/BoxTextured.glb",
+          "BoxTextured-glTF-Embedded/BoxTextured.gltf"}) {
+        Scene s = loadScene(dir + box);
+        EXPECT_EQ(s.triangleCount(), 12u) << box;
+        ASSERT_EQ(s.images.size(), 1u) << box;
+        EXPECT_GT(s.images[0].width, 0) << box;
+        EXPECT_TRUE(s.materials[0].baseColorTexture.valid()) << box;
+    }
+    Scene transform = loadScene(dir + "textureTransform/TextureTransformTest.gltf");
+    EXPECT_EQ(transform.images.size(), 5u);
+    EXPECT_EQ(transform.materials[0].baseColorTexture.offset, glm::vec2(0.5f, 0.0f));
+    Scene cameras = loadScene(dir + "cameras/Cameras.gltf");
+    ASSERT_EQ(cameras.cameras.size(), 2u);
+    EXPECT_FALSE(cameras.cameras[1].perspective);
+    // TRIANGLE_FAN and TRIANGLE_STRIP quads from the glTF Asset Generator.
+    for (const char* mode : {"Mesh_PrimitiveMode_05.gltf", "Mesh_PrimitiveMode_06.gltf"}) {
+        Scene s = loadScene(dir + "glTF-Asset-Generator/Mesh_PrimitiveMode/" + mode);
+        EXPECT_EQ(s.triangleCount(), 2u) << mode;
+    }
+    Scene skin = loadScene(dir + "simple_skin/simple_skin.gltf");
+    EXPECT_EQ(skin.animations.size(), 1u);
+}
+
+TEST(GltfImport, ThirdPartyBrokenModelsGiveOneLine) {
+    if (!haveThirdPartyModels()) {
+        GTEST_SKIP() << "assimp-testmodels is not installed";
+    }
+    std::string dir = kThirdPartyModels;
+    std::map<std::string, std::string> broken = {
+        {"IndexOutOfRange/IndexOutOfRange.gltf", "out of range"},
+        {"RecursiveNodes/RecursiveNodes.gltf", "cycle"},
+        {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "non-finite"},
+        {"MissingBin/BoxTextured.gltf", "BoxTextured0.bin"},
+        {"draco/2CylinderEngine.gltf", "KHR_draco_mesh_compression"},
+    };
+    for (const auto& [file, mentions] : broken) {
+        try {
+            loadScene(dir + file);
+            ADD_FAILURE() << file << " loaded";
+        } catch (const std::exception& e) {
+            expectOneLineNaming(e.what(), dir + file, mentions);
+        }
+    }
 }
 
 // --- what a broken file gives ---------------------------------------------------------------
