@@ -7,13 +7,15 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-# Debian 12 packages the build, the tests and the viewer need.
+# Debian 12 packages the build, the tests and the viewer need (assimp-testmodels: third-party
+# glTF files the import tests load).
 PACKAGES=(
     cmake g++ make pkgconf
     libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
     nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev
     libegl-dev libegl1 libegl-mesa0 libgl1 libglx-mesa0 libgl1-mesa-dri
     xvfb xauth
+    assimp-testmodels
 )
 
 log() { printf 'dev.sh: %s\n' "$*" >&2; }

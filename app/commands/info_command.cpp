@@ -71,11 +71,18 @@ int runInfo(const std::vector<std::string>& args) {
     }
     std::printf("cameras: %zu\n", scene.cameras.size());
     for (const CameraInfo& c : scene.cameras) {
-        std::printf("  %-16s %s yfov %.1f deg, near %g, far %s%s\n",
-                    c.name.empty() ? "(unnamed)" : c.name.c_str(),
-                    c.perspective ? "perspective" : "orthographic", glm::degrees(c.yfov),
-                    double(c.zNear), c.zFar > 0.0f ? std::to_string(c.zFar).c_str() : "infinite",
-                    c.node < 0 ? " (not placed by any node)" : "");
+        std::string far = c.zFar > 0.0f ? std::to_string(c.zFar) : std::string("infinite");
+        if (c.perspective) {
+            std::printf("  %-16s perspective yfov %.1f deg, near %g, far %s%s\n",
+                        c.name.empty() ? "(unnamed)" : c.name.c_str(), glm::degrees(c.yfov),
+                        double(c.zNear), far.c_str(),
+                        c.node < 0 ? " (not placed by any node)" : "");
+        } else {
+            std::printf("  %-16s orthographic xmag %g, ymag %g, near %g, far %s%s\n",
+                        c.name.empty() ? "(unnamed)" : c.name.c_str(), double(c.xmag),
+                        double(c.ymag), double(c.zNear), far.c_str(),
+                        c.node < 0 ? " (not placed by any node)" : "");
+        }
     }
     Bounds b = scene.bounds();
     if (b.empty) {
