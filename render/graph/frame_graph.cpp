@@ -31,7 +31,7 @@ ResourceId PassBuilder::write(ResourceId id) {
     return id;
 }
 
-const TextureDesc& PassBuilder::desc(ResourceId id) const {
+TextureDesc PassBuilder::desc(ResourceId id) const {
     return mGraph.resource(id).desc;
 }
 

@@ -50,7 +50,8 @@ public:
     ResourceId create(const std::string& name, const TextureDesc& desc); // also written
     ResourceId read(ResourceId id);
     ResourceId write(ResourceId id);
-    const TextureDesc& desc(ResourceId id) const;
+    // By value: creating a target may move the graph's storage.
+    TextureDesc desc(ResourceId id) const;
     // This pass has an effect outside the graph (presents, reads back, draws the HUD): never cull.
     void markOutput();
 

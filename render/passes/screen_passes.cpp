@@ -32,7 +32,7 @@ ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, Resou
     graph.addPass("msaa-resolve", reason, [&](PassBuilder& b) {
         b.read(colour);
         b.read(depth);
-        const TextureDesc& cd = b.desc(colour);
+        const TextureDesc cd = b.desc(colour);
         out.colour = b.create("resolved colour", singleSample(cd, GL_RGBA16F));
         out.depth = b.create("resolved depth", singleSample(cd, GL_R32F));
         if (normalRoughness >= 0) {
