@@ -214,8 +214,8 @@ Hit marchDda(vec3 origin, vec3 dir, float jitter) {
         if (d < 1.0) {
             float sceneZ = viewZ(d);
             // Hit when the ray's depth span over this step overlaps [scene - thickness, scene].
-            // Not on the first step: at grazing angles the start pixel's own surface would count.
-            if (i > 0 && rayZMin <= sceneZ && rayZMax >= sceneZ - uThickness) {
+            // Not within 3 pixels of the start: at grazing angles the ray meets its own surface.
+            if (float(i) * stride > 3.0 && rayZMin <= sceneZ && rayZMax >= sceneZ - uThickness) {
                 h.found = true;
                 h.uv = pixel / size;
                 return h;
