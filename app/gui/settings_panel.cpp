@@ -5,6 +5,25 @@
 #include <string>
 
 namespace cliphud {
+namespace {
+
+// A combo over the row's accepted words; true when the user picked another.
+bool choiceCombo(Settings& settings, const SettingSpec& spec, const std::string& label) {
+    bool changed = false;
+    std::string current = settings.text(spec.key);
+    if (ImGui::BeginCombo(label.c_str(), current.c_str())) {
+        for (const std::string& c : spec.choices) {
+            if (ImGui::Selectable(c.c_str(), c == current)) {
+                settings.set(spec.key, c);
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    return changed;
+}
+
+} // namespace
 
 bool drawSettingsSection(Settings& settings, const std::string& prefix) {
     bool changed = false;
@@ -25,16 +44,7 @@ bool drawSettingsSection(Settings& settings, const std::string& prefix) {
         }
         case SettingType::Int:
             if (!spec.choices.empty()) {
-                std::string current = settings.text(spec.key);
-                if (ImGui::BeginCombo(label.c_str(), current.c_str())) {
-                    for (const std::string& c : spec.choices) {
-                        if (ImGui::Selectable(c.c_str(), c == current)) {
-                            settings.set(spec.key, c);
-                            changed = true;
-                        }
-                    }
-                    ImGui::EndCombo();
-                }
+                changed = choiceCombo(settings, spec, label) || changed;
             } else {
                 int i = int(value);
                 if (ImGui::SliderInt(label.c_str(), &i, int(spec.minimum), int(spec.maximum))) {
@@ -53,19 +63,9 @@ bool drawSettingsSection(Settings& settings, const std::string& prefix) {
             }
             break;
         }
-        case SettingType::Choice: {
-            std::string current = settings.text(spec.key);
-            if (ImGui::BeginCombo(label.c_str(), current.c_str())) {
-                for (const std::string& c : spec.choices) {
-                    if (ImGui::Selectable(c.c_str(), c == current)) {
-                        settings.set(spec.key, c);
-                        changed = true;
-                    }
-                }
-                ImGui::EndCombo();
-            }
+        case SettingType::Choice:
+            changed = choiceCombo(settings, spec, label) || changed;
             break;
-        }
         }
         if (ImGui::IsItemHovered()) {
             ImGui::SetTooltip("%s\n%s", spec.key.c_str(), spec.help.c_str());

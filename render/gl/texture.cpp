@@ -29,15 +29,17 @@ Texture::Texture(GLenum internalFormat, int width, int height, int samples, int 
 }
 
 std::size_t Texture::byteSize() const {
+    return textureBytes(mFormat, mWidth, mHeight, mSamples, mLevels);
+}
+
+std::size_t textureBytes(GLenum internalFormat, int width, int height, int samples, int levels) {
     std::size_t texels = 0;
-    int w = mWidth;
-    int h = mHeight;
-    for (int level = 0; level < mLevels; ++level) {
-        texels += std::size_t(w) * std::size_t(h);
-        w = w > 1 ? w / 2 : 1;
-        h = h > 1 ? h / 2 : 1;
+    for (int level = 0; level < levels; ++level) {
+        texels += std::size_t(width) * std::size_t(height);
+        width = width > 1 ? width / 2 : 1;
+        height = height > 1 ? height / 2 : 1;
     }
-    return texels * std::size_t(mSamples) * bytesPerTexel(mFormat);
+    return texels * std::size_t(samples) * bytesPerTexel(internalFormat);
 }
 
 std::size_t bytesPerTexel(GLenum internalFormat) {

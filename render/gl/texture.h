@@ -35,4 +35,7 @@ private:
 // Bytes per texel of the sized internal formats the renderer uses; 0 for an unknown format.
 std::size_t bytesPerTexel(GLenum internalFormat);
 
+// Bytes of a texture's storage: every mip level (halving, at least 1) times its samples.
+std::size_t textureBytes(GLenum internalFormat, int width, int height, int samples, int levels);
+
 } // namespace cliphud::gl

@@ -5,15 +5,7 @@
 namespace cliphud {
 
 std::size_t TextureDesc::byteSize() const {
-    std::size_t texels = 0;
-    int w = width;
-    int h = height;
-    for (int level = 0; level < levels; ++level) {
-        texels += std::size_t(w) * std::size_t(h);
-        w = w > 1 ? w / 2 : 1;
-        h = h > 1 ? h / 2 : 1;
-    }
-    return texels * std::size_t(samples) * gl::bytesPerTexel(format);
+    return gl::textureBytes(format, width, height, samples, levels);
 }
 
 const char* formatName(GLenum format) {

@@ -1,21 +1,9 @@
 #include "render/passes/screen_passes.h"
 
+#include "render/passes/compute_dispatch.h"
+
 namespace cliphud {
 namespace {
-
-void dispatchOver(int width, int height) {
-    glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
-    // Later passes sample, fetch or blit what this one stored.
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                    GL_FRAMEBUFFER_BARRIER_BIT);
-}
-
-void unbindUnits(int count) {
-    for (int i = 0; i < count; ++i) {
-        glBindTextureUnit(GLuint(i), 0);
-        glBindImageTexture(GLuint(i), 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    }
-}
 
 TextureDesc singleSample(TextureDesc d, GLenum format) {
     d.samples = 1;

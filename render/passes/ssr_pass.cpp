@@ -1,23 +1,12 @@
 #include "render/passes/ssr_pass.h"
 
+#include "render/passes/compute_dispatch.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace cliphud {
 namespace {
-
-void dispatchOver(int width, int height) {
-    glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
-                    GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-}
-
-void unbindUnits(int count) {
-    for (int i = 0; i < count; ++i) {
-        glBindTextureUnit(GLuint(i), 0);
-        glBindImageTexture(GLuint(i), 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    }
-}
 
 int debugView(const Settings& s) {
     const std::string& v = s.getChoice("ssr.debug");
