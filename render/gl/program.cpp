@@ -94,9 +94,9 @@ Program Program::graphics(std::string_view vertexName, std::string_view fragment
 }
 
 Program Program::compute(std::string_view computeName, const std::string& defines) {
-    ShaderHandle cs = compileShader(GL_COMPUTE_SHADER,
-                                    withDefines(requireShader(computeName), defines),
-                                    std::string(computeName));
+    ShaderHandle cs =
+        compileShader(GL_COMPUTE_SHADER, withDefines(requireShader(computeName), defines),
+                      std::string(computeName));
     Program p;
     p.mHandle = link({cs.get()}, std::string(computeName));
     return p;

@@ -4,16 +4,6 @@
 #include <limits>
 
 namespace cliphud::gltf {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-bool finiteFloat(double v) {
-    return std::isfinite(v) && std::fabs(v) <= double(std::numeric_limits<float>::max());
-}
-
-} // namespace
-
 CameraInfo importCamera(const ImportContext& ctx, const tinygltf::Camera& c, std::size_t index) {
     std::string where = describe("camera", index, c.name);
     CameraInfo cam;

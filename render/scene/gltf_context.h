@@ -6,6 +6,8 @@
 // once per file, after a successful import, so a file with a thousand line primitives gives
 // one line, not a thousand.
 
+#include <cmath>
+#include <limits>
 #include "render/scene/gltf_import.h"
 
 #include <cstddef>
@@ -49,6 +51,13 @@ private:
     std::size_t mDecodeBudget = ~std::size_t(0);
     std::size_t mDecodeBudgetStart = ~std::size_t(0);
 };
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A double from the JSON that is finite and fits a float, as every value we keep must.
+inline bool finiteFloat(double v) {
+    return std::isfinite(v) && std::fabs(v) <= double(std::numeric_limits<float>::max());
+}
 
 // How messages name a glTF object: "mesh 2 'wires'", or "mesh 2" when it has no name.
 std::string describe(const char* kind, std::size_t index, const std::string& name);

@@ -4,16 +4,6 @@
 #include <limits>
 
 namespace cliphud::gltf {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-bool finiteFloat(double v) {
-    return std::isfinite(v) && std::fabs(v) <= double(std::numeric_limits<float>::max());
-}
-
-} // namespace
-
 Light importLight(const ImportContext& ctx, const tinygltf::Light& l, std::size_t index) {
     std::string where = describe("light", index, l.name);
     Light light;
