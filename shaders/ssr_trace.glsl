@@ -269,11 +269,9 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
             // In front of everything in the cell: does it dip below the closest depth inside it?
             float tDepth = d.z > 0.0 ? (minDepth - s.z) / d.z : 1e30;
             if (tDepth < tExit) {
-                t = max(t, tDepth);
-                level = max(level - 1, 0);
-                if (level == 0 && tDepth < tExit) {
-                    // At the finest level, reaching the depth inside the cell is a candidate.
-                    vec3 hp = s + d * t;
+                if (level == 0) {
+                    // It reaches this pixel's depth inside the pixel: a hit if not too far behind.
+                    vec3 hp = s + d * max(t, tDepth);
                     float behind = viewZ(sceneDepthAt(hp.xy)) - viewZ(clamp(hp.z, 0.0, 1.0));
                     if (behind >= -1e-3 && behind < uThickness) {
                         h.found = true;
@@ -281,6 +279,10 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
                         return h;
                     }
                     t = tExit;
+                } else {
+                    // Maybe: look closer, from where the ray reaches the cell's closest depth.
+                    t = max(t, tDepth);
+                    level -= 1;
                 }
             } else {
                 t = tExit;
