@@ -255,6 +255,14 @@ LargeWorld largeWorld(std::size_t n) {
     return w;
 }
 
+// The targets as a float-only pipeline holds them: quantised to about 1 m at 1e7.
+std::vector<glm::vec3> floatTargets(const LargeWorld& w) {
+    std::vector<glm::vec3> in(w.targets.size());
+    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
+                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    return in;
+}
+
 double worstError(const std::vector<ClipResult>& got, const LargeWorld& w) {
     double worst = 0;
     for (std::size_t i = 0; i < got.size(); ++i) {
@@ -269,9 +277,7 @@ double worstError(const std::vector<ClipResult>& got, const LargeWorld& w) {
 void BM_LargeWorldFloat(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const LargeWorld w = largeWorld(n);
-    std::vector<glm::vec3> in(n);
-    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
-                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
     std::vector<ClipResult> out(n);
     for (auto _ : state) {
@@ -290,9 +296,7 @@ void BM_LargeWorldFloat(benchmark::State& state) {
 void BM_LargeWorldFloatBatch(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const LargeWorld w = largeWorld(n);
-    std::vector<glm::vec3> in(n);
-    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
-                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
     BatchStorage storage(n);
     const ClipBatchOutput out = storage.out();
@@ -312,9 +316,7 @@ void BM_LargeWorldFloatBatch(benchmark::State& state) {
 void BM_LargeWorldSeed(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const LargeWorld w = largeWorld(n);
-    std::vector<glm::vec3> in(n);
-    std::transform(w.targets.begin(), w.targets.end(), in.begin(),
-                   [](const glm::dvec3& p) { return glm::vec3(p); });
+    const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
     std::vector<SeedResult> out(n);
     for (auto _ : state) {
