@@ -8,13 +8,13 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 # Debian 12 packages the build, the tests and the viewer need (assimp-testmodels: third-party
-# glTF files the import tests load).
+# glTF files the import tests load; gnuplot-nox: the plot of `cliphud bench ssr`).
 PACKAGES=(
     cmake g++ make pkgconf
     libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
     nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev
     libegl-dev libegl1 libegl-mesa0 libgl1 libglx-mesa0 libgl1-mesa-dri
-    xvfb xauth
+    xvfb xauth gnuplot-nox
     assimp-testmodels
 )
 

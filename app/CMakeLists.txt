@@ -12,7 +12,10 @@ cliphud_warnings(cliphud_platform)
 
 # Command line and file I/O, shared with the app tests.
 add_library(cliphud_appcore STATIC
+    bench/image_metrics.cpp
+    bench/pareto.cpp
     cli/command_line.cpp
+    cli/progress_bar.cpp
     cli/setting_overrides.cpp
     io/file_bytes.cpp
     io/png_file.cpp
@@ -26,6 +29,8 @@ cliphud_warnings(cliphud_appcore)
 
 add_executable(cliphud
     main.cpp
+    bench/bench_report.cpp
+    bench/ssr_bench.cpp
     commands/bench_command.cpp
     commands/info_command.cpp
     commands/render_command.cpp

@@ -73,8 +73,9 @@ void Renderer::render(const FrameInput& in) {
     ResourceId depth = fwd.depth;
     ResourceId normals = fwd.normalRoughness;
     if (mPlan.samples > 1) {
-        ResolvedTargets r = mResolve.add(graph, fwd.colour, fwd.depth, fwd.normalRoughness,
-                                         mPlan.samples, mPlan.reason("msaa-resolve"));
+        ResolvedTargets r = mResolve.add(
+            graph, fwd.colour, fwd.depth, fwd.normalRoughness, mPlan.samples,
+            msaaDepthMode(settings.getChoice("render.msaaDepth")), mPlan.reason("msaa-resolve"));
         colour = r.colour;
         depth = r.depth;
         normals = r.normalRoughness;
@@ -129,7 +130,22 @@ void Renderer::render(const FrameInput& in) {
             return [wanted](PassContext& ctx) {
                 for (const auto& [id, data] : wanted) {
                     const TextureDesc& d = ctx.desc(id);
-                    data->resize(std::size_t(d.width) * std::size_t(d.height) * 4);
+                    if (d.samples > 1) {
+                        continue; // multisampled: no image to read; the caller sees it empty
+                    }
+                    const std::size_t texels = std::size_t(d.width) * std::size_t(d.height);
+                    data->resize(texels * 4);
+                    if (d.format == GL_DEPTH_COMPONENT32F) {
+                        // Depth reads as one float per texel; spread to RGBA so every readback
+                        // has the same layout (depth in r).
+                        std::vector<float> values(texels);
+                        glGetTextureImage(ctx.texture(id), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                                          GLsizei(values.size() * sizeof(float)), values.data());
+                        for (std::size_t i = 0; i < texels; ++i) {
+                            (*data)[i * 4] = values[i];
+                        }
+                        continue;
+                    }
                     glGetTextureImage(ctx.texture(id), 0, GL_RGBA, GL_FLOAT,
                                       GLsizei(data->size() * sizeof(float)), data->data());
                 }

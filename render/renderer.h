@@ -37,7 +37,8 @@ struct FrameInput {
     std::size_t trackedObjects = 0; // the overlay pass runs only when there are some
     OverlayDraw overlay;
     // Tests: targets to read back as RGBA floats after the frame, by name ("hdr colour",
-    // "ssr reflection", "hdr + reflections"); a name the frame did not create stays empty.
+    // "ssr reflection", "hdr + reflections", "planar depth"); depth formats come back with the
+    // depth in r. A name the frame did not create, or a multisampled target, stays empty.
     std::map<std::string, std::vector<float>>* readback = nullptr;
 };
 

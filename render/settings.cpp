@@ -20,6 +20,9 @@ std::vector<SettingSpec> makeTable() {
          8,
          {"1", "2", "4", "8"},
          "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory"},
+        {"render.msaaDepth", T::Choice, 0, 0, 0, {"closest", "sample0", "average"},
+         "MSAA depth resolve for SSR: closest sample (no halos), sample 0, or the average (wrong: "
+         "a depth where no surface is; kept to show the halos it makes)"},
         {"render.exposure",
          T::Float,
          1.0,

@@ -10,6 +10,9 @@ layout(binding = 0) uniform sampler2DMS uColour;
 layout(binding = 1) uniform sampler2DMS uDepth;
 layout(binding = 2) uniform sampler2DMS uNormal;
 uniform int uSamples;
+// 0: the closest sample (what the SSR passes need); 1: sample 0; 2: the average of the samples,
+// kept only so the benchmark and the tests can show the halos it makes.
+uniform int uDepthMode;
 
 layout(binding = 0, rgba16f) uniform writeonly image2D oColour;
 layout(binding = 1, r32f) uniform writeonly image2D oDepth;
@@ -26,20 +29,31 @@ void main() {
     float weights = 0.0;
     float closest = 2.0;
     int closestSample = 0;
+    float depthSum = 0.0;
     for (int s = 0; s < uSamples; ++s) {
         vec3 c = texelFetch(uColour, p, s).rgb;
         float w = 1.0 / (1.0 + max(dot(c, vec3(0.2126, 0.7152, 0.0722)), 0.0));
         sum += c * w;
         weights += w;
         float d = texelFetch(uDepth, p, s).r;
+        depthSum += d;
         if (d < closest) {
             closest = d;
             closestSample = s;
         }
     }
     imageStore(oColour, p, vec4(sum / max(weights, 1e-8), 1.0));
-    imageStore(oDepth, p, vec4(closest));
+    float depth = closest;
+    int normalSample = closestSample;
+    if (uDepthMode == 1) {
+        depth = texelFetch(uDepth, p, 0).r;
+        normalSample = 0;
+    } else if (uDepthMode == 2) {
+        depth = depthSum / float(max(uSamples, 1));
+        normalSample = 0;
+    }
+    imageStore(oDepth, p, vec4(depth));
 #ifdef WITH_NORMALS
-    imageStore(oNormal, p, texelFetch(uNormal, p, closestSample));
+    imageStore(oNormal, p, texelFetch(uNormal, p, normalSample));
 #endif
 }

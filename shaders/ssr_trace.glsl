@@ -250,8 +250,9 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
     // Leave the origin pixel first, so the surface the ray starts on is not its own hit.
     float pixelT = 1.5 / max(length(d.xy * size), 1e-6);
     float t = pixelT;
+    float candidateFetches = 0.0; // level-0 candidates read the full-resolution depth once more
     for (int i = 0; i < uMaxSteps && t < tMax && level >= 0; ++i) {
-        h.steps = float(i + 1);
+        h.steps = float(i + 1) + candidateFetches;
         vec3 pos = s + d * t;
         vec2 cellCount = max(floor(size / exp2(float(level))), vec2(1.0));
         vec2 cell = floor(pos.xy * cellCount);
@@ -272,6 +273,8 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
                 if (level == 0) {
                     // It reaches this pixel's depth inside the pixel: a hit if not too far behind.
                     vec3 hp = s + d * max(t, tDepth);
+                    candidateFetches += 1.0;
+                    h.steps += 1.0;
                     float behind = viewZ(sceneDepthAt(hp.xy)) - viewZ(clamp(hp.z, 0.0, 1.0));
                     if (behind >= -1e-3 && behind < uThickness) {
                         h.found = true;

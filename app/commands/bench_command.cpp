@@ -1,179 +1,102 @@
-// `cliphud bench ssr`: what each reflection method's accuracy costs in time. Every
-// configuration renders the built-in road scene and is compared with the exact planar
-// reference on the pixels where a reflection belongs; its time is the median over frames of its
-// SSR passes, on the clock the driver makes meaningful (GPU timer queries, or glFinish + CPU
-// clock on llvmpipe).
+// `cliphud bench ssr`: what each reflection method's accuracy costs in time (app/bench/ has the
+// measuring and the report); this file is the command line and the summary of the goals.
 
+#include "app/bench/bench_report.h"
+#include "app/bench/pareto.h"
+#include "app/bench/ssr_bench.h"
 #include "app/cli/command_line.h"
+#include "app/cli/progress_bar.h"
+#include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
-#include "app/platform/egl_context.h"
-#include "render/gl/readback.h"
-#include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/settings.h"
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
+#include <filesystem>
+#include <limits>
 
 namespace cliphud {
 namespace {
 
-struct BenchConfig {
-    std::string name;
-    std::vector<std::string> settings; // key=value
-    bool moving = false;               // camera moves between frames (for source=previous)
-};
-
-struct BenchRow {
-    std::string name;
-    double medianMs = 0.0;
-    double meanError = 0.0;   // mean |result - reference| in 8-bit units over reflection pixels
-    double badFraction = 0.0; // share of those pixels off by more than 8
-};
-
-Camera benchCamera(const Scene& scene, int frame, bool moving) {
-    Camera c = defaultCamera(scene);
-    if (moving) {
-        // 12 m/s forward at 30 fps and a slow pan: what a driving camera does.
-        glm::vec3 forward = glm::normalize(c.target - c.eye);
-        float yaw = glm::radians(0.5f) * float(frame);
-        glm::vec3 turned{forward.x * std::cos(yaw) - forward.z * std::sin(yaw), forward.y,
-                         forward.x * std::sin(yaw) + forward.z * std::cos(yaw)};
-        c.eye += glm::vec3(0.0f, 0.0f, -0.4f) * float(frame);
-        c.target = c.eye + turned * 10.0f;
+// The grid row that uses the default settings.
+std::string defaultRowName(const std::vector<SsrBenchRow>& rows, const Settings& d) {
+    for (const SsrBenchRow& r : rows) {
+        const SsrBenchConfig& c = r.config;
+        if (c.variant.empty() && c.method == d.getChoice("ssr.method") &&
+            c.steps == d.getInt("ssr.maxSteps") &&
+            (c.method == "dda" ? c.stride == d.getFloat("ssr.stride")
+                               : c.stepSize == d.getFloat("ssr.stepSize")) &&
+            c.thickness == d.getFloat("ssr.thickness")) {
+            return c.name;
+        }
     }
-    return c;
+    return "";
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
+// Fastest row of the given methods (full resolution, compute, current frame) reaching psnr.
+const SsrBenchRow* fastestReaching(const std::vector<SsrBenchRow>& rows,
+                                   std::initializer_list<const char*> methods, double psnr) {
+    const SsrBenchRow* best = nullptr;
+    for (const SsrBenchRow& r : rows) {
+        bool wanted = false;
+        for (const char* m : methods) {
+            wanted = wanted || r.config.method == m;
+        }
+        if (wanted && r.config.variant.empty() && r.psnrOnScreen >= psnr &&
+            (!best || r.medianMs < best->medianMs)) {
+            best = &r;
+        }
     }
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    return best;
 }
 
-class Bench {
-public:
-    Bench(int width, int height)
-        : mContext(width, height), mScene(makeDefaultScene()), mGpu(mScene) {}
-
-    Image render(Renderer& renderer, const Settings& settings, const Camera& camera, int frame) {
-        FrameInput in;
-        in.scene = &mScene;
-        in.gpu = &mGpu;
-        in.camera = camera;
-        in.target = mContext.target();
-        in.settings = &settings;
-        in.sceneSeconds = 0.0;
-        renderer.render(in);
-        (void)frame;
-        RenderTarget t = mContext.target();
-        return gl::readPixels(t.framebuffer, t.width, t.height);
+// The issue's goals, each as one line with the numbers behind it.
+std::string goals(const std::vector<SsrBenchRow>& rows, const BenchInfo& info) {
+    const SsrBenchRow* def = nullptr;
+    const SsrBenchRow* planar = nullptr;
+    for (const SsrBenchRow& r : rows) {
+        def = r.config.name == info.defaultName ? &r : def;
+        planar = r.config.method == "planar" ? &r : planar;
     }
-
-    BenchRow run(const BenchConfig& config, int frames) {
-        Renderer renderer;
-        Renderer reference;
-        Renderer off;
-        Settings s;
-        s.set("stats.timing", "true");
-        for (const std::string& kv : config.settings) {
-            s.assign(kv);
+    std::string out = "\nGoals (issue 5; times are only meaningful with clock gl-timer-query):\n";
+    char line[256];
+    if (def) {
+        std::snprintf(line, sizeof line, "- default %s: %.3f ms (goal <= 0.25)\n",
+                      def->config.name.c_str(), def->medianMs);
+        out += line;
+        std::snprintf(line, sizeof line, "- default PSNR, object on screen: %.1f dB (goal >= 30)\n",
+                      def->psnrOnScreen);
+        out += line;
+        if (planar && planar->medianMs > 0.0) {
+            std::snprintf(line, sizeof line, "- default / planar time: %.2f (goal <= 0.25)\n",
+                          def->medianMs / planar->medianMs);
+            out += line;
         }
-        Settings refSettings;
-        refSettings.set("ssr.method", "planar");
-        Settings offSettings;
-        offSettings.set("ssr.enabled", "false");
-        std::vector<double> times;
-        double errorSum = 0.0;
-        std::size_t pixels = 0;
-        std::size_t bad = 0;
-        const int warmup = std::min(3, frames - 1);
-        for (int f = 0; f < frames; ++f) {
-            Camera cam = benchCamera(mScene, f, config.moving);
-            Image img = render(renderer, s, cam, f);
-            double ms = 0.0;
-            for (const PassRecord& p : renderer.stats().passes) {
-                bool ssrPass = p.name.rfind("ssr-", 0) == 0 || p.name == "hiz-build" ||
-                               p.name == "forward-planar";
-                if (!p.culled && ssrPass && p.milliseconds > 0.0) {
-                    ms += p.milliseconds;
-                }
-            }
-            mClock = renderer.stats().clock;
-            if (f < warmup) {
-                continue; // shader compilation and the first history frame
-            }
-            times.push_back(ms);
-            Image ref = render(reference, refSettings, cam, f);
-            Image base = render(off, offSettings, cam, f);
-            for (std::size_t i = 0; i < img.pixels.size(); i += 4) {
-                int refGain = 0;
-                int gain = 0;
-                int err = 0;
-                for (int c = 0; c < 3; ++c) {
-                    refGain =
-                        std::max(refGain, std::abs(int(ref.pixels[i + c]) - base.pixels[i + c]));
-                    gain = std::max(gain, std::abs(int(img.pixels[i + c]) - base.pixels[i + c]));
-                    err += std::abs(int(img.pixels[i + c]) - ref.pixels[i + c]);
-                }
-                if (refGain > 1 || gain > 1) {
-                    ++pixels;
-                    errorSum += err / 3.0;
-                    bad += err / 3.0 > 8.0 ? 1 : 0;
-                }
-            }
-        }
-        BenchRow row;
-        row.name = config.name;
-        row.medianMs = median(times);
-        row.meanError = pixels ? errorSum / double(pixels) : 0.0;
-        row.badFraction = pixels ? double(bad) / double(pixels) : 0.0;
-        return row;
     }
-
-    const std::string& clock() const { return mClock; }
-    std::string device() const { return mContext.description(); }
-
-private:
-    EglContext mContext;
-    Scene mScene;
-    GpuScene mGpu;
-    std::string mClock;
-};
-
-std::vector<BenchConfig> ssrConfigs() {
-    return {
-        {"planar (reference)", {"ssr.method=planar"}},
-        {"linear 32 steps (seed)", {"ssr.method=linear", "ssr.maxSteps=32"}},
-        {"linear 64 steps (seed)", {"ssr.method=linear", "ssr.maxSteps=64"}},
-        {"linear 128 steps (seed)", {"ssr.method=linear", "ssr.maxSteps=128"}},
-        {"refine 64 steps", {"ssr.method=refine", "ssr.maxSteps=64"}},
-        {"dda 64 steps stride 2", {"ssr.method=dda", "ssr.maxSteps=64", "ssr.stride=2"}},
-        {"dda 128 steps stride 2", {"ssr.method=dda", "ssr.maxSteps=128", "ssr.stride=2"}},
-        {"dda 128 steps stride 4", {"ssr.method=dda", "ssr.maxSteps=128", "ssr.stride=4"}},
-        {"dda 256 steps stride 1", {"ssr.method=dda", "ssr.maxSteps=256", "ssr.stride=1"}},
-        {"dda 128 stride 2, half res",
-         {"ssr.method=dda", "ssr.maxSteps=128", "ssr.resolution=half"}},
-        {"dda 128 stride 2, fragment",
-         {"ssr.method=dda", "ssr.maxSteps=128", "ssr.stage=fragment"}},
-        {"hiz 64 steps", {"ssr.method=hiz", "ssr.maxSteps=64"}},
-        {"hiz 128 steps", {"ssr.method=hiz", "ssr.maxSteps=128"}},
-        {"hiz 128 steps, fragment", {"ssr.method=hiz", "ssr.maxSteps=128", "ssr.stage=fragment"}},
-        {"dda 128, moving, current", {"ssr.method=dda", "ssr.maxSteps=128"}, true},
-        {"dda 128, moving, previous",
-         {"ssr.method=dda", "ssr.maxSteps=128", "ssr.source=previous", "ssr.reprojection=false"},
-         true},
-        {"dda 128, moving, previous + reprojection",
-         {"ssr.method=dda", "ssr.maxSteps=128", "ssr.source=previous", "ssr.reprojection=true"},
-         true},
-    };
+    // At equal PSNR: for each linear row, the fastest dda or hiz row at least as accurate.
+    double bestRatio = std::numeric_limits<double>::infinity();
+    std::string bestPair;
+    for (const SsrBenchRow& r : rows) {
+        if (r.config.method != "linear" || !r.config.variant.empty() || r.medianMs <= 0.0) {
+            continue;
+        }
+        const SsrBenchRow* lin = fastestReaching(rows, {"linear"}, r.psnrOnScreen);
+        const SsrBenchRow* other = fastestReaching(rows, {"dda", "hiz"}, r.psnrOnScreen);
+        if (lin == &r && other && other->medianMs / r.medianMs < bestRatio) {
+            bestRatio = other->medianMs / r.medianMs;
+            bestPair = other->config.name + " vs " + r.config.name;
+        }
+    }
+    if (!bestPair.empty()) {
+        std::snprintf(line, sizeof line,
+                      "- at equal PSNR, dda/hiz over linear time: %.2f (%s; goal <= 0.5)\n",
+                      bestRatio, bestPair.c_str());
+        out += line;
+    }
+    return out;
 }
 
 } // namespace
@@ -186,6 +109,9 @@ int runBench(const std::vector<std::string>& args) {
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
          {"only", "TEXT", "run only configurations whose name contains TEXT"},
+         {"set", "KEY=VALUE", "start every row from this setting (repeatable)"},
+         {"out", "DIR", "where ssr.csv, ssr.md, ssr.gp and ssr.png go (default out/bench-ssr)"},
+         {"images", "", "also write each row's last frame, reference and error to DIR/images"},
          {"json", "FILE", "also write the results as JSON"}},
         1);
     cl.parse(args);
@@ -200,37 +126,95 @@ int runBench(const std::vector<std::string>& args) {
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);
     std::string only = cl.valueOr("only", "");
-    Bench bench(size.width, size.height);
-    std::vector<BenchRow> rows;
-    for (const BenchConfig& c : ssrConfigs()) {
-        if (!only.empty() && c.name.find(only) == std::string::npos) {
-            continue;
+    const std::string outDir = cl.valueOr("out", "out/bench-ssr");
+    std::vector<SsrBenchConfig> configs;
+    for (const SsrBenchConfig& c : ssrBenchGrid()) {
+        if (only.empty() || c.name.find(only) != std::string::npos) {
+            configs.push_back(c);
         }
-        rows.push_back(bench.run(c, frames));
-        std::fprintf(stderr, "bench: %-42s %8.3f ms\n", c.name.c_str(), rows.back().medianMs);
     }
-    std::printf("SSR on the built-in road scene, %dx%d, %d frames per row (median of %d timed)\n",
-                size.width, size.height, frames, frames - std::min(3, frames - 1));
-    std::printf("device: %s\nclock: %s\n\n", bench.device().c_str(), bench.clock().c_str());
-    std::printf(
-        "| configuration | SSR ms (median) | mean error vs planar (8-bit) | pixels off by > 8 |\n");
-    std::printf("|---|---|---|---|\n");
-    for (const BenchRow& r : rows) {
-        std::printf("| %s | %.3f | %.2f | %.1f%% |\n", r.name.c_str(), r.medianMs, r.meanError,
-                    r.badFraction * 100.0);
+    if (configs.empty()) {
+        throw UsageError("cliphud bench: --only '" + only + "' matches no configuration");
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(outDir, ec);
+    if (ec) {
+        throw BadInputError(outDir + ": cannot create the output folder (" + ec.message() + ")");
+    }
+    Settings base;
+    applySettingOverrides(base, cl.values("set"));
+    SsrBench bench(size.width, size.height, frames, base);
+    if (cl.has("images")) {
+        const std::string images = outDir + "/images";
+        std::filesystem::create_directories(images, ec);
+        if (ec) {
+            throw BadInputError(images + ": cannot create the folder (" + ec.message() + ")");
+        }
+        bench.writeImagesTo(images);
+    }
+    std::vector<SsrBenchRow> rows;
+    {
+        ProgressBar progress(int(configs.size()), "bench ssr");
+        for (const SsrBenchConfig& c : configs) {
+            rows.push_back(bench.run(c));
+            char label[160];
+            std::snprintf(label, sizeof label, "%s: %.3f ms, %.1f dB", c.name.c_str(),
+                          rows.back().medianMs, rows.back().psnrOnScreen);
+            progress.step(label);
+        }
+    }
+    std::vector<double> cost, quality;
+    for (const SsrBenchRow& r : rows) {
+        cost.push_back(r.medianMs);
+        quality.push_back(r.psnrOnScreen);
+    }
+    const std::vector<bool> front = paretoFront(cost, quality);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        rows[i].pareto = front[i];
+    }
+    BenchInfo info;
+    info.device = bench.device();
+    info.clock = bench.clock();
+    info.width = size.width;
+    info.height = size.height;
+    info.frames = frames;
+    info.timedFrames = bench.timedFrames();
+    info.reflectivePixels = bench.reflectivePixelsPerFrame();
+    info.onScreenPixels = bench.onScreenPixelsPerFrame();
+    info.defaultName = defaultRowName(rows, base);
+    const std::string markdown = ssrMarkdown(rows, info) + goals(rows, info);
+    std::fputs(markdown.c_str(), stdout);
+    const std::filesystem::path dir(outDir);
+    writeTextFile((dir / "ssr.csv").string(), ssrCsv(rows));
+    writeTextFile((dir / "ssr.md").string(), markdown);
+    writeTextFile((dir / "ssr.gp").string(), ssrGnuplot(rows, info, "ssr.png"));
+    if (runGnuplot(outDir, "ssr.gp")) {
+        std::fprintf(stderr, "bench: wrote %s/ssr.csv, ssr.md, ssr.gp and the plot ssr.png\n",
+                     outDir.c_str());
+    } else {
+        std::fprintf(stderr,
+                     "bench: wrote %s/ssr.csv, ssr.md and ssr.gp; gnuplot is not installed here, "
+                     "so no plot: run `gnuplot ssr.gp` in that folder where it is (Debian: "
+                     "apt install gnuplot-nox)\n",
+                     outDir.c_str());
     }
     if (cl.has("json")) {
         nlohmann::json doc;
-        doc["device"] = bench.device();
-        doc["clock"] = bench.clock();
+        doc["device"] = info.device;
+        doc["clock"] = info.clock;
         doc["size"] = {size.width, size.height};
-        for (const BenchRow& r : rows) {
-            doc["rows"].push_back({{"name", r.name},
+        for (const SsrBenchRow& r : rows) {
+            doc["rows"].push_back({{"name", r.config.name},
                                    {"medianMs", r.medianMs},
+                                   {"psnr", r.psnr},
+                                   {"psnrOnScreen", r.psnrOnScreen},
+                                   {"ssim", r.ssim},
                                    {"meanError", r.meanError},
-                                   {"badFraction", r.badFraction}});
+                                   {"coverage", r.coverage},
+                                   {"fetches", r.fetches},
+                                   {"pareto", r.pareto}});
         }
-        std::ofstream(cl.value("json")) << doc.dump(2) << "\n";
+        writeTextFile(cl.value("json"), doc.dump(2) + "\n");
     }
     return kExitOk;
 }

@@ -13,8 +13,15 @@ TextureDesc singleSample(TextureDesc d, GLenum format) {
 
 } // namespace
 
+MsaaDepth msaaDepthMode(const std::string& choice) {
+    if (choice == "sample0") {
+        return MsaaDepth::FirstSample;
+    }
+    return choice == "average" ? MsaaDepth::Average : MsaaDepth::Closest;
+}
+
 ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, ResourceId depth,
-                                     ResourceId normalRoughness, int samples,
+                                     ResourceId normalRoughness, int samples, MsaaDepth depthMode,
                                      const std::string& reason) {
     ResolvedTargets out;
     graph.addPass("msaa-resolve", reason, [&](PassBuilder& b) {
@@ -33,6 +40,7 @@ ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, Resou
         return [=](PassContext& ctx) {
             program->use();
             program->set("uSamples", samples);
+            program->set("uDepthMode", int(depthMode));
             glBindTextureUnit(0, ctx.texture(colour));
             glBindTextureUnit(1, ctx.texture(depth));
             glBindImageTexture(0, ctx.texture(o.colour), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);

@@ -18,10 +18,15 @@ struct ResolvedTargets {
     ResourceId normalRoughness = -1;
 };
 
+// How the resolve turns a pixel's depth samples into one depth (setting render.msaaDepth).
+enum class MsaaDepth { Closest, FirstSample, Average };
+MsaaDepth msaaDepthMode(const std::string& choice);
+
 class MsaaResolvePass {
 public:
     ResolvedTargets add(FrameGraph& graph, ResourceId colour, ResourceId depth,
-                        ResourceId normalRoughness, int samples, const std::string& reason);
+                        ResourceId normalRoughness, int samples, MsaaDepth depthMode,
+                        const std::string& reason);
 
 private:
     gl::Program mWithNormals =

@@ -1,5 +1,6 @@
 # The cliphud binary end to end: command line, headless rendering, and the viewer under Xvfb.
 add_executable(test_app
+    bench_metrics_test.cpp
     cli_test.cpp
     command_line_test.cpp
     viewer_smoke_test.cpp

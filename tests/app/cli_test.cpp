@@ -10,6 +10,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
 
 namespace cliphud::test {
 namespace {
@@ -197,6 +200,70 @@ TEST(Cli, ViewerWithoutADisplaySaysSo) {
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("cliphud render"), std::string::npos) << r.err;
+}
+
+} // namespace
+} // namespace cliphud::test
+
+namespace cliphud::test {
+namespace {
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        out.push_back(line);
+    }
+    return out;
+}
+
+TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
+    std::string dir = freshDir("bench_ssr");
+    CommandResult r = runCliphud("bench ssr --size 96x54 --frames 4 --only 'linear 64 step 0.5 "
+                                 "thick 0.6' --out " +
+                                     dir,
+                                 kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    // The default row and its three variants that share the name, plus the goals summary.
+    EXPECT_NE(r.out.find("**linear 64 step 0.5 thick 0.6** (default)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("default PSNR, object on screen"), std::string::npos) << r.out;
+    std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
+    ASSERT_GE(csv.size(), 2u);
+    EXPECT_EQ(csv[0].rfind("name,method,variant,steps,step_size,stride,thickness,ssr_ms,psnr_db,"
+                           "psnr_on_screen_db,ssim,",
+                           0),
+              0u);
+    EXPECT_EQ(csv[1].rfind("\"linear 64 step 0.5 thick 0.6\",linear,,64,0.5,", 0), 0u) << csv[1];
+    EXPECT_NE(readText(dir + "/ssr.gp").find("Pareto front"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/ssr.md"));
+    if (runShell("command -v gnuplot").exitCode == 0) {
+        Image plot = readPng(dir + "/ssr.png");
+        EXPECT_GT(plot.width, 600);
+    } else {
+        EXPECT_NE(r.err.find("gnuplot is not installed"), std::string::npos) << r.err;
+    }
+}
+
+TEST(Cli, BenchSsrPlanarAgainstItselfIsExact) {
+    std::string dir = freshDir("bench_planar");
+    CommandResult r =
+        runCliphud("bench ssr --size 96x54 --frames 4 --only planar --out " + dir, kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("| planar (reference) | "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" | 100.0 | 100.0 | 1.000 | 100% | 0.0 | yes |"), std::string::npos)
+        << r.out;
+}
+
+TEST(Cli, BenchSsrRejectsAnOnlyThatMatchesNothing) {
+    CommandResult r =
+        runCliphud("bench ssr --only no-such-row --out " + freshDir("bench_none"), kNoDisplay);
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("matches no configuration"), std::string::npos) << r.err;
 }
 
 } // namespace

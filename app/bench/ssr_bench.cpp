@@ -1,0 +1,416 @@
+#include "app/bench/ssr_bench.h"
+
+#include "app/io/png_file.h"
+#include "app/platform/egl_context.h"
+#include "render/gl/readback.h"
+#include "render/passes/forward_pass.h"
+#include "render/renderer.h"
+#include "render/scene/default_scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace cliphud {
+namespace {
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) {
+        return 0.0;
+    }
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+using Readback = std::map<std::string, std::vector<float>>;
+
+// Readbacks are GL order (bottom row first), Images and masks top row first.
+std::size_t glIndex(int x, int y, int width, int height) {
+    return (std::size_t(height - 1 - y) * std::size_t(width) + std::size_t(x)) * 4;
+}
+
+// A full-size pixel's texel in a target of another size (half-resolution traces).
+float sampleScaled(const std::vector<float>& data, int x, int y, int width, int height,
+                   int dataWidth, int dataHeight, int channel) {
+    const int sx = std::min(dataWidth - 1, x * dataWidth / width);
+    const int gy = std::min(dataHeight - 1, (height - 1 - y) * dataHeight / height);
+    return data[(std::size_t(gy) * std::size_t(dataWidth) + std::size_t(sx)) * 4 +
+                std::size_t(channel)];
+}
+
+struct FrameReference {
+    Image planar;
+    PixelMask reflective;     // on the mirror plane, reflecting
+    PixelMask reflectsObject; // ... and the reference shows an object there, not sky
+    PixelMask onScreen;       // ... and that object is visible on screen
+};
+
+// The result, the reference and |result - reference| x 4 on the pixels whose reflected object
+// is on screen (the rest dimmed), so a reader can see where a row's error comes from.
+void writeRowImages(const std::string& dir, const std::string& name, const Image& result,
+                    const FrameReference& ref) {
+    std::string slug;
+    for (char c : name) {
+        slug += std::isalnum(static_cast<unsigned char>(c)) ? c : (c == '.' ? 'p' : '_');
+    }
+    Image error = result;
+    for (std::size_t i = 0; i < ref.onScreen.on.size(); ++i) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            const int e =
+                std::abs(int(result.pixels[i * 4 + c]) - int(ref.planar.pixels[i * 4 + c])) * 4;
+            error.pixels[i * 4 + c] =
+                std::uint8_t(ref.onScreen.on[i] ? std::min(255, e) : result.pixels[i * 4 + c] / 5);
+        }
+    }
+    writePng(dir + "/" + slug + "_result.png", result);
+    writePng(dir + "/" + slug + "_reference.png", ref.planar);
+    writePng(dir + "/" + slug + "_error.png", error);
+}
+
+bool isSsrPass(const std::string& name) {
+    return name.rfind("ssr-", 0) == 0 || name == "hiz-build" || name == "forward-planar";
+}
+
+} // namespace
+
+std::vector<std::string> SsrBenchConfig::settings() const {
+    std::vector<std::string> s{"ssr.method=" + method};
+    if (method == "planar") {
+        return s;
+    }
+    s.push_back("ssr.maxSteps=" + std::to_string(steps));
+    s.push_back("ssr.stepSize=" + number(stepSize));
+    s.push_back("ssr.stride=" + number(stride));
+    s.push_back("ssr.thickness=" + number(thickness));
+    if (variant == "half") {
+        s.push_back("ssr.resolution=half");
+    } else if (variant == "fragment") {
+        s.push_back("ssr.stage=fragment");
+    } else if (variant == "previous") {
+        s.push_back("ssr.source=previous");
+        s.push_back("ssr.reprojection=false");
+    } else if (variant == "previous+reprojection") {
+        s.push_back("ssr.source=previous");
+        s.push_back("ssr.reprojection=true");
+    }
+    return s;
+}
+
+std::vector<SsrBenchConfig> ssrBenchGrid() {
+    std::vector<SsrBenchConfig> grid;
+    auto add = [&](std::string method, int steps, float stepSize, float stride, float thickness,
+                   std::string variant = "") {
+        SsrBenchConfig c;
+        c.method = std::move(method);
+        c.variant = std::move(variant);
+        c.steps = steps;
+        c.stepSize = stepSize;
+        c.stride = stride;
+        c.thickness = thickness;
+        char name[128];
+        if (c.method == "planar") {
+            std::snprintf(name, sizeof name, "planar (reference)");
+        } else if (c.method == "dda") {
+            std::snprintf(name, sizeof name, "dda %d stride %g thick %g", steps, stride, thickness);
+        } else if (c.method == "hiz") {
+            std::snprintf(name, sizeof name, "hiz %d thick %g", steps, thickness);
+        } else {
+            std::snprintf(name, sizeof name, "%s %d step %g thick %g", c.method.c_str(), steps,
+                          stepSize, thickness);
+        }
+        c.name = name;
+        if (!c.variant.empty()) {
+            c.name += ", " + c.variant;
+        }
+        grid.push_back(c);
+    };
+    add("planar", 0, 0, 0, 0);
+    for (int steps : {16, 32, 64, 128, 256}) {
+        for (float stepSize : {0.25f, 0.5f, 1.0f}) {
+            add("linear", steps, stepSize, 1, 0.6f);
+        }
+    }
+    for (float thickness : {0.2f, 2.0f}) {
+        add("linear", 64, 0.5f, 1, thickness);
+    }
+    for (int steps : {16, 32, 64, 128}) {
+        for (float stepSize : {0.5f, 1.0f}) {
+            add("refine", steps, stepSize, 1, 0.6f);
+        }
+    }
+    for (int steps : {32, 64, 128, 256}) {
+        for (float stride : {1.0f, 2.0f, 4.0f, 8.0f}) {
+            add("dda", steps, 0.5f, stride, 0.6f);
+        }
+    }
+    for (float thickness : {0.2f, 2.0f}) {
+        add("dda", 128, 0.5f, 4, thickness);
+    }
+    for (int steps : {16, 32, 64, 128}) {
+        for (float thickness : {0.2f, 0.6f, 2.0f}) {
+            add("hiz", steps, 0.5f, 1, thickness);
+        }
+    }
+    for (const char* variant : {"half", "fragment"}) {
+        add("linear", 64, 0.5f, 1, 0.6f, variant);
+        add("dda", 128, 0.5f, 4, 0.6f, variant);
+        add("hiz", 64, 0.5f, 1, 0.6f, variant);
+    }
+    for (const char* variant : {"previous", "previous+reprojection"}) {
+        add("linear", 64, 0.5f, 1, 0.6f, variant);
+        add("dda", 128, 0.5f, 4, 0.6f, variant);
+    }
+    return grid;
+}
+
+Camera ssrBenchCamera(const Scene& scene, int frame) {
+    // Driving at 12 m/s (0.4 m per frame at 30 fps) with a slow pan: what a driving camera does,
+    // and what makes last frame's copies (ssr.source=previous) go wrong.
+    Camera c = defaultCamera(scene);
+    const glm::vec3 forward = glm::normalize(c.target - c.eye);
+    const float yaw = glm::radians(0.5f) * float(frame);
+    const glm::vec3 turned{forward.x * std::cos(yaw) - forward.z * std::sin(yaw), forward.y,
+                           forward.x * std::sin(yaw) + forward.z * std::cos(yaw)};
+    c.eye += glm::vec3(0.0f, 0.0f, -0.4f) * float(frame);
+    c.target = c.eye + turned * 10.0f;
+    return c;
+}
+
+struct SsrBench::State {
+    State(int w, int h, int f, const Settings& b)
+        : context(w, h), scene(makeDefaultScene()), gpu(scene), width(w), height(h), frames(f),
+          base(b) {}
+
+    Image render(Renderer& renderer, const Settings& settings, int frame, Readback* readback) {
+        FrameInput in;
+        in.scene = &scene;
+        in.gpu = &gpu;
+        in.camera = ssrBenchCamera(scene, frame);
+        in.target = context.target();
+        in.settings = &settings;
+        in.readback = readback;
+        renderer.render(in);
+        RenderTarget t = context.target();
+        return gl::readPixels(t.framebuffer, t.width, t.height);
+    }
+
+    int warmup() const { return std::min(3, frames - 1); }
+
+    // The planar reference of frame f and the masks it defines.
+    const FrameReference& reference(int f) {
+        auto found = references.find(f);
+        if (found != references.end()) {
+            return found->second;
+        }
+        Settings s = base;
+        s.set("ssr.method", "planar");
+        s.set("ssr.debug", "none");
+        Readback rb{{"depth", {}}, {"planar depth", {}}, {"normal+roughness", {}}};
+        Renderer renderer;
+        FrameReference ref;
+        ref.planar = render(renderer, s, f, &rb);
+        const std::vector<float>& depth = rb["depth"];
+        const std::vector<float>& mirrored = rb["planar depth"];
+        const std::vector<float>& normals = rb["normal+roughness"];
+        ref.reflective = ref.reflectsObject = ref.onScreen = PixelMask(width, height);
+        if (depth.empty() || mirrored.empty() || normals.empty()) {
+            return references[f] = ref; // no reflective surface on screen
+        }
+        const Camera cam = ssrBenchCamera(scene, f);
+        const float aspect = float(width) / float(height);
+        const glm::mat4 proj = cam.projection(aspect);
+        const glm::mat4 viewProj = proj * cam.view();
+        const glm::mat4 invViewProj = glm::inverse(viewProj);
+        const float planeHeight = reflectionPlaneHeight(scene, s);
+        const glm::mat4 invMirrored = glm::inverse(viewProj * mirrorAboutHeight(planeHeight));
+        const float cutoff = s.getFloat("ssr.roughnessCutoff");
+        auto unproject = [&](const glm::mat4& inv, int x, int y, float d) {
+            glm::vec4 ndc{(float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
+                          1.0f - (float(y) + 0.5f) / float(height) * 2.0f, d * 2.0f - 1.0f, 1.0f};
+            glm::vec4 w = inv * ndc;
+            return glm::vec3(w) / w.w;
+        };
+        const glm::vec3 forward = glm::normalize(cam.target - cam.eye);
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const std::size_t g = glIndex(x, y, width, height);
+                const std::size_t m = std::size_t(y) * std::size_t(width) + std::size_t(x);
+                const float d = depth[g];
+                if (d >= 1.0f || normals[g + 2] >= cutoff || normals[g + 3] <= 0.0f) {
+                    continue;
+                }
+                const glm::vec3 world = unproject(invViewProj, x, y, d);
+                if (std::abs(world.y - planeHeight) >= 0.02f) {
+                    continue;
+                }
+                ref.reflective.on[m] = 1;
+                const float md = mirrored[g];
+                if (md >= 1.0f) {
+                    continue; // the reference shows sky here
+                }
+                ref.reflectsObject.on[m] = 1;
+                // The reflected object's world point, seen by the camera?
+                const glm::vec3 hit = unproject(invMirrored, x, y, md);
+                const glm::vec4 clip = viewProj * glm::vec4(hit, 1.0f);
+                if (clip.w <= 0.0f) {
+                    continue;
+                }
+                const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+                if (std::abs(ndc.x) > 1.0f || std::abs(ndc.y) > 1.0f || std::abs(ndc.z) > 1.0f) {
+                    continue;
+                }
+                const int hx = std::min(width - 1, int((ndc.x * 0.5f + 0.5f) * float(width)));
+                const int hy = std::min(height - 1, int((0.5f - ndc.y * 0.5f) * float(height)));
+                const float seenDepth = depth[glIndex(hx, hy, width, height)];
+                const glm::vec3 seen = unproject(invViewProj, hx, hy, seenDepth);
+                const float hitDistance = glm::dot(hit - cam.eye, forward);
+                const float seenDistance = glm::dot(seen - cam.eye, forward);
+                if (seenDepth < 1.0f &&
+                    std::abs(hitDistance - seenDistance) < 0.02f * hitDistance + 0.1f) {
+                    ref.onScreen.on[m] = 1;
+                }
+            }
+        }
+        return references[f] = ref;
+    }
+
+    EglContext context;
+    Scene scene;
+    GpuScene gpu;
+    int width;
+    int height;
+    int frames;
+    Settings base;
+    std::string imagesDir;
+    std::map<int, FrameReference> references;
+};
+
+SsrBench::SsrBench(int width, int height, int frames, const Settings& base)
+    : mState(std::make_unique<State>(width, height, frames, base)) {}
+
+SsrBench::~SsrBench() = default;
+
+void SsrBench::writeImagesTo(const std::string& dir) {
+    mState->imagesDir = dir;
+}
+
+std::string SsrBench::device() const {
+    return mState->context.description();
+}
+
+int SsrBench::timedFrames() const {
+    return mState->frames - mState->warmup();
+}
+
+double SsrBench::reflectivePixelsPerFrame() const {
+    double sum = 0.0;
+    for (const auto& [f, r] : mState->references) {
+        sum += double(r.reflective.count());
+    }
+    return mState->references.empty() ? 0.0 : sum / double(mState->references.size());
+}
+
+double SsrBench::onScreenPixelsPerFrame() const {
+    double sum = 0.0;
+    for (const auto& [f, r] : mState->references) {
+        sum += double(r.onScreen.count());
+    }
+    return mState->references.empty() ? 0.0 : sum / double(mState->references.size());
+}
+
+SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
+    State& st = *mState;
+    Settings timed = st.base;
+    timed.set("stats.timing", "true");
+    for (const std::string& kv : config.settings()) {
+        timed.assign(kv);
+    }
+    Settings counting = timed;
+    counting.set("stats.timing", "false");
+    counting.set("ssr.debug", "steps");
+    Renderer renderer;
+    Renderer counter;
+    const bool planar = config.method == "planar";
+    std::vector<double> times, psnrs, onScreenPsnrs, ssims, errors, coverages, fetches;
+    for (int f = 0; f < st.frames; ++f) {
+        Readback rb{{"ssr reflection", {}}};
+        Image img = st.render(renderer, timed, f, &rb);
+        Readback steps{{"ssr steps", {}}};
+        if (!planar) {
+            st.render(counter, counting, f, &steps); // keeps its own history in step
+        }
+        double ms = 0.0;
+        for (const PassRecord& p : renderer.stats().passes) {
+            if (!p.culled && isSsrPass(p.name) && p.milliseconds > 0.0) {
+                ms += p.milliseconds;
+            }
+        }
+        mClock = renderer.stats().clock;
+        if (f < st.warmup()) {
+            continue; // shader compilation and the first history frame
+        }
+        const FrameReference& ref = st.reference(f);
+        if (!st.imagesDir.empty() && f == st.frames - 1) {
+            writeRowImages(st.imagesDir, config.name, img, ref);
+        }
+        times.push_back(ms);
+        if (ref.reflective.count() == 0) {
+            continue;
+        }
+        psnrs.push_back(psnr(img, ref.planar, ref.reflective));
+        ssims.push_back(ssim(img, ref.planar, ref.reflective));
+        errors.push_back(meanAbsError(img, ref.planar, ref.reflective));
+        if (ref.onScreen.count() > 0) {
+            onScreenPsnrs.push_back(psnr(img, ref.planar, ref.onScreen));
+        }
+        // Hits and fetches from the traced targets, which may be half size.
+        const std::vector<float>& refl = rb["ssr reflection"];
+        const std::vector<float>& stepData = steps["ssr steps"];
+        const bool half = config.variant == "half"; // the trace's size rule (ssr_pass.cpp)
+        const int reflW = refl.empty() ? 0 : half ? std::max(1, st.width / 2) : st.width;
+        const int reflH = half ? std::max(1, st.height / 2) : st.height;
+        std::size_t objects = 0, hits = 0, reflective = 0;
+        double stepSum = 0.0;
+        for (int y = 0; y < st.height; ++y) {
+            for (int x = 0; x < st.width; ++x) {
+                const std::size_t m = std::size_t(y) * std::size_t(st.width) + std::size_t(x);
+                if (ref.reflectsObject.on[m]) {
+                    ++objects;
+                    hits += planar || (reflW > 0 && sampleScaled(refl, x, y, st.width, st.height,
+                                                                 reflW, reflH, 3) > 0.0f);
+                }
+                if (ref.reflective.on[m] && !stepData.empty() && reflW > 0) {
+                    ++reflective;
+                    stepSum += sampleScaled(stepData, x, y, st.width, st.height, reflW, reflH, 0);
+                }
+            }
+        }
+        if (objects > 0) {
+            coverages.push_back(double(hits) / double(objects));
+        }
+        // The steps target holds steps / maxSteps.
+        fetches.push_back(reflective ? stepSum / double(reflective) * config.steps : 0.0);
+    }
+    SsrBenchRow row;
+    row.config = config;
+    row.medianMs = median(times);
+    row.psnr = median(psnrs);
+    row.psnrOnScreen = median(onScreenPsnrs);
+    row.ssim = median(ssims);
+    row.meanError = median(errors);
+    row.coverage = median(coverages);
+    row.fetches = median(fetches);
+    return row;
+}
+
+} // namespace cliphud
