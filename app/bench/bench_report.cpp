@@ -31,15 +31,16 @@ std::string shellQuote(const std::string& s) {
 std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
     std::ostringstream out;
     out << "name,method,variant,steps,step_size,stride,thickness,ssr_ms,psnr_db,"
-           "psnr_on_screen_db,ssim,mean_error,coverage,fetches_per_pixel,pareto\n";
+           "psnr_on_screen_db,psnr_hits_db,ssim,mean_error,coverage,fetches_per_pixel,pareto\n";
     for (const SsrBenchRow& r : rows) {
         const SsrBenchConfig& c = r.config;
         out << '"' << c.name << "\"," << c.method << ',' << c.variant << ',' << c.steps << ','
             << c.stepSize << ',' << c.stride << ',' << c.thickness << ','
             << format("%.4f", r.medianMs) << ',' << format("%.2f", r.psnr) << ','
-            << format("%.2f", r.psnrOnScreen) << ',' << format("%.4f", r.ssim) << ','
-            << format("%.3f", r.meanError) << ',' << format("%.4f", r.coverage) << ','
-            << format("%.1f", r.fetches) << ',' << (r.pareto ? 1 : 0) << '\n';
+            << format("%.2f", r.psnrOnScreen) << ',' << format("%.2f", r.psnrHits) << ','
+            << format("%.4f", r.ssim) << ',' << format("%.3f", r.meanError) << ','
+            << format("%.4f", r.coverage) << ',' << format("%.1f", r.fetches) << ','
+            << (r.pareto ? 1 : 0) << '\n';
     }
     return out.str();
 }
@@ -53,16 +54,16 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
         << "reflective pixels per frame: " << format("%.0f", info.reflectivePixels)
         << ", of which the reflected object is on screen: " << format("%.0f", info.onScreenPixels)
         << "\n\n"
-        << "| configuration | SSR ms | PSNR dB | PSNR dB, object on screen | SSIM | coverage | "
-           "depth fetches/px | Pareto |\n"
-        << "|---|---|---|---|---|---|---|---|\n";
+        << "| configuration | SSR ms | PSNR dB | PSNR dB, object on screen | PSNR dB, full hits | "
+           "SSIM | coverage | depth fetches/px | Pareto |\n"
+        << "|---|---|---|---|---|---|---|---|---|\n";
     for (const SsrBenchRow& r : rows) {
         const bool isDefault = r.config.name == info.defaultName;
         out << "| " << (isDefault ? "**" + r.config.name + "** (default)" : r.config.name) << " | "
             << format("%.3f", r.medianMs) << " | " << format("%.1f", r.psnr) << " | "
-            << format("%.1f", r.psnrOnScreen) << " | " << format("%.3f", r.ssim) << " | "
-            << format("%.0f%%", r.coverage * 100.0) << " | " << format("%.1f", r.fetches) << " | "
-            << (r.pareto ? "yes" : "") << " |\n";
+            << format("%.1f", r.psnrOnScreen) << " | " << format("%.1f", r.psnrHits) << " | "
+            << format("%.3f", r.ssim) << " | " << format("%.0f%%", r.coverage * 100.0) << " | "
+            << format("%.1f", r.fetches) << " | " << (r.pareto ? "yes" : "") << " |\n";
     }
     return out.str();
 }

@@ -341,7 +341,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     Renderer renderer;
     Renderer counter;
     const bool planar = config.method == "planar";
-    std::vector<double> times, psnrs, onScreenPsnrs, ssims, errors, coverages, fetches;
+    std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
     for (int f = 0; f < st.frames; ++f) {
         Readback rb{{"ssr reflection", {}}};
         Image img = st.render(renderer, timed, f, &rb);
@@ -381,13 +381,18 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
         const int reflH = half ? std::max(1, st.height / 2) : st.height;
         std::size_t objects = 0, hits = 0, reflective = 0;
         double stepSum = 0.0;
+        PixelMask fullHits(st.width, st.height);
         for (int y = 0; y < st.height; ++y) {
             for (int x = 0; x < st.width; ++x) {
                 const std::size_t m = std::size_t(y) * std::size_t(st.width) + std::size_t(x);
                 if (ref.reflectsObject.on[m]) {
                     ++objects;
-                    hits += planar || (reflW > 0 && sampleScaled(refl, x, y, st.width, st.height,
-                                                                 reflW, reflH, 3) > 0.0f);
+                    const float confidence =
+                        planar      ? 1.0f
+                        : reflW > 0 ? sampleScaled(refl, x, y, st.width, st.height, reflW, reflH, 3)
+                                    : 0.0f;
+                    hits += confidence > 0.0f;
+                    fullHits.on[m] = ref.onScreen.on[m] && confidence >= 0.999f;
                 }
                 if (ref.reflective.on[m] && !stepData.empty() && reflW > 0) {
                     ++reflective;
@@ -398,6 +403,9 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
         if (objects > 0) {
             coverages.push_back(double(hits) / double(objects));
         }
+        if (fullHits.count() > 0) {
+            hitPsnrs.push_back(psnr(img, ref.planar, fullHits));
+        }
         // The steps target holds steps / maxSteps.
         fetches.push_back(reflective ? stepSum / double(reflective) * config.steps : 0.0);
     }
@@ -406,6 +414,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     row.medianMs = median(times);
     row.psnr = median(psnrs);
     row.psnrOnScreen = median(onScreenPsnrs);
+    row.psnrHits = median(hitPsnrs);
     row.ssim = median(ssims);
     row.meanError = median(errors);
     row.coverage = median(coverages);

@@ -12,6 +12,9 @@
 //  * psnrOnScreen: the same over the reflective pixels whose reflected object is visible on
 //    screen (the mirrored hit, projected into the camera, lands in the viewport unoccluded):
 //    the pixels a screen-space method can get right at all.
+//  * psnrHits: the same over those of them where the trace hit with full confidence (no edge or
+//    facing fade, no sky fallback): how right the colour is where the method claims a hit, so
+//    misses and fades (psnrOnScreen) can be told apart from wrong hits.
 //  * coverage: of the reflective pixels where the reference reflects an object (not sky), the
 //    share where the method's trace reports a hit (confidence > 0).
 //  * fetches: depth-buffer reads per reflective pixel (the trace's step count: one read per
@@ -49,6 +52,7 @@ struct SsrBenchRow {
     double medianMs = 0.0;
     double psnr = 0.0;
     double psnrOnScreen = 0.0;
+    double psnrHits = 0.0;
     double ssim = 0.0;
     double meanError = 0.0;
     double coverage = 0.0;
