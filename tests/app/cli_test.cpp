@@ -235,7 +235,7 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
     std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
     ASSERT_GE(csv.size(), 2u);
     EXPECT_EQ(csv[0].rfind("name,method,variant,steps,step_size,stride,thickness,ssr_ms,psnr_db,"
-                           "psnr_on_screen_db,ssim,",
+                           "psnr_on_screen_db,psnr_hits_db,ssim,",
                            0),
               0u);
     EXPECT_EQ(csv[1].rfind("\"linear 64 step 0.5 thick 0.6\",linear,,64,0.5,", 0), 0u) << csv[1];
@@ -255,7 +255,8 @@ TEST(Cli, BenchSsrPlanarAgainstItselfIsExact) {
         runCliphud("bench ssr --size 96x54 --frames 4 --only planar --out " + dir, kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("| planar (reference) | "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(" | 100.0 | 100.0 | 100.0 | 1.000 | 100% | 0.0 | yes |"), std::string::npos)
+    EXPECT_NE(r.out.find(" | 100.0 | 100.0 | 100.0 | 1.000 | 100% | 0.0 | yes |"),
+              std::string::npos)
         << r.out;
 }
 
