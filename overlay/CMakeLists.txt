@@ -2,6 +2,7 @@
 add_library(cliphud_overlay STATIC
     camera_relative.cpp
     hysteresis.cpp
+    marker_layout.cpp
     projection.cpp
     projection_batch.cpp
     projection_double.cpp

@@ -1,0 +1,412 @@
+#include "overlay/marker_layout.h"
+
+#include "overlay/projection_batch.h"
+
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <iterator>
+#include <map>
+
+namespace cliphud {
+
+const char* markerStateName(MarkerState state) {
+    switch (state) {
+    case MarkerState::Inside:
+        return "inside";
+    case MarkerState::Outside:
+        return "outside";
+    case MarkerState::Behind:
+        return "behind";
+    case MarkerState::Occluded:
+        return "occluded";
+    }
+    return "outside";
+}
+
+const char* borderEdgeName(BorderEdge edge) {
+    switch (edge) {
+    case BorderEdge::None:
+        return "none";
+    case BorderEdge::Left:
+        return "left";
+    case BorderEdge::Top:
+        return "top";
+    case BorderEdge::Right:
+        return "right";
+    case BorderEdge::Bottom:
+        return "bottom";
+    }
+    return "none";
+}
+
+namespace {
+
+float finiteOr(float v, float fallback) {
+    return std::isfinite(v) ? v : fallback;
+}
+
+// Alpha from the distance: 1 up to fadeStart, linear down to fadeMinAlpha at fadeEnd.
+float fadeAlpha(float distance, const MarkerLayoutOptions& o) {
+    const float minAlpha = std::clamp(finiteOr(o.fadeMinAlpha, 1.0f), 0.0f, 1.0f);
+    const float start = finiteOr(o.fadeStart, 0.0f);
+    const float end = finiteOr(o.fadeEnd, start);
+    if (distance <= start) {
+        return 1.0f;
+    }
+    if (distance >= end) {
+        return minAlpha;
+    }
+    const float t = (distance - start) / (end - start);
+    return 1.0f + (minAlpha - 1.0f) * t;
+}
+
+// Sort key: higher priority first, then nearer. Non-negative floats order like their bits.
+std::uint64_t rankKey(int priority, float distance) {
+    const std::uint32_t biased = std::uint32_t(priority) ^ 0x80000000u;
+    std::uint32_t bits;
+    const float d = distance > 0.0f ? distance : 0.0f; // also turns -0 into +0
+    std::memcpy(&bits, &d, sizeof bits);
+    return (std::uint64_t(~biased) << 32) | bits;
+}
+
+// The safe rectangle's border as one coordinate s, clockwise from the top-left corner.
+struct Perimeter {
+    float left, top, right, bottom, width, height, length;
+
+    explicit Perimeter(const SafeRect& r)
+        : left(r.left), top(r.top), right(r.right), bottom(r.bottom),
+          width(std::max(0.0f, r.right - r.left)), height(std::max(0.0f, r.bottom - r.top)),
+          length(2.0f * (width + height)) {}
+
+    BorderEdge edgeOf(const glm::vec2& p) const {
+        const float dl = std::fabs(p.x - left), dr = std::fabs(p.x - right);
+        const float dt = std::fabs(p.y - top), db = std::fabs(p.y - bottom);
+        const float m = std::min(std::min(dl, dr), std::min(dt, db));
+        if (m == dt) {
+            return BorderEdge::Top;
+        }
+        if (m == dr) {
+            return BorderEdge::Right;
+        }
+        if (m == db) {
+            return BorderEdge::Bottom;
+        }
+        return BorderEdge::Left;
+    }
+
+    float coordinate(const glm::vec2& p) const {
+        switch (edgeOf(p)) {
+        case BorderEdge::Top:
+            return std::clamp(p.x - left, 0.0f, width);
+        case BorderEdge::Right:
+            return width + std::clamp(p.y - top, 0.0f, height);
+        case BorderEdge::Bottom:
+            return width + height + std::clamp(right - p.x, 0.0f, width);
+        default:
+            return 2.0f * width + height + std::clamp(bottom - p.y, 0.0f, height);
+        }
+    }
+
+    glm::vec2 point(float s, BorderEdge& edge) const {
+        if (s <= width) {
+            edge = BorderEdge::Top;
+            return {left + s, top};
+        }
+        s -= width;
+        if (s <= height) {
+            edge = BorderEdge::Right;
+            return {right, top + s};
+        }
+        s -= height;
+        if (s <= width) {
+            edge = BorderEdge::Bottom;
+            return {right - s, bottom};
+        }
+        s -= width;
+        edge = BorderEdge::Left;
+        return {left, bottom - std::min(s, height)};
+    }
+};
+
+// Taken stretches of the border: disjoint open intervals (start, end), each the union of
+// (p - spacing, p + spacing) of the arrows placed so far. A point is free when it lies in none.
+class BorderCover {
+public:
+    BorderCover(float length, float spacing) : mLength(length), mSpacing(spacing) {}
+
+    // The free point nearest s, or false when the border is full there.
+    bool nearestFree(float s, float& out) const {
+        auto it = mTaken.upper_bound(s);
+        if (it == mTaken.begin()) {
+            out = s;
+            return true;
+        }
+        --it;
+        if (!(it->first < s && s < it->second)) {
+            out = s;
+            return true;
+        }
+        const bool before = it->first >= 0.0f;
+        const bool after = it->second <= mLength;
+        if (before && after) {
+            out = (s - it->first < it->second - s) ? it->first : it->second;
+        } else if (before || after) {
+            out = before ? it->first : it->second;
+        } else {
+            return false;
+        }
+        return true;
+    }
+
+    void take(float p) {
+        float lo = p - mSpacing, hi = p + mSpacing;
+        auto it = mTaken.upper_bound(lo);
+        if (it != mTaken.begin() && std::prev(it)->second > lo) {
+            --it;
+        }
+        while (it != mTaken.end() && it->first < hi) {
+            lo = std::min(lo, it->first);
+            hi = std::max(hi, it->second);
+            it = mTaken.erase(it);
+        }
+        mTaken.emplace(lo, hi);
+    }
+
+private:
+    float mLength, mSpacing;
+    std::map<float, float> mTaken;
+};
+
+// The projected box position +/- halfExtent, clamped to the viewport; false when any corner is
+// not in front of the eye (no finite rectangle) or the input is not finite.
+bool projectBounds(const TrackedObject& o, const HudCamera& cam, glm::vec2& lo, glm::vec2& hi) {
+    const glm::vec3 e = o.halfExtent;
+    if (!(e.x > 0.0f || e.y > 0.0f || e.z > 0.0f) || !std::isfinite(e.x + e.y + e.z)) {
+        return false;
+    }
+    const glm::mat4& m = cam.viewProj;
+    const glm::vec4 c = m * glm::vec4(o.position, 1.0f);
+    const glm::vec4 ax = m[0] * std::max(e.x, 0.0f);
+    const glm::vec4 ay = m[1] * std::max(e.y, 0.0f);
+    const glm::vec4 az = m[2] * std::max(e.z, 0.0f);
+    const float wMin = c.w - std::fabs(ax.w) - std::fabs(ay.w) - std::fabs(az.w);
+    if (!(wMin > 1e-6f * std::fabs(c.w))) {
+        return false;
+    }
+    const Viewport& v = cam.viewport;
+    float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec4 p = c + ((k & 1) ? ax : -ax) + ((k & 2) ? ay : -ay) + ((k & 4) ? az : -az);
+        const float sx = v.x + (p.x / p.w + 1.0f) * 0.5f * v.width;
+        const float sy = v.y + (1.0f - p.y / p.w) * 0.5f * v.height;
+        x0 = std::min(x0, sx);
+        x1 = std::max(x1, sx);
+        y0 = std::min(y0, sy);
+        y1 = std::max(y1, sy);
+    }
+    if (!std::isfinite(x0 + x1 + y0 + y1)) {
+        return false;
+    }
+    lo = {std::clamp(x0, v.x, v.x + v.width), std::clamp(y0, v.y, v.y + v.height)};
+    hi = {std::clamp(x1, v.x, v.x + v.width), std::clamp(y1, v.y, v.y + v.height)};
+    return true;
+}
+
+} // namespace
+
+void MarkerLayout::reset() {
+    mStates.clear();
+    mIds.clear();
+    mIdIndex.clear();
+}
+
+// Moves last frame's hysteresis onto this frame's objects by id. The usual case (same objects in
+// the same order) costs one string compare per object; only a frame whose ids moved builds the
+// hash index.
+void MarkerLayout::carryHysteresis(const std::vector<TrackedObject>& objects) {
+    const std::size_t n = objects.size();
+    mNextStates.assign(n, MarkerHysteresis{});
+    bool indexBuilt = false;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::string& id = objects[i].id;
+        if (i < mIds.size() && mIds[i] == id) {
+            mNextStates[i] = mStates[i];
+            continue;
+        }
+        if (!indexBuilt) {
+            mIdIndex.clear();
+            for (std::size_t j = 0; j < mIds.size(); ++j) {
+                mIdIndex.emplace(mIds[j], std::uint32_t(j));
+            }
+            indexBuilt = true;
+        }
+        auto it = mIdIndex.find(id);
+        if (it != mIdIndex.end()) {
+            mNextStates[i] = mStates[it->second];
+        }
+    }
+    mIds.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (mIds[i] != objects[i].id) {
+            mIds[i] = objects[i].id;
+        }
+    }
+}
+
+void MarkerLayout::rank(const std::vector<TrackedObject>& objects,
+                        const MarkerLayoutOptions& options) {
+    const auto better = [&objects](const RankKey& a, const RankKey& b) {
+        if (a.key != b.key) {
+            return a.key < b.key;
+        }
+        const int c = objects[a.index].id.compare(objects[b.index].id);
+        return c != 0 ? c < 0 : a.index < b.index;
+    };
+    const std::size_t keep = std::min(mKeys.size(), std::size_t(std::max(options.maxMarkers, 0)));
+    if (keep < mKeys.size()) {
+        std::nth_element(mKeys.begin(), mKeys.begin() + std::ptrdiff_t(keep), mKeys.end(), better);
+        mKeys.resize(keep);
+    }
+    std::sort(mKeys.begin(), mKeys.end(), better);
+}
+
+void MarkerLayout::stack(const SafeRect& safe, const MarkerLayoutOptions& options) {
+    const Perimeter border(safe);
+    const float spacing = finiteOr(options.arrowSize, 0.0f);
+    if (!options.stacking || !(spacing > 0.0f) || !(border.length > 0.0f)) {
+        for (std::uint32_t i : mArrows) {
+            PlacedMarker& m = mMarkers[i];
+            m.arrow = m.screen;
+            m.edge = border.edgeOf(m.screen);
+        }
+        return;
+    }
+    BorderCover cover(border.length, spacing);
+    for (std::uint32_t i : mArrows) {
+        PlacedMarker& m = mMarkers[i];
+        float s = 0.0f;
+        if (!cover.nearestFree(border.coordinate(m.screen), s)) {
+            m.visible = false;
+            m.crowded = true;
+            continue;
+        }
+        cover.take(s);
+        m.arrow = border.point(s, m.edge);
+    }
+}
+
+const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedObject>& objects,
+                                                      const HudCamera& camera,
+                                                      const MarkerLayoutOptions& options,
+                                                      const std::vector<std::uint8_t>& occluded) {
+    const std::size_t n = objects.size();
+    mMarkers.assign(n, PlacedMarker{});
+    mVisible.clear();
+    mKeys.clear();
+    mArrows.clear();
+
+    ClipOptions clip;
+    clip.depth = camera.depth;
+    clip.infiniteFarPlane = camera.infiniteFarPlane;
+    clip.safeArea = options.safeArea;
+    const Insets& in = options.safeArea;
+    const float smallestInset = std::min(std::min(in.left, in.right), std::min(in.top, in.bottom));
+    // Inside means inside the safe rectangle (exactly so for equal insets): see the header.
+    clip.insideMarginPx = std::isfinite(smallestInset) ? -std::max(smallestInset, 0.0f) : 0.0f;
+
+    mPositions.resize(n);
+    mScreenX.resize(n);
+    mScreenY.resize(n);
+    mDirX.resize(n);
+    mDirY.resize(n);
+    mDepth.resize(n);
+    mFlags.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        mPositions[i] = objects[i].position;
+    }
+    const ClipBatchOutput out{mScreenX.data(), mScreenY.data(), mDirX.data(),
+                              mDirY.data(),    mDepth.data(),   mFlags.data()};
+    projectAndClipBatch(mPositions.data(), n, camera.viewProj, camera.viewport, clip, out);
+    carryHysteresis(objects);
+
+    const bool haveOcclusion = occluded.size() == n;
+    const float dim = std::clamp(finiteOr(options.occludedAlpha, 1.0f), 0.0f, 1.0f);
+    constexpr float kInvisible = 1.0f / 512.0f; // rounds to alpha 0 in 8 bits
+    for (std::size_t i = 0; i < n; ++i) {
+        PlacedMarker& m = mMarkers[i];
+        const ClipResult r = stabilise(mNextStates[i], clipResultAt(out, i), mPositions[i],
+                                       camera.viewProj, camera.viewport, clip, options.hysteresis);
+        m.valid = r.valid;
+        m.screen = {finiteOr(r.screen.x, 0.0f), finiteOr(r.screen.y, 0.0f)};
+        m.arrow = m.screen;
+        if (!r.valid) {
+            continue;
+        }
+        m.direction = r.direction;
+        m.depth = r.depth;
+        const float d = glm::length(objects[i].position - camera.eye);
+        m.distance = std::isfinite(d) ? d : 0.0f;
+        m.alpha = fadeAlpha(m.distance, options);
+        bool hidden = false;
+        if (r.wasInside) {
+            m.occluded = haveOcclusion && occluded[i] != 0;
+            m.state = m.occluded ? MarkerState::Occluded : MarkerState::Inside;
+            if (m.occluded) {
+                hidden = options.occlusion == OcclusionMode::Hide;
+                m.alpha *= options.occlusion == OcclusionMode::Dim ? dim : 1.0f;
+            }
+        } else {
+            m.state = r.behind ? MarkerState::Behind : MarkerState::Outside;
+            m.angle = std::atan2(r.direction.y, r.direction.x);
+            hidden = !options.arrows;
+        }
+        if (!hidden && m.alpha >= kInvisible) {
+            mKeys.push_back({rankKey(objects[i].priority, m.distance), std::uint32_t(i)});
+        }
+    }
+    mStates.swap(mNextStates);
+
+    rank(objects, options);
+    for (std::size_t k = 0; k < mKeys.size(); ++k) {
+        const std::uint32_t i = mKeys[k].index;
+        PlacedMarker& m = mMarkers[i];
+        m.rank = std::uint32_t(k);
+        m.visible = true;
+        if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
+            m.hasBounds = projectBounds(objects[i], camera, m.boundsMin, m.boundsMax);
+        } else {
+            mArrows.push_back(i);
+        }
+    }
+    stack(safeRectangle(camera.viewport, options.safeArea), options);
+
+    const float gap = std::max(finiteOr(options.labelGap, 0.0f), 0.0f);
+    const float arrowSize = std::max(finiteOr(options.arrowSize, 0.0f), 0.0f);
+    const float markerSize = std::max(finiteOr(options.markerSize, 0.0f), 0.0f);
+    for (const RankKey& key : mKeys) {
+        PlacedMarker& m = mMarkers[key.index];
+        if (!m.visible) {
+            continue;
+        }
+        mVisible.push_back(key.index);
+        m.showLabel = options.labels;
+        if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
+            // Centred below the marker.
+            const float below = m.hasBounds ? m.boundsMax.y : m.screen.y + markerSize;
+            const float x = m.hasBounds ? 0.5f * (m.boundsMin.x + m.boundsMax.x) : m.screen.x;
+            m.label = {x, below + gap};
+            m.labelAlign = {0.5f, 0.0f};
+        } else {
+            // Inward from the arrow's base, the text on the side away from the border.
+            m.label = m.arrow - m.direction * (arrowSize + gap);
+            m.labelAlign = 0.5f + 0.5f * m.direction;
+        }
+    }
+    return mMarkers;
+}
+
+} // namespace cliphud

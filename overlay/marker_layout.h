@@ -1,0 +1,140 @@
+#pragma once
+
+// Where every tracked object's HUD marker goes this frame: the one pass from TrackedObject to
+// something drawable (app/hud draws it with ImGui draw lists; `--markers` writes it out).
+//
+// Contract:
+//  * One PlacedMarker per object, same index, every frame, whatever the input (NaN positions,
+//    a 0x0 viewport, duplicate ids): never NaN or Inf in a marker, never a crash. Invalid
+//    projections give valid = false, visible = false.
+//  * All object positions go through projectAndClipBatch once; then each object's hysteresis
+//    (hysteresis.h), kept inside MarkerLayout across frames and keyed by id, so a marker does not
+//    flicker at the border nor flip sides behind the camera. State of ids missing from a frame
+//    is dropped.
+//  * Inside means inside the safe rectangle: the view volume shrunk by the smallest inset. With
+//    equal insets (the `overlay.safeMargin` setting) that is exactly the safe rectangle, and a
+//    target crossing it moves continuously from its projected point onto the border (the
+//    projection places outside points on the ray from the safe centre, which meets the border at
+//    the crossing point).
+//  * Outside (and behind) markers become arrows on the safe-rectangle border. The angle is the
+//    projection's direction, atan2(dy, dx) in screen space (radians, y down: 0 right, pi/2
+//    down, +-pi left, -pi/2 up), continuous with the target.
+//  * Ranking: higher priority first, then nearer, then id (byte order), then input index (for
+//    duplicate ids). Candidates are the valid markers that the options do not hide (arrows off,
+//    occlusion mode hide, faded to alpha 0); the best maxMarkers of them are visible.
+//  * Stacking: visible arrows are placed in rank order, each at the point of the border nearest
+//    its own that keeps at least arrowSize (along the border) from every arrow placed before;
+//    so the best-ranked arrow sits exactly where it points, and lower ones fan out beside it.
+//    The border is walked clockwise from the top-left corner, which is its one seam (arrows on
+//    both sides of that corner are not kept apart). An arrow for which the border has no room
+//    left is dropped (visible = false, crowded = true). O(n log n) in the number of arrows.
+
+#include "overlay/hysteresis.h"
+#include "overlay/projection.h"
+#include "overlay/tracked_object.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace cliphud {
+
+enum class MarkerState : std::uint8_t { Inside, Outside, Behind, Occluded };
+enum class OcclusionMode : std::uint8_t { Hide, Dim, Show };
+enum class BorderEdge : std::uint8_t { None, Left, Top, Right, Bottom };
+
+const char* markerStateName(MarkerState state); // "inside", "outside", "behind", "occluded"
+const char* borderEdgeName(BorderEdge edge);    // "none", "left", "top", "right", "bottom"
+
+struct HudCamera {
+    glm::mat4 viewProj{1.0f};
+    glm::vec3 eye{0.0f}; // world position, for the distances
+    Viewport viewport{0.0f, 0.0f, 0.0f, 0.0f};
+    DepthConvention depth = DepthConvention::NegativeOneToOne;
+    bool infiniteFarPlane = false;
+};
+
+struct MarkerLayoutOptions {
+    bool arrows = true; // off: outside and behind markers are hidden
+    bool labels = true;
+    bool stacking = true; // spread arrows apart along the border
+    OcclusionMode occlusion = OcclusionMode::Dim;
+    float occludedAlpha = 0.35f; // alpha multiplier of occluded markers in Dim mode
+    Insets safeArea{};           // px inward from each viewport edge
+    int maxMarkers = 256;        // visible markers at most (<= 0: none)
+    float fadeStart = 150.0f;    // m: full alpha up to here
+    float fadeEnd = 600.0f;      // m: fadeMinAlpha from here on
+    float fadeMinAlpha = 0.25f;  // 0 hides markers beyond fadeEnd
+    float arrowSize = 16.0f;     // px: arrow length and the spacing kept between arrows
+    float markerSize = 10.0f;    // px: radius of a point marker, used to place its label
+    float labelGap = 4.0f;       // px between a marker or arrow and its label
+    HysteresisOptions hysteresis{};
+};
+
+struct PlacedMarker {
+    MarkerState state = MarkerState::Outside;
+    BorderEdge edge = BorderEdge::None; // where the arrow sits; None when inside
+    bool valid = false;                 // the projection had a usable input
+    bool visible = false;               // drawn this frame
+    bool crowded = false;               // a ranked arrow dropped for want of border room
+    bool occluded = false;              // the caller's depth test said so (inside markers only)
+    bool hasBounds = false;             // boundsMin/Max frame the projected box
+    bool showLabel = false;
+    std::uint32_t rank = kUnranked; // position in the ranking among candidates, 0 = best
+    glm::vec2 screen{0.0f};         // inside: projected point; outside: projection's border point
+    glm::vec2 boundsMin{0.0f}, boundsMax{0.0f}; // px, clamped to the viewport
+    glm::vec2 arrow{0.0f};                      // arrow tip on the border, after stacking
+    glm::vec2 direction{0.0f, 1.0f};            // unit, from the safe centre toward the target
+    float angle = 0.0f;                         // atan2(direction.y, direction.x)
+    float distance = 0.0f;                      // m from the eye (0 when not finite)
+    float depth = 0.0f;                         // viewport depth of the point, when inside
+    float alpha = 0.0f;                         // fade x occlusion dim, in [0, 1]
+    glm::vec2 label{0.0f};                      // label anchor
+    glm::vec2 labelAlign{0.5f, 0.0f}; // the anchor is at labelAlign * text size within the text
+    static constexpr std::uint32_t kUnranked = 0xffffffffu;
+};
+
+class MarkerLayout {
+public:
+    // Places this frame's markers. occluded: empty, or one flag per object (nonzero: behind
+    // scene geometry), from the caller's depth test of last frame's result or of its own.
+    const std::vector<PlacedMarker>& update(const std::vector<TrackedObject>& objects,
+                                            const HudCamera& camera,
+                                            const MarkerLayoutOptions& options,
+                                            const std::vector<std::uint8_t>& occluded = {});
+
+    const std::vector<PlacedMarker>& markers() const { return mMarkers; }
+    // Visible marker indices, best rank first (draw them in reverse so the best is on top).
+    const std::vector<std::uint32_t>& visibleOrder() const { return mVisible; }
+
+    void reset(); // forget all hysteresis
+
+private:
+    void carryHysteresis(const std::vector<TrackedObject>& objects);
+    void rank(const std::vector<TrackedObject>& objects, const MarkerLayoutOptions& options);
+    void stack(const SafeRect& safe, const MarkerLayoutOptions& options);
+
+    std::vector<PlacedMarker> mMarkers;
+    std::vector<std::uint32_t> mVisible;
+    // Hysteresis per object, index-aligned with mIds (last frame's ids).
+    std::vector<MarkerHysteresis> mStates, mNextStates;
+    std::vector<std::string> mIds;
+    std::unordered_map<std::string, std::uint32_t> mIdIndex; // built only when ids moved
+    // Scratch, kept to avoid allocating per frame.
+    std::vector<glm::vec3> mPositions;
+    std::vector<float> mScreenX, mScreenY, mDirX, mDirY, mDepth;
+    std::vector<std::uint8_t> mFlags;
+    struct RankKey {
+        std::uint64_t key; // priority then distance, ascending = better
+        std::uint32_t index;
+    };
+    std::vector<RankKey> mKeys, mKeysScratch;
+    std::vector<std::uint32_t> mArrows;
+};
+
+} // namespace cliphud
