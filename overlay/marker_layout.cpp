@@ -3,6 +3,7 @@
 #include "overlay/projection_batch.h"
 
 #include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -49,6 +50,31 @@ float finiteOr(float v, float fallback) {
     return std::isfinite(v) ? v : fallback;
 }
 
+// Ids are compared for every object every frame: inline, 8 bytes at a time, no libc call.
+bool sameId(const std::string& a, const std::string& b) {
+    const std::size_t n = a.size();
+    if (n != b.size()) {
+        return false;
+    }
+    const char* pa = a.data();
+    const char* pb = b.data();
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        std::uint64_t wa, wb;
+        std::memcpy(&wa, pa + i, 8);
+        std::memcpy(&wb, pb + i, 8);
+        if (wa != wb) {
+            return false;
+        }
+    }
+    for (; i < n; ++i) {
+        if (pa[i] != pb[i]) {
+            return false;
+        }
+    }
+    return true;
+}
+
 // Alpha from the distance: 1 up to fadeStart, linear down to fadeMinAlpha at fadeEnd.
 float fadeAlpha(float distance, const MarkerLayoutOptions& o) {
     const float minAlpha = std::clamp(finiteOr(o.fadeMinAlpha, 1.0f), 0.0f, 1.0f);
@@ -62,6 +88,58 @@ float fadeAlpha(float distance, const MarkerLayoutOptions& o) {
     }
     const float t = (distance - start) / (end - start);
     return 1.0f + (minAlpha - 1.0f) * t;
+}
+
+// atan2(d.y, d.x) within 1.2e-5 rad (Abramowitz and Stegun 4.4.49 on [0, 1], then the octant):
+// a fifth of libm's time, and the angle is wanted for every object every frame.
+float angleOf(const glm::vec2& d) {
+    const float ax = std::fabs(d.x), ay = std::fabs(d.y);
+    const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+    if (!(hi > 0.0f)) {
+        return 0.0f;
+    }
+    const float t = lo / hi;
+    const float t2 = t * t;
+    float a = t * (0.9998660f +
+                   t2 * (-0.3302995f + t2 * (0.1801410f + t2 * (-0.0851330f + t2 * 0.0208351f))));
+    if (ay > ax) {
+        a = 1.57079633f - a;
+    }
+    if (d.x < 0.0f) {
+        a = 3.14159265f - a;
+    }
+    return d.y < 0.0f ? -a : a;
+}
+
+// stabilise() (hysteresis.h) changes a result only where the inside state would flip or the
+// target is nearly straight behind; everywhere else it returns the raw result and records it.
+// Most markers are such, and skipping the call for them halves the layout's time. The cone test
+// repeats hysteresis.cpp's arithmetic exactly (same double expressions), so the outcome is
+// identical; tests/overlay checks it frame by frame against projectAndClipStable.
+struct BehindCone {
+    glm::dmat4 m;
+    double halfW, halfH, radius;
+    BehindCone(const HudCamera& camera, const HysteresisOptions& h)
+        : m(glm::dmat4(camera.viewProj)), halfW(0.5 * double(camera.viewport.width)),
+          halfH(0.5 * double(camera.viewport.height)),
+          radius(double(h.behindCone) * std::min(halfW, halfH)) {}
+    bool contains(const glm::vec3& world) const {
+        const glm::dvec4 c = m * glm::dvec4(glm::dvec3(world), 1.0);
+        if (!(c.w < 0.0)) {
+            return false;
+        }
+        const double px = c.x * halfW;
+        const double py = c.y * halfH;
+        return px * px + py * py <= (radius * c.w) * (radius * c.w);
+    }
+};
+
+bool needsHysteresis(const MarkerHysteresis& state, const ClipResult& raw, const glm::vec3& world,
+                     const BehindCone& cone) {
+    if (!state.primed || state.holding || !raw.valid || raw.wasInside != state.inside) {
+        return true;
+    }
+    return raw.behind && !raw.wasInside && cone.contains(world);
 }
 
 // Sort key: higher priority first, then nearer. Non-negative floats order like their bits.
@@ -224,36 +302,47 @@ void MarkerLayout::reset() {
     mIdIndex.clear();
 }
 
-// Moves last frame's hysteresis onto this frame's objects by id. The usual case (same objects in
-// the same order) costs one string compare per object; only a frame whose ids moved builds the
+// One pass over the objects (the only one: they are large and far apart in memory) gathers what
+// the layout needs and moves last frame's hysteresis onto them by id. The usual case (same objects
+// in the same order) costs one inline compare per object; only a frame whose ids moved builds the
 // hash index.
-void MarkerLayout::carryHysteresis(const std::vector<TrackedObject>& objects) {
+void MarkerLayout::gather(const std::vector<TrackedObject>& objects, const glm::vec3& eye) {
     const std::size_t n = objects.size();
-    mNextStates.assign(n, MarkerHysteresis{});
-    bool indexBuilt = false;
+    const std::size_t previous = mIds.size();
+    mPositions.resize(n);
+    mDistances.resize(n);
+    mPriorities.resize(n);
+    mNextStates.resize(n);
+    mMoved.clear();
     for (std::size_t i = 0; i < n; ++i) {
-        const std::string& id = objects[i].id;
-        if (i < mIds.size() && mIds[i] == id) {
+        const TrackedObject& o = objects[i];
+        mPositions[i] = o.position;
+        const float d = glm::length(o.position - eye);
+        mDistances[i] = std::isfinite(d) ? d : 0.0f;
+        mPriorities[i] = o.priority;
+        if (i < previous && sameId(mIds[i], o.id)) {
             mNextStates[i] = mStates[i];
-            continue;
+        } else {
+            mNextStates[i] = MarkerHysteresis{};
+            mMoved.push_back(std::uint32_t(i));
         }
-        if (!indexBuilt) {
-            mIdIndex.clear();
-            for (std::size_t j = 0; j < mIds.size(); ++j) {
-                mIdIndex.emplace(mIds[j], std::uint32_t(j));
-            }
-            indexBuilt = true;
-        }
-        auto it = mIdIndex.find(id);
+    }
+    if (mMoved.empty() && n == previous) {
+        return;
+    }
+    mIdIndex.clear();
+    for (std::size_t j = 0; j < previous; ++j) {
+        mIdIndex.emplace(mIds[j], std::uint32_t(j));
+    }
+    for (std::uint32_t i : mMoved) {
+        const auto it = mIdIndex.find(objects[i].id);
         if (it != mIdIndex.end()) {
             mNextStates[i] = mStates[it->second];
         }
     }
     mIds.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (mIds[i] != objects[i].id) {
-            mIds[i] = objects[i].id;
-        }
+    for (std::uint32_t i : mMoved) {
+        mIds[i] = objects[i].id;
     }
 }
 
@@ -267,11 +356,26 @@ void MarkerLayout::rank(const std::vector<TrackedObject>& objects,
         return c != 0 ? c < 0 : a.index < b.index;
     };
     const std::size_t keep = std::min(mKeys.size(), std::size_t(std::max(options.maxMarkers, 0)));
+    if (keep == 0) {
+        mKeys.clear();
+        return;
+    }
     if (keep < mKeys.size()) {
-        std::nth_element(mKeys.begin(), mKeys.begin() + std::ptrdiff_t(keep), mKeys.end(), better);
-        mKeys.resize(keep);
+        // Select on the bare 64-bit keys (cheap compares), keep everything up to the keep-th
+        // key (ties included), and let the full order settle the ties below.
+        mKeyOnly.resize(mKeys.size());
+        for (std::size_t k = 0; k < mKeys.size(); ++k) {
+            mKeyOnly[k] = mKeys[k].key;
+        }
+        const auto nth = mKeyOnly.begin() + std::ptrdiff_t(keep - 1);
+        std::nth_element(mKeyOnly.begin(), nth, mKeyOnly.end());
+        const std::uint64_t last = *nth;
+        const auto end = std::partition(mKeys.begin(), mKeys.end(),
+                                        [last](const RankKey& k) { return k.key <= last; });
+        mKeys.erase(end, mKeys.end());
     }
     std::sort(mKeys.begin(), mKeys.end(), better);
+    mKeys.resize(keep);
 }
 
 void MarkerLayout::stack(const SafeRect& safe, const MarkerLayoutOptions& options) {
@@ -304,7 +408,7 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
                                                       const MarkerLayoutOptions& options,
                                                       const std::vector<std::uint8_t>& occluded) {
     const std::size_t n = objects.size();
-    mMarkers.assign(n, PlacedMarker{});
+    mMarkers.resize(n); // every element is overwritten below
     mVisible.clear();
     mKeys.clear();
     mArrows.clear();
@@ -318,38 +422,43 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
     // Inside means inside the safe rectangle (exactly so for equal insets): see the header.
     clip.insideMarginPx = std::isfinite(smallestInset) ? -std::max(smallestInset, 0.0f) : 0.0f;
 
-    mPositions.resize(n);
+    gather(objects, camera.eye);
     mScreenX.resize(n);
     mScreenY.resize(n);
     mDirX.resize(n);
     mDirY.resize(n);
     mDepth.resize(n);
     mFlags.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        mPositions[i] = objects[i].position;
-    }
     const ClipBatchOutput out{mScreenX.data(), mScreenY.data(), mDirX.data(),
                               mDirY.data(),    mDepth.data(),   mFlags.data()};
     projectAndClipBatch(mPositions.data(), n, camera.viewProj, camera.viewport, clip, out);
-    carryHysteresis(objects);
 
+    const BehindCone cone(camera, options.hysteresis);
     const bool haveOcclusion = occluded.size() == n;
     const float dim = std::clamp(finiteOr(options.occludedAlpha, 1.0f), 0.0f, 1.0f);
     constexpr float kInvisible = 1.0f / 512.0f; // rounds to alpha 0 in 8 bits
     for (std::size_t i = 0; i < n; ++i) {
-        PlacedMarker& m = mMarkers[i];
-        const ClipResult r = stabilise(mNextStates[i], clipResultAt(out, i), mPositions[i],
-                                       camera.viewProj, camera.viewport, clip, options.hysteresis);
+        PlacedMarker m; // built here and stored once
+        const ClipResult raw = clipResultAt(out, i);
+        MarkerHysteresis& state = mNextStates[i];
+        ClipResult r = raw;
+        if (needsHysteresis(state, raw, mPositions[i], cone)) {
+            r = stabilise(state, raw, mPositions[i], camera.viewProj, camera.viewport, clip,
+                          options.hysteresis);
+        } else {
+            state.inside = raw.wasInside;
+            state.lastDirection = raw.direction;
+        }
         m.valid = r.valid;
         m.screen = {finiteOr(r.screen.x, 0.0f), finiteOr(r.screen.y, 0.0f)};
         m.arrow = m.screen;
         if (!r.valid) {
+            mMarkers[i] = m;
             continue;
         }
         m.direction = r.direction;
         m.depth = r.depth;
-        const float d = glm::length(objects[i].position - camera.eye);
-        m.distance = std::isfinite(d) ? d : 0.0f;
+        m.distance = mDistances[i];
         m.alpha = fadeAlpha(m.distance, options);
         bool hidden = false;
         if (r.wasInside) {
@@ -361,12 +470,13 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
             }
         } else {
             m.state = r.behind ? MarkerState::Behind : MarkerState::Outside;
-            m.angle = std::atan2(r.direction.y, r.direction.x);
+            m.angle = angleOf(r.direction);
             hidden = !options.arrows;
         }
         if (!hidden && m.alpha >= kInvisible) {
-            mKeys.push_back({rankKey(objects[i].priority, m.distance), std::uint32_t(i)});
+            mKeys.push_back({rankKey(mPriorities[i], m.distance), std::uint32_t(i)});
         }
+        mMarkers[i] = m;
     }
     mStates.swap(mNextStates);
 

@@ -18,7 +18,7 @@
 //    the crossing point).
 //  * Outside (and behind) markers become arrows on the safe-rectangle border. The angle is the
 //    projection's direction, atan2(dy, dx) in screen space (radians, y down: 0 right, pi/2
-//    down, +-pi left, -pi/2 up), continuous with the target.
+//    down, +-pi left, -pi/2 up; within 1.2e-5 rad of std::atan2), continuous with the target.
 //  * Ranking: higher priority first, then nearer, then id (byte order), then input index (for
 //    duplicate ids). Candidates are the valid markers that the options do not hide (arrows off,
 //    occlusion mode hide, faded to alpha 0); the best maxMarkers of them are visible.
@@ -115,7 +115,7 @@ public:
     void reset(); // forget all hysteresis
 
 private:
-    void carryHysteresis(const std::vector<TrackedObject>& objects);
+    void gather(const std::vector<TrackedObject>& objects, const glm::vec3& eye);
     void rank(const std::vector<TrackedObject>& objects, const MarkerLayoutOptions& options);
     void stack(const SafeRect& safe, const MarkerLayoutOptions& options);
 
@@ -127,13 +127,17 @@ private:
     std::unordered_map<std::string, std::uint32_t> mIdIndex; // built only when ids moved
     // Scratch, kept to avoid allocating per frame.
     std::vector<glm::vec3> mPositions;
+    std::vector<float> mDistances;
+    std::vector<int> mPriorities;
+    std::vector<std::uint32_t> mMoved;
     std::vector<float> mScreenX, mScreenY, mDirX, mDirY, mDepth;
     std::vector<std::uint8_t> mFlags;
     struct RankKey {
         std::uint64_t key; // priority then distance, ascending = better
         std::uint32_t index;
     };
-    std::vector<RankKey> mKeys, mKeysScratch;
+    std::vector<RankKey> mKeys;
+    std::vector<std::uint64_t> mKeyOnly;
     std::vector<std::uint32_t> mArrows;
 };
 

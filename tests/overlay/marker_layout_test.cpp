@@ -114,6 +114,25 @@ TEST(MarkerLayout, BehindLeftTargetGivesALeftEdgeArrowPointingLeft) {
     EXPECT_GT(m.label.x, m.arrow.x);
 }
 
+TEST(MarkerLayout, ArrowAngleIsTheDirectionsAngle) {
+    std::vector<TrackedObject> objects;
+    for (int i = 0; i < 3600; ++i) { // every 0.1 degree around the eye, some above and below
+        const float a = glm::radians(0.1f * float(i));
+        objects.push_back(
+            object("o" + std::to_string(i),
+                   kEye + glm::vec3(std::sin(a), 0.01f * float(i % 41 - 20), -std::cos(a))));
+    }
+    MarkerLayout layout;
+    int arrows = 0;
+    for (const PlacedMarker& m : layout.update(objects, camera(), {})) {
+        if (m.state == MarkerState::Outside || m.state == MarkerState::Behind) {
+            ++arrows;
+            EXPECT_LT(wrappedDifference(m.angle, std::atan2(m.direction.y, m.direction.x)), 2e-5f);
+        }
+    }
+    EXPECT_GT(arrows, 2000);
+}
+
 TEST(MarkerLayout, ArrowAngleVariesContinuouslyAsATargetCirclesTheCamera) {
     // A circle 30 degrees above the horizon: it never passes straight behind, where any arrow
     // must change its mind.
@@ -144,22 +163,74 @@ TEST(MarkerLayout, ArrowAngleVariesContinuouslyAsATargetCirclesTheCamera) {
 
 TEST(MarkerLayout, BehindTargetDoesNotFlipSidesWhileNearlyStraightBehind) {
     // At eye height, straight behind, the raw direction is left on one side and right on the
-    // other; the hysteresis holds the side the target came from while it is near straight behind.
+    // other. The target comes from behind-left, wobbles +/-0.5 degrees across straight behind for
+    // 40 frames, then leaves on the right: the arrow points left until it has left the cone, and
+    // turns once.
     const HudCamera cam = camera();
     MarkerLayout layout;
+    std::vector<float> degrees;
+    for (int tenth = 1700; tenth <= 1795; tenth += 5) {
+        degrees.push_back(0.1f * float(tenth));
+    }
+    for (int k = 0; k < 40; ++k) {
+        degrees.push_back(k % 2 ? 180.5f : 179.5f);
+    }
+    for (int tenth = 1800; tenth <= 1900; tenth += 5) {
+        degrees.push_back(0.1f * float(tenth));
+    }
     int flips = 0;
     float previous = 0.0f;
-    for (int tenth = 1700; tenth <= 1900; ++tenth) { // 170 to 190 degrees, 0.1 degree steps
-        const float a = glm::radians(0.1f * float(tenth));
+    for (std::size_t k = 0; k < degrees.size(); ++k) {
+        const float a = glm::radians(degrees[k]);
         const PlacedMarker m = layout.update(
             {object("t", kEye + 30.0f * glm::vec3(-std::sin(a), 0.0f, -std::cos(a)))}, cam, {})[0];
         ASSERT_EQ(m.state, MarkerState::Behind);
-        if (tenth > 1700 && wrappedDifference(m.angle, previous) > glm::radians(10.0f)) {
+        if (k > 0 && wrappedDifference(m.angle, previous) > glm::radians(10.0f)) {
             ++flips;
+        }
+        if (degrees[k] < 183.0f) {
+            EXPECT_GT(std::fabs(m.angle), glm::radians(90.0f)) << degrees[k] << " degrees";
         }
         previous = m.angle;
     }
     EXPECT_EQ(flips, 1);
+    EXPECT_LT(std::fabs(previous), glm::radians(90.0f)); // pointing right at the end
+}
+
+TEST(MarkerLayout, HysteresisMatchesProjectAndClipStableFrameByFrame) {
+    // Targets near the borders, near straight behind and elsewhere, a camera turning back and
+    // forth by fractions of a pixel: the layout's shortcut past stabilise() must change nothing.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    std::vector<TrackedObject> objects;
+    for (int i = 0; i < 600; ++i) {
+        const float a = i % 3 == 0   ? glm::radians(180.0f + 10.0f * u(rng)) // near behind
+                        : i % 3 == 1 ? glm::radians(45.0f + 3.0f * u(rng))   // near an edge
+                                     : glm::radians(180.0f * u(rng));
+        const float r = 20.0f + 10.0f * u(rng);
+        objects.push_back(
+            object("o" + std::to_string(i),
+                   kEye + glm::vec3(-r * std::sin(a), 3.0f * u(rng), -r * std::cos(a))));
+    }
+    MarkerLayoutOptions options;
+    options.safeArea = {16.0f, 16.0f, 16.0f, 16.0f};
+    ClipOptions clip;
+    clip.safeArea = options.safeArea;
+    clip.insideMarginPx = -16.0f;
+    MarkerLayout layout;
+    std::vector<MarkerHysteresis> reference(objects.size());
+    for (int frame = 0; frame < 200; ++frame) {
+        const HudCamera cam = camera(4.0f * std::sin(0.05f * float(frame)) + 0.01f * u(rng));
+        const auto& markers = layout.update(objects, cam, options);
+        for (std::size_t i = 0; i < objects.size(); ++i) {
+            const ClipResult r = projectAndClipStable(reference[i], objects[i].position,
+                                                      cam.viewProj, cam.viewport, clip);
+            const PlacedMarker& m = markers[i];
+            ASSERT_EQ(m.screen, r.screen) << "frame " << frame << " object " << i;
+            ASSERT_EQ(m.direction, r.direction) << "frame " << frame << " object " << i;
+            ASSERT_EQ(m.state == MarkerState::Inside, r.wasInside) << "frame " << frame;
+        }
+    }
 }
 
 // The marker of a target near the right edge while the camera turns slowly left, at 60 fps.
