@@ -215,6 +215,9 @@ struct SsrBench::State {
         Settings s = base;
         s.set("ssr.method", "planar");
         s.set("ssr.debug", "none");
+        // Single-sampled, so its depth and normals can be read back for the masks; MSAA rows
+        // are compared with the same exact reference.
+        s.set("render.msaa", "1");
         Readback rb{{"depth", {}}, {"planar depth", {}}, {"normal+roughness", {}}};
         Renderer renderer;
         FrameReference ref;

@@ -1,0 +1,131 @@
+// MSAA and screen-space reflections: the resolve hands the SSR passes a depth that some surface
+// really has at that pixel (the closest sample), never an average of a foreground and a
+// background sample. An averaged depth is a surface hanging in the air along every silhouette;
+// rays hit it and the reflection grows a halo there. Checked against the single-sample render
+// of the same view, looking up at a lamp against the sky: along its silhouette every resolved
+// depth is the sky or within 2% of the distance of a real surface at that pixel or a neighbour.
+
+#include "render/renderer.h"
+#include "render/scene/default_scene.h"
+#include "tests/support/gl_test.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace cliphud::test {
+namespace {
+
+constexpr int kWidth = 160;
+constexpr int kHeight = 90;
+
+class MsaaResolve : public GlTest {};
+
+// Looking up at the first lamp post's arm and head (x = 5.5, z = 10, 7 m up): its silhouette
+// against the sky, where the seed's averaged depth made SSR halos.
+Camera lampFromBelow() {
+    Camera c;
+    c.eye = {3.0f, 4.0f, 14.0f};
+    c.target = {5.0f, 7.0f, 10.0f};
+    return c;
+}
+
+struct DepthImage {
+    std::vector<float> depth; // window depth, GL row order
+};
+
+DepthImage renderDepth(Scene& scene, GpuScene& gpu, const Settings& s, const char* target) {
+    Renderer renderer;
+    std::map<std::string, std::vector<float>> readback{{target, {}}};
+    FrameInput in;
+    in.scene = &scene;
+    in.gpu = &gpu;
+    in.camera = lampFromBelow();
+    in.target = sharedContext().target();
+    in.settings = &s;
+    in.readback = &readback;
+    renderer.render(in);
+    DepthImage out;
+    const std::vector<float>& rgba = readback[target];
+    for (std::size_t i = 0; i < rgba.size(); i += 4) {
+        out.depth.push_back(rgba[i]);
+    }
+    return out;
+}
+
+// Pixels whose resolved depth matches no real surface nearby.
+int phantomDepths(const std::string& mode, int* silhouettePixels) {
+    sharedContext().resize(kWidth, kHeight);
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    const Camera cam = lampFromBelow();
+    const glm::mat4 invProj = glm::inverse(cam.projection(float(kWidth) / float(kHeight)));
+    auto distance = [&](float d) {
+        glm::vec4 v = invProj * glm::vec4(0.0f, 0.0f, d * 2.0f - 1.0f, 1.0f);
+        return -v.z / v.w;
+    };
+    Settings single;
+    const DepthImage truth = renderDepth(scene, gpu, single, "depth");
+    Settings msaa;
+    msaa.set("render.msaa", "4");
+    msaa.set("render.msaaDepth", mode);
+    const DepthImage resolved = renderDepth(scene, gpu, msaa, "resolved depth");
+    EXPECT_EQ(truth.depth.size(), std::size_t(kWidth * kHeight));
+    EXPECT_EQ(resolved.depth.size(), truth.depth.size());
+    if (resolved.depth.size() != truth.depth.size()) {
+        return -1;
+    }
+    int phantoms = 0;
+    *silhouettePixels = 0;
+    for (int y = 1; y + 1 < kHeight; ++y) {
+        for (int x = 1; x + 1 < kWidth; ++x) {
+            const float r = resolved.depth[std::size_t(y) * kWidth + x];
+            bool sky = false;
+            bool object = false;
+            bool real = r >= 1.0f;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const float t = truth.depth[std::size_t(y + dy) * kWidth + x + dx];
+                    sky = sky || t >= 1.0f;
+                    object = object || t < 1.0f;
+                    real = real || (t < 1.0f && r < 1.0f &&
+                                    std::abs(distance(r) - distance(t)) < 0.02f * distance(t));
+                }
+            }
+            if (sky && object) { // the lamp's silhouette against the sky
+                ++*silhouettePixels;
+                phantoms += real ? 0 : 1;
+            }
+        }
+    }
+    return phantoms;
+}
+
+TEST_F(MsaaResolve, ClosestSampleDepthIsAlwaysARealSurface) {
+    int silhouettes = 0;
+    const int phantoms = phantomDepths("closest", &silhouettes);
+    EXPECT_GT(silhouettes, 100);
+    // A sample may catch a sub-pixel detail no pixel centre of the single-sample render shows
+    // (a distant pole): a few such pixels are real surfaces the check cannot see.
+    EXPECT_LE(phantoms, silhouettes / 100) << "of " << silhouettes << " silhouette pixels";
+}
+
+TEST_F(MsaaResolve, SampleZeroDepthIsAlwaysARealSurface) {
+    int silhouettes = 0;
+    const int phantoms = phantomDepths("sample0", &silhouettes);
+    EXPECT_LE(phantoms, silhouettes / 100) << "of " << silhouettes;
+}
+
+// The check above can fail: the averaged resolve (the seed's mistake) puts depths where no
+// surface is along the silhouettes.
+TEST_F(MsaaResolve, AveragedDepthInventsSurfacesAlongSilhouettes) {
+    int silhouettes = 0;
+    const int phantoms = phantomDepths("average", &silhouettes);
+    EXPECT_GT(phantoms, silhouettes / 4) << "of " << silhouettes << " silhouette pixels";
+    EXPECT_GT(silhouettes, 100);
+}
+
+} // namespace
+} // namespace cliphud::test
