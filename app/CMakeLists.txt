@@ -1,6 +1,9 @@
 # app: the executables. The only code that includes GLFW and the ImGui backends, parses the
 # command line or touches the user's files.
 
+# The HUD drawing (ImGui draw lists from the marker layout).
+add_subdirectory(hud)
+
 # Context providers, shared with the GL tests and benchmarks.
 add_library(cliphud_platform STATIC
     platform/egl_context.cpp

@@ -9,3 +9,9 @@ target_link_libraries(test_app PRIVATE cliphud_test_support GTest::gtest_main)
 add_dependencies(test_app cliphud)
 cliphud_warnings(test_app)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
+
+# The HUD's draw-list geometry, built on the CPU: ImGui context and font atlas, no GL.
+add_executable(test_hud hud_draw_test.cpp)
+target_link_libraries(test_hud PRIVATE cliphud_hud GTest::gtest_main)
+cliphud_warnings(test_hud)
+gtest_discover_tests(test_hud DISCOVERY_TIMEOUT 60)

@@ -7,3 +7,11 @@ cliphud_warnings(bench_projection)
 add_test(NAME bench_projection_smoke
          COMMAND bench_projection --benchmark_min_time=0.001 --benchmark_filter=4096)
 set_tests_properties(bench_projection_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+
+# One HUD frame on the CPU (layout and draw-list building) for 10^3 to 10^5 objects.
+add_executable(bench_hud bench_hud.cpp)
+target_link_libraries(bench_hud PRIVATE cliphud_hud benchmark::benchmark)
+cliphud_warnings(bench_hud)
+add_test(NAME bench_hud_smoke
+         COMMAND bench_hud --benchmark_min_time=0.001 --benchmark_filter=/1000$)
+set_tests_properties(bench_hud_smoke PROPERTIES TIMEOUT 120 LABELS bench)

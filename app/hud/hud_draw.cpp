@@ -1,0 +1,205 @@
+#include "app/hud/hud_draw.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace cliphud {
+
+namespace {
+
+constexpr std::size_t kMaxLabelBytes = 64; // per label, so one marker never needs many vertices
+// Vertices one marker can add at most: label glyphs and box, outline and fill of the shape.
+constexpr unsigned kMarkerVertexBudget = 4 * (kMaxLabelBytes + 20) + 512;
+
+std::size_t writeUnsigned(unsigned v, char* out) {
+    char digits[12];
+    std::size_t n = 0;
+    do {
+        digits[n++] = char('0' + v % 10);
+        v /= 10;
+    } while (v != 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        out[i] = digits[n - 1 - i];
+    }
+    return n;
+}
+
+// Tenths as "12.3".
+std::size_t writeTenths(unsigned tenths, char* out) {
+    std::size_t n = writeUnsigned(tenths / 10, out);
+    out[n++] = '.';
+    out[n++] = char('0' + tenths % 10);
+    return n;
+}
+
+ImU32 colourOf(const glm::vec4& c, float alpha) {
+    const float a = std::isfinite(c.a) ? std::clamp(c.a, 0.0f, 1.0f) : 1.0f;
+    const float out = std::clamp(a * alpha, 0.0f, 1.0f);
+    return IM_COL32(linearToSrgb8(c.r), linearToSrgb8(c.g), linearToSrgb8(c.b),
+                    int(out * 255.0f + 0.5f));
+}
+
+ImU32 scaleAlpha(ImU32 colour, float alpha) {
+    const unsigned a = (colour >> IM_COL32_A_SHIFT) & 0xffu;
+    const unsigned scaled = unsigned(float(a) * std::clamp(alpha, 0.0f, 1.0f) + 0.5f);
+    return (colour & ~IM_COL32_A_MASK) | (scaled << IM_COL32_A_SHIFT);
+}
+
+ImVec2 im(const glm::vec2& v) {
+    return ImVec2(v.x, v.y);
+}
+
+void drawRing(ImDrawList& list, const glm::vec2& p, ImU32 colour, ImU32 outline,
+              const HudStyle& style) {
+    list.AddCircle(im(p), style.markerSize, outline, 16, style.thickness + 2.0f);
+    list.AddCircle(im(p), style.markerSize, colour, 16, style.thickness);
+}
+
+// Four corner brackets around the projected box, at least a ring's size so far objects stay
+// visible.
+void drawBrackets(ImDrawList& list, glm::vec2 lo, glm::vec2 hi, ImU32 colour, ImU32 outline,
+                  const HudStyle& style) {
+    const glm::vec2 centre = 0.5f * (lo + hi);
+    const glm::vec2 half = glm::max(0.5f * (hi - lo), glm::vec2(style.markerSize));
+    lo = centre - half;
+    hi = centre + half;
+    const float leg = std::min(0.35f * std::min(half.x, half.y) * 2.0f, 14.0f);
+    const glm::vec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
+    const glm::vec2 along[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}}; // toward the next corner
+    for (int pass = 0; pass < 2; ++pass) {
+        const ImU32 c = pass == 0 ? outline : colour;
+        const float t = pass == 0 ? style.thickness + 2.0f : style.thickness;
+        for (int k = 0; k < 4; ++k) {
+            const glm::vec2 corner = corners[k];
+            const ImVec2 points[3] = {im(corner - along[(k + 3) % 4] * leg), im(corner),
+                                      im(corner + along[k] * leg)};
+            list.AddPolyline(points, 3, c, 0, t);
+        }
+    }
+}
+
+void drawArrow(ImDrawList& list, const PlacedMarker& m, ImU32 colour, ImU32 outline,
+               const HudStyle& style) {
+    const glm::vec2 d = m.direction;
+    const glm::vec2 n(-d.y, d.x);
+    const glm::vec2 base = m.arrow - d * style.arrowSize;
+    const ImVec2 tip = im(m.arrow);
+    const ImVec2 a = im(base + n * (0.5f * style.arrowSize));
+    const ImVec2 b = im(base - n * (0.5f * style.arrowSize));
+    list.AddTriangleFilled(tip, a, b, colour);
+    list.AddTriangle(tip, a, b, outline, 1.5f);
+}
+
+void drawLabel(ImDrawList& list, const ImFont* font, float size, const PlacedMarker& m,
+               const TrackedObject& o, ImU32 colour, ImU32 back) {
+    char text[kMaxLabelBytes + 24];
+    const std::string& name = o.label.empty() ? o.id : o.label;
+    std::size_t n = std::min(name.size(), kMaxLabelBytes);
+    std::memcpy(text, name.data(), n);
+    if (n > 0) {
+        text[n++] = ' ';
+        text[n++] = ' ';
+    }
+    n += formatDistance(m.distance, text + n);
+    const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, text, text + n);
+    const ImVec2 clipLo = list.GetClipRectMin(), clipHi = list.GetClipRectMax();
+    constexpr float pad = 2.0f;
+    ImVec2 pos(m.label.x - m.labelAlign.x * extent.x, m.label.y - m.labelAlign.y * extent.y);
+    pos.x = std::max(clipLo.x + pad, std::min(pos.x, clipHi.x - pad - extent.x));
+    pos.y = std::max(clipLo.y + pad, std::min(pos.y, clipHi.y - pad - extent.y));
+    list.AddRectFilled(ImVec2(pos.x - pad, pos.y - pad),
+                       ImVec2(pos.x + extent.x + pad, pos.y + extent.y + pad), back);
+    list.AddText(font, size, pos, colour, text, text + n);
+}
+
+} // namespace
+
+std::size_t formatDistance(float metres, char* buf) {
+    std::size_t n = 0;
+    if (!(metres >= 0.0f) || !std::isfinite(metres)) {
+        std::memcpy(buf, "? m", 3);
+        return 3;
+    }
+    if (metres < 9.95f) {
+        n = writeTenths(unsigned(metres * 10.0f + 0.5f), buf);
+        buf[n++] = ' ';
+    } else if (metres < 999.5f) {
+        n = writeUnsigned(unsigned(metres + 0.5f), buf);
+        buf[n++] = ' ';
+    } else {
+        const float km = metres / 1000.0f;
+        n = km < 99.95f ? writeTenths(unsigned(km * 10.0f + 0.5f), buf)
+                        : writeUnsigned(unsigned(std::min(km, 4.0e9f) + 0.5f), buf);
+        buf[n++] = ' ';
+        buf[n++] = 'k';
+    }
+    buf[n++] = 'm';
+    return n;
+}
+
+unsigned char linearToSrgb8(float linear) {
+    constexpr int kSize = 4096;
+    static const std::array<unsigned char, kSize + 1> table = [] {
+        std::array<unsigned char, kSize + 1> t{};
+        for (int i = 0; i <= kSize; ++i) {
+            const double l = double(i) / kSize;
+            const double s = l <= 0.0031308 ? 12.92 * l : 1.055 * std::pow(l, 1.0 / 2.4) - 0.055;
+            t[std::size_t(i)] = static_cast<unsigned char>(std::lround(s * 255.0));
+        }
+        return t;
+    }();
+    if (!(linear > 0.0f)) {
+        return 0;
+    }
+    if (!(linear < 1.0f)) {
+        return 255;
+    }
+    return table[std::size_t(linear * float(kSize) + 0.5f)];
+}
+
+HudDrawCounts drawHud(ImDrawList& list, const std::vector<TrackedObject>& objects,
+                      const MarkerLayout& layout, const HudStyle& style) {
+    HudDrawCounts counts;
+    const ImFont* font = style.font != nullptr ? style.font : ImGui::GetFont();
+    const float fontSize = font->FontSize * style.textScale;
+    const auto& markers = layout.markers();
+    const auto& order = layout.visibleOrder();
+    const bool wide = (list.Flags & ImDrawListFlags_AllowVtxOffset) != 0;
+    const float opacity =
+        std::clamp(std::isfinite(style.opacity) ? style.opacity : 1.0f, 0.0f, 1.0f);
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+        if (!wide && list._VtxCurrentIdx > 65535u - kMarkerVertexBudget) {
+            counts.truncated = true;
+            break;
+        }
+        const std::uint32_t i = *it;
+        if (i >= markers.size() || i >= objects.size()) {
+            continue;
+        }
+        const PlacedMarker& m = markers[i];
+        const TrackedObject& o = objects[i];
+        const float alpha = m.alpha * opacity;
+        const ImU32 colour = colourOf(o.colour, alpha);
+        const ImU32 outline = scaleAlpha(style.outline, alpha);
+        if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
+            if (m.hasBounds) {
+                drawBrackets(list, m.boundsMin, m.boundsMax, colour, outline, style);
+            } else {
+                drawRing(list, m.screen, colour, outline, style);
+            }
+            ++counts.markers;
+        } else {
+            drawArrow(list, m, colour, outline, style);
+            ++counts.arrows;
+        }
+        if (m.showLabel) {
+            drawLabel(list, font, fontSize, m, o, colour, scaleAlpha(style.labelBack, alpha));
+            ++counts.labels;
+        }
+    }
+    return counts;
+}
+
+} // namespace cliphud
