@@ -374,8 +374,49 @@ void MarkerLayout::rank(const std::vector<TrackedObject>& objects,
                                         [last](const RankKey& k) { return k.key <= last; });
         mKeys.erase(end, mKeys.end());
     }
-    std::sort(mKeys.begin(), mKeys.end(), better);
+    if (mKeys.size() < 64) {
+        std::sort(mKeys.begin(), mKeys.end(), better);
+    } else {
+        // Thousands of candidates when maxMarkers is large: a stable radix sort on the keys
+        // (passes whose byte is the same everywhere skipped), then equal keys by id.
+        radixSort(mKeys, mKeysScratch);
+        for (std::size_t a = 0; a < mKeys.size();) {
+            std::size_t b = a + 1;
+            while (b < mKeys.size() && mKeys[b].key == mKeys[a].key) {
+                ++b;
+            }
+            if (b - a > 1) {
+                std::sort(mKeys.begin() + std::ptrdiff_t(a), mKeys.begin() + std::ptrdiff_t(b),
+                          better);
+            }
+            a = b;
+        }
+    }
     mKeys.resize(keep);
+}
+
+void MarkerLayout::radixSort(std::vector<RankKey>& keys, std::vector<RankKey>& scratch) {
+    const std::size_t n = keys.size();
+    scratch.resize(n);
+    for (unsigned shift = 0; shift < 64; shift += 8) {
+        std::size_t count[256] = {};
+        for (const RankKey& k : keys) {
+            ++count[(k.key >> shift) & 0xffu];
+        }
+        if (count[(keys[0].key >> shift) & 0xffu] == n) {
+            continue;
+        }
+        std::size_t offset = 0;
+        for (std::size_t& c : count) {
+            const std::size_t here = c;
+            c = offset;
+            offset += here;
+        }
+        for (const RankKey& k : keys) {
+            scratch[count[(k.key >> shift) & 0xffu]++] = k;
+        }
+        keys.swap(scratch);
+    }
 }
 
 void MarkerLayout::stack(const SafeRect& safe, const MarkerLayoutOptions& options) {

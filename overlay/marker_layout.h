@@ -136,7 +136,8 @@ private:
         std::uint64_t key; // priority then distance, ascending = better
         std::uint32_t index;
     };
-    std::vector<RankKey> mKeys;
+    static void radixSort(std::vector<RankKey>& keys, std::vector<RankKey>& scratch);
+    std::vector<RankKey> mKeys, mKeysScratch;
     std::vector<std::uint64_t> mKeyOnly;
     std::vector<std::uint32_t> mArrows;
 };

@@ -51,10 +51,32 @@ ImVec2 im(const glm::vec2& v) {
     return ImVec2(v.x, v.y);
 }
 
+// Rings from a unit circle computed once: ImGui's AddCircle with a segment count evaluates sin
+// and cos for every point of every ring.
+constexpr int kRingSegments = 16;
+
+const std::array<ImVec2, kRingSegments>& unitCircle() {
+    static const std::array<ImVec2, kRingSegments> points = [] {
+        std::array<ImVec2, kRingSegments> p{};
+        for (int k = 0; k < kRingSegments; ++k) {
+            const double a = 2.0 * 3.14159265358979323846 * k / kRingSegments;
+            p[std::size_t(k)] = ImVec2(float(std::cos(a)), float(std::sin(a)));
+        }
+        return p;
+    }();
+    return points;
+}
+
 void drawRing(ImDrawList& list, const glm::vec2& p, ImU32 colour, ImU32 outline,
               const HudStyle& style) {
-    list.AddCircle(im(p), style.markerSize, outline, 16, style.thickness + 2.0f);
-    list.AddCircle(im(p), style.markerSize, colour, 16, style.thickness);
+    const auto& unit = unitCircle();
+    ImVec2 points[kRingSegments];
+    for (int k = 0; k < kRingSegments; ++k) {
+        points[k] = ImVec2(p.x + style.markerSize * unit[std::size_t(k)].x,
+                           p.y + style.markerSize * unit[std::size_t(k)].y);
+    }
+    list.AddPolyline(points, kRingSegments, outline, ImDrawFlags_Closed, style.thickness + 2.0f);
+    list.AddPolyline(points, kRingSegments, colour, ImDrawFlags_Closed, style.thickness);
 }
 
 // Four corner brackets around the projected box, at least a ring's size so far objects stay

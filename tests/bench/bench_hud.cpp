@@ -97,7 +97,7 @@ void run(benchmark::State& state, Work work) {
     MarkerLayout layout;
     int frame = 0;
     std::size_t visible = 0, vertices = 0;
-    for (auto _ : state) {
+    const auto oneFrame = [&] {
         const float yaw = 2.0f * std::sin(0.01f * float(frame++)); // a slow look left and right
         layout.update(objects, camera(yaw), options);
         if (work != Work::Layout) {
@@ -109,6 +109,12 @@ void run(benchmark::State& state, Work work) {
             vertices = std::size_t(list.VtxBuffer.Size);
         }
         visible = layout.visibleOrder().size();
+    };
+    // One frame untimed, as in the viewer, where buffers keep their capacity from frame to
+    // frame: the first frame's allocations and page faults are not a per-frame cost.
+    oneFrame();
+    for (auto _ : state) {
+        oneFrame();
         benchmark::DoNotOptimize(layout.markers().data());
         benchmark::ClobberMemory();
     }

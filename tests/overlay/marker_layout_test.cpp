@@ -379,6 +379,44 @@ TEST(MarkerLayout, StackingDropsArrowsOnlyWhenTheBorderIsFull) {
     EXPECT_EQ(shown + crowded, 60);
 }
 
+TEST(MarkerLayout, RankingIsPriorityThenDistanceThenIdForManyObjects) {
+    // 400 objects, ahead of the camera, in mirrored pairs (equal distances) and with few
+    // priorities, so there are many ties; any input order gives the same ranking.
+    std::vector<TrackedObject> objects;
+    for (int i = 0; i < 200; ++i) {
+        const float x = 0.05f * float(i % 50), z = -20.0f - float(i % 7);
+        objects.push_back(object("L" + std::to_string(i), kEye + glm::vec3(-x, 0, z), i % 3));
+        objects.push_back(object("R" + std::to_string(i), kEye + glm::vec3(x, 0, z), i % 3));
+    }
+    MarkerLayoutOptions options;
+    options.maxMarkers = 1000;
+    std::mt19937 rng(11);
+    for (int run = 0; run < 3; ++run) {
+        std::shuffle(objects.begin(), objects.end(), rng);
+        MarkerLayout layout;
+        const auto& markers = layout.update(objects, camera(), options);
+        std::vector<std::uint32_t> expected(objects.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+            expected[i] = std::uint32_t(i);
+        }
+        std::sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) {
+            if (objects[a].priority != objects[b].priority) {
+                return objects[a].priority > objects[b].priority;
+            }
+            if (markers[a].distance != markers[b].distance) {
+                return markers[a].distance < markers[b].distance;
+            }
+            return objects[a].id < objects[b].id;
+        });
+        EXPECT_EQ(layout.visibleOrder(), expected);
+        options.maxMarkers = 150; // the selection path: the best 150 of the same order
+        layout.update(objects, camera(), options);
+        expected.resize(150);
+        EXPECT_EQ(layout.visibleOrder(), expected);
+        options.maxMarkers = 1000;
+    }
+}
+
 TEST(MarkerLayout, MaxMarkersKeepsTheHighestPriorityOnes) {
     std::vector<TrackedObject> objects;
     for (int i = 0; i < 20; ++i) {
