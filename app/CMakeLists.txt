@@ -8,9 +8,11 @@ add_subdirectory(hud)
 add_library(cliphud_platform STATIC
     platform/egl_context.cpp
     platform/glfw_window.cpp
+    platform/headless_imgui.cpp
 )
 target_include_directories(cliphud_platform PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cliphud_platform PUBLIC cliphud_render glfw PkgConfig::EPOXY ${CMAKE_DL_LIBS})
+target_link_libraries(cliphud_platform PUBLIC cliphud_render glfw PkgConfig::EPOXY PkgConfig::IMGUI
+                      ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud_platform)
 
 # Command line and file I/O, shared with the app tests.
@@ -21,12 +23,13 @@ add_library(cliphud_appcore STATIC
     cli/progress_bar.cpp
     cli/setting_overrides.cpp
     io/file_bytes.cpp
+    io/markers_file.cpp
     io/png_file.cpp
     io/scene_file.cpp
     io/stats_file.cpp
 )
 target_include_directories(cliphud_appcore PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cliphud_appcore PUBLIC cliphud_render
+target_link_libraries(cliphud_appcore PUBLIC cliphud_render cliphud_overlay
                       PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_appcore)
 
@@ -35,6 +38,7 @@ add_executable(cliphud
     bench/bench_report.cpp
     bench/ssr_bench.cpp
     commands/bench_command.cpp
+    commands/hud_hook.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp
@@ -42,6 +46,6 @@ add_executable(cliphud
     gui/viewer_panel.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_appcore cliphud_platform cliphud_overlay
+target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_appcore cliphud_platform cliphud_overlay cliphud_hud
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

@@ -19,6 +19,7 @@ add_library(cliphud_render STATIC
     graph/target_pool.cpp
     graph/texture_desc.cpp
     passes/forward_pass.cpp
+    passes/occlusion_pass.cpp
     passes/screen_passes.cpp
     passes/ssr_pass.cpp
     scene/animation.cpp

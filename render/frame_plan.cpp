@@ -95,10 +95,20 @@ FramePlan planFrame(const Scene& scene, const Settings& settings,
     plan.decisions.push_back({"tonemap", true, "HDR to display colours (ACES fit, sRGB)"});
     plan.decisions.push_back({"present", true, "copies the frame into the output"});
     if (!settings.getBool("overlay.enabled")) {
+        plan.decisions.push_back({"overlay-occlusion", false, "overlay.enabled=false"});
         plan.decisions.push_back({"overlay", false, "overlay.enabled=false"});
     } else if (trackedObjects == 0) {
+        plan.decisions.push_back({"overlay-occlusion", false, "no tracked objects"});
         plan.decisions.push_back({"overlay", false, "no tracked objects"});
     } else {
+        plan.overlayOcclusion = settings.getChoice("overlay.occlusion") != "show";
+        plan.decisions.push_back(
+            {"overlay-occlusion", plan.overlayOcclusion,
+             plan.overlayOcclusion
+                 ? "overlay.occlusion=" + settings.getChoice("overlay.occlusion") +
+                       ": markers hidden by scene geometry are " +
+                       (settings.getChoice("overlay.occlusion") == "hide" ? "hidden" : "dimmed")
+                 : std::string("overlay.occlusion=show")});
         plan.overlay = true;
         plan.decisions.push_back(
             {"overlay", true,

@@ -6,6 +6,7 @@
 //   ssr            only with ssr.enabled and at least one visible reflective material
 //   tonemap        always: HDR to display
 //   present        always: copy into the output
+//   overlay-occlusion  with the overlay, unless overlay.occlusion=show: markers' depth test
 //   overlay        only with overlay.enabled and at least one tracked object
 
 #include "render/scene/scene.h"
@@ -26,6 +27,7 @@ struct FramePlan {
     int samples = 1;
     bool ssr = false;
     bool overlay = false;
+    bool overlayOcclusion = false;
     std::vector<PassDecision> decisions; // every pass the renderer knows, in order
     std::string reason(const std::string& pass) const;
 };

@@ -104,6 +104,11 @@ void Renderer::render(const FrameInput& in) {
     ResourceId display =
         mTonemap.add(graph, colour, settings.getFloat("render.exposure"), mPlan.reason("tonemap"));
     mPresent.add(graph, display, output, mPlan.reason("present"));
+    if (mPlan.overlayOcclusion && in.occlusionProbes && in.occlusionResults &&
+        !in.occlusionProbes->empty()) {
+        mOcclusion.add(graph, depth, proj, *in.occlusionProbes, *in.occlusionResults,
+                       mPlan.reason("overlay-occlusion"));
+    }
     if (mPlan.overlay) {
         graph.addPass("overlay", mPlan.reason("overlay"), [&](PassBuilder& b) {
             b.write(output);

@@ -10,6 +10,7 @@
 #include "render/graph/pass_timer.h"
 #include "render/graph/target_pool.h"
 #include "render/passes/forward_pass.h"
+#include "render/passes/occlusion_pass.h"
 #include "render/passes/screen_passes.h"
 #include "render/passes/ssr_pass.h"
 #include "render/render_target.h"
@@ -36,6 +37,11 @@ struct FrameInput {
     double sceneSeconds = 0.0;
     std::size_t trackedObjects = 0; // the overlay pass runs only when there are some
     OverlayDraw overlay;
+    // The HUD's depth test (overlay-occlusion, before the overlay pass): one probe per on-screen
+    // marker; results gets one byte per probe, 1 where scene geometry hides it. Without
+    // probes, or with overlay.occlusion=show, the pass does not run and results is untouched.
+    const std::vector<OcclusionProbe>* occlusionProbes = nullptr;
+    std::vector<std::uint8_t>* occlusionResults = nullptr;
     // Tests: targets to read back as RGBA floats after the frame, by name ("hdr colour",
     // "ssr reflection", "hdr + reflections", "planar depth"); depth formats come back with the
     // depth in r. A name the frame did not create, or a multisampled target, stays empty.
@@ -57,6 +63,7 @@ public:
 private:
     ForwardPass mForward;
     MsaaResolvePass mResolve;
+    OcclusionPass mOcclusion;
     SsrPass mSsr;
     TonemapPass mTonemap;
     PresentPass mPresent;

@@ -2,6 +2,7 @@
 # GLFW, no GL), shared by the viewer, `cliphud render`, the tests and the benchmark.
 add_library(cliphud_hud STATIC
     hud_draw.cpp
+    hud_frame.cpp
     hud_settings.cpp
 )
 target_include_directories(cliphud_hud PUBLIC ${PROJECT_SOURCE_DIR})

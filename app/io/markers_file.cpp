@@ -1,0 +1,78 @@
+#include "app/io/markers_file.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+namespace cliphud {
+
+std::string markersLine(int frame, double seconds, const std::vector<TrackedObject>& objects,
+                        const std::vector<PlacedMarker>& markers) {
+    nlohmann::json line;
+    line["frame"] = frame;
+    line["t"] = seconds;
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t i = 0; i < objects.size() && i < markers.size(); ++i) {
+        const TrackedObject& o = objects[i];
+        const PlacedMarker& m = markers[i];
+        list.push_back(
+            {{"id", o.id},
+             {"label", o.label},
+             {"kind", o.kind},
+             {"state", markerStateName(m.state)},
+             {"wasInside", m.state == MarkerState::Inside || m.state == MarkerState::Occluded},
+             {"behind", m.state == MarkerState::Behind},
+             {"occluded", m.occluded},
+             {"visible", m.visible},
+             {"valid", m.valid},
+             {"screen", {m.screen.x, m.screen.y}},
+             {"arrow", {m.arrow.x, m.arrow.y}},
+             {"edge", borderEdgeName(m.edge)},
+             {"angle", m.angle},
+             {"distance", m.distance}});
+    }
+    line["objects"] = std::move(list);
+    return line.dump();
+}
+
+MarkersFile::MarkersFile(std::string path)
+    : mPath(std::move(path)), mPartial(mPath + ".partial"),
+      mOut(mPartial, std::ios::binary | std::ios::trunc) {
+    if (!mOut) {
+        throw std::runtime_error(mPath + ": cannot write the markers file");
+    }
+}
+
+MarkersFile::~MarkersFile() {
+    if (!mFinished) {
+        mOut.close();
+        std::remove(mPartial.c_str());
+    }
+}
+
+void MarkersFile::write(int frame, double seconds, const std::vector<TrackedObject>& objects,
+                        const std::vector<PlacedMarker>& markers) {
+    mOut << markersLine(frame, seconds, objects, markers) << '\n';
+    if (!mOut) {
+        throw std::runtime_error(mPath + ": write failed (disk full?)");
+    }
+}
+
+void MarkersFile::finish() {
+    mOut.flush();
+    const bool ok = bool(mOut);
+    mOut.close();
+    std::error_code ec;
+    if (ok) {
+        std::filesystem::rename(mPartial, mPath, ec);
+    }
+    if (!ok || ec) {
+        std::remove(mPartial.c_str());
+        throw std::runtime_error(mPath + ": cannot write the markers file");
+    }
+    mFinished = true;
+}
+
+} // namespace cliphud
