@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 
 namespace cliphud::test {
 namespace {
@@ -64,23 +65,27 @@ TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
     struct Toggle {
         const char* key;
         const char* value;
-        const char* pass;
+        std::vector<std::string> passes;
         bool adds;
     } toggles[] = {
-        {"render.msaa", "4", "msaa-resolve", true},
-        {"ssr.enabled", "false", "ssr", false},
-        {"overlay.enabled", "false", "overlay", false},
-        {"ssr.roughnessCutoff", "0.05", "ssr", false},
+        {"render.msaa", "4", {"msaa-resolve"}, true},
+        {"ssr.enabled", "false", {"ssr"}, false},
+        // The overlay's depth test goes with it.
+        {"overlay.enabled", "false", {"overlay", "overlay-occlusion"}, false},
+        {"overlay.occlusion", "show", {"overlay-occlusion"}, false},
+        {"ssr.roughnessCutoff", "0.05", {"ssr"}, false},
     };
     for (const Toggle& t : toggles) {
         Settings changed;
         changed.set(t.key, t.value);
         std::set<std::string> after = running(planFrame(wet, changed, nullptr, 3));
         std::set<std::string> expected = before;
-        if (t.adds) {
-            expected.insert(t.pass);
-        } else {
-            expected.erase(t.pass);
+        for (const std::string& pass : t.passes) {
+            if (t.adds) {
+                expected.insert(pass);
+            } else {
+                expected.erase(pass);
+            }
         }
         EXPECT_EQ(after, expected) << t.key << "=" << t.value;
     }
