@@ -43,6 +43,7 @@ add_executable(cliphud
     commands/render_command.cpp
     commands/view_command.cpp
     gui/settings_panel.cpp
+    gui/tracked_objects_panel.cpp
     gui/viewer_panel.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")

@@ -248,7 +248,8 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
     }
     int level = 0;
     // Leave the origin pixel first, so the surface the ray starts on is not its own hit.
-    float pixelT = 1.5 / max(length(d.xy * size), 1e-6);
+    float texelT = 1.0 / max(length(d.xy * size), 1e-6); // t per full-resolution pixel
+    float pixelT = 1.5 * texelT;
     float t = pixelT;
     float candidateFetches = 0.0; // level-0 candidates read the full-resolution depth once more
     for (int i = 0; i < uMaxSteps && t < tMax && level >= 0; ++i) {
@@ -265,7 +266,9 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
                 tCell[axis] = (boundary[axis] - s[axis]) / d[axis];
             }
         }
-        float tExit = min(tCell.x, tCell.y) + 1e-5 / max(cellCount.x, cellCount.y);
+        // Step a hundredth of a pixel past the boundary: an offset in uv would vanish in float
+        // rounding at fine levels and leave the ray in the same cell until its steps ran out.
+        float tExit = min(tCell.x, tCell.y) + 0.01 * texelT;
         if (pos.z < minDepth) {
             // In front of everything in the cell: does it dip below the closest depth inside it?
             float tDepth = d.z > 0.0 ? (minDepth - s.z) / d.z : 1e30;

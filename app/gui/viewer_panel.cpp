@@ -2,6 +2,8 @@
 
 #include "app/gui/settings_panel.h"
 
+#include "app/gui/tracked_objects_panel.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -80,6 +82,10 @@ void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
     }
     if (ImGui::CollapsingHeader("Overlay")) {
         drawSettingsSection(settings, "overlay");
+        if (s.tracked) {
+            static const std::vector<PlacedMarker> kNone;
+            drawTrackedObjectsList(*s.tracked, s.markers ? *s.markers : kNone);
+        }
     }
     if (ImGui::CollapsingHeader("Stats", ImGuiTreeNodeFlags_DefaultOpen)) {
         float sum = std::accumulate(s.frameMs.begin(), s.frameMs.end(), 0.0f);

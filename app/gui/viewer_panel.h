@@ -4,9 +4,12 @@
 
 #include "render/frame_stats.h"
 #include "render/scene/scene.h"
+#include "overlay/marker_layout.h"
+#include "overlay/tracked_object.h"
 #include "render/settings.h"
 
 #include <array>
+#include <vector>
 #include <string>
 
 namespace cliphud {
@@ -22,6 +25,9 @@ struct PanelState {
     std::size_t triangles = 0;
     std::size_t cameras = 0;
     std::array<float, 120> frameMs{};
+    // The HUD's objects and last frame's markers (index-aligned), for the Overlay section.
+    const std::vector<TrackedObject>* tracked = nullptr;
+    const std::vector<PlacedMarker>* markers = nullptr;
     int frameMsHead = 0;
 
     // What the user changes.
