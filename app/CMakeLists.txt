@@ -27,9 +27,19 @@ add_library(cliphud_appcore STATIC
     io/png_file.cpp
     io/scene_file.cpp
     io/stats_file.cpp
+    tracking/feed_line.cpp
+    tracking/feed_reader.cpp
+    tracking/rate_limit.cpp
+    tracking/scene_tracks.cpp
+    tracking/track_json.cpp
+    tracking/tracked_objects.cpp
+    tracking/tracking_sources.cpp
+    tracking/tracks_file.cpp
+    tracking/update_queue.cpp
 )
 target_include_directories(cliphud_appcore PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cliphud_appcore PUBLIC cliphud_render cliphud_overlay
+find_package(Threads REQUIRED)
+target_link_libraries(cliphud_appcore PUBLIC cliphud_render cliphud_overlay Threads::Threads
                       PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_appcore)
 

@@ -32,6 +32,7 @@ endif()
 add_subdirectory(overlay)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(tracking)
 add_subdirectory(bench)
 
 add_test(NAME layering

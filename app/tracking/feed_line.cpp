@@ -1,0 +1,43 @@
+#include "app/tracking/feed_line.h"
+
+#include "app/tracking/track_json.h"
+
+#include <nlohmann/json.hpp>
+
+namespace cliphud {
+
+FeedLine parseFeedLine(std::string_view line) {
+    FeedLine out;
+    if (line.size() > kMaxFeedLineBytes) {
+        out.kind = FeedLine::Kind::Error;
+        out.error = "line too long (" + std::to_string(line.size()) + " bytes, at most " +
+                    std::to_string(kMaxFeedLineBytes) + ")";
+        return out;
+    }
+    std::size_t first = line.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos) {
+        return out;
+    }
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(line.begin(), line.end());
+    } catch (const nlohmann::json::exception& e) {
+        // nlohmann's messages start with "[json.exception.parse_error.101] ".
+        std::string what = e.what();
+        std::size_t close = what.find("] ");
+        out.kind = FeedLine::Kind::Error;
+        out.error =
+            "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2));
+        return out;
+    }
+    if (!doc.is_object()) {
+        out.kind = FeedLine::Kind::Error;
+        out.error = "expected a JSON object with an id";
+        return out;
+    }
+    out.error = readTrackUpdate(doc, true, out.update);
+    out.kind = out.error.empty() ? FeedLine::Kind::Update : FeedLine::Kind::Error;
+    return out;
+}
+
+} // namespace cliphud

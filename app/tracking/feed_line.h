@@ -1,0 +1,30 @@
+#pragma once
+// One line of the live feed (JSON lines), parsed without side effects so it can be tested and
+// fuzzed on its own:
+//
+//   {"id": "car7", "position": [1.5, 0, -40], "label": "Car 7", "kind": "vehicle"}
+//   {"id": "car7", "position": [1.5, 0, -42]}          (partial update)
+//   {"id": "car7", "remove": true}
+//
+// Fields as in track_json.h, plus "remove". Blank lines (spaces, tabs, a trailing '\r') are
+// skipped; lines over kMaxFeedLineBytes, invalid JSON, a non-object and bad fields are errors.
+
+#include "app/tracking/track_update.h"
+
+#include <string>
+#include <string_view>
+
+namespace cliphud {
+
+constexpr std::size_t kMaxFeedLineBytes = 65536;
+
+struct FeedLine {
+    enum class Kind { Update, Blank, Error };
+    Kind kind = Kind::Blank;
+    TrackUpdate update; // Kind::Update
+    std::string error;  // Kind::Error: one line, "position: expected ..." or "not valid JSON: ..."
+};
+
+FeedLine parseFeedLine(std::string_view line);
+
+} // namespace cliphud

@@ -1,0 +1,70 @@
+#pragma once
+// The live feed's reader: a background thread that reads JSON lines from standard input (or
+// any file descriptor) or from UDP datagrams on 127.0.0.1:PORT, parses them (feed_line.h) and
+// pushes the updates into an UpdateQueue for the frame loop.
+//
+// Malformed lines are logged as warnings, one line each naming the source and line
+// ("feed udp:9000 line 12: position: expected an array of 3 finite numbers"), at most 5 per
+// second; the rest are counted and reported as one line. End of input on a stream ends the
+// feed (logged once); the app keeps running. A UDP datagram may hold one or several lines.
+// The destructor stops the thread promptly even while it waits for input (poll on the source
+// and a self-pipe), and closes what it opened (never the stream it was given).
+
+#include "app/tracking/rate_limit.h"
+#include "app/tracking/update_queue.h"
+
+#include <atomic>
+#include <string>
+#include <thread>
+
+namespace cliphud {
+
+struct FeedSpec {
+    enum class Source { Stream, Udp };
+    Source source = Source::Stream;
+    int fd = 0;   // Stream: the descriptor to read (0: standard input)
+    int port = 0; // Udp: 1..65535, or 0 for any free port (tests; see FeedReader::port())
+    std::string name() const; // "stdin", "fd 5" or "udp:9000"
+};
+
+// "stdin" or "udp:PORT" (1..65535), from --feed. Throws UsageError naming --feed.
+FeedSpec parseFeedSpec(const std::string& text);
+
+class FeedReader {
+public:
+    // Opens the source and starts the thread. Throws std::runtime_error when the UDP port
+    // cannot be bound ("feed udp:9000: cannot listen on 127.0.0.1:9000: Address in use").
+    FeedReader(const FeedSpec& spec, UpdateQueue& queue);
+    ~FeedReader();
+    FeedReader(const FeedReader&) = delete;
+    FeedReader& operator=(const FeedReader&) = delete;
+
+    const std::string& name() const { return mName; }
+    // The UDP port actually bound (the chosen one when the spec said 0); 0 for streams.
+    int port() const { return mPort; }
+    // True once a stream has ended (end of input or a read error); UDP feeds never end.
+    bool finished() const { return mFinished.load(); }
+    // Lines read so far (blank ones included), and how many of them were malformed.
+    std::size_t lines() const { return mLines.load(); }
+    std::size_t malformed() const { return mMalformed.load(); }
+
+private:
+    void run();
+    void handleLine(std::string_view line);
+
+    UpdateQueue& mQueue;
+    std::string mName;
+    int mSourceFd = -1;
+    bool mOwnsSource = false;
+    int mPort = 0;
+    int mWakeRead = -1;
+    int mWakeWrite = -1;
+    std::atomic<bool> mStop{false};
+    std::atomic<bool> mFinished{false};
+    std::atomic<std::size_t> mLines{0};
+    std::atomic<std::size_t> mMalformed{0};
+    RateLimit mLimit{5, 1.0}; // used by the reader thread only
+    std::thread mThread;
+};
+
+} // namespace cliphud

@@ -1,0 +1,59 @@
+#pragma once
+// The three sources of tracked objects behind one object, for `cliphud view` and `render`:
+// the scene's node extras, an optional tracks file (--tracks) and an optional live feed
+// (--feed stdin|udp:PORT). The frame loop calls update() once per frame after animating the
+// scene; it never waits on the feed.
+//
+//   TrackingSources tracking(scene, commandLine);    // before opening a window
+//   ... each frame, after animateScene():
+//   const std::vector<TrackedObject>& objects = tracking.update(scene);
+//
+// A problem with a feed update that only the registry can see (an unknown node name, a new id
+// without a position) is logged like a malformed line, rate-limited, and the update skipped.
+
+#include "app/cli/command_line.h"
+#include "app/tracking/feed_reader.h"
+#include "app/tracking/tracked_objects.h"
+#include "app/tracking/tracks_file.h"
+#include "app/tracking/update_queue.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cliphud {
+
+class TrackingSources {
+public:
+    // Throws BadInputError (the tracks file: bad field, unknown node) or std::runtime_error
+    // (the UDP port cannot be bound).
+    TrackingSources(const Scene& scene, const std::optional<std::string>& tracksPath,
+                    const std::optional<FeedSpec>& feed);
+    // The same from the values of --tracks and --feed (options "tracks" and "feed" of
+    // `commandLine`); a bad --feed value throws UsageError, before any file is read.
+    TrackingSources(const Scene& scene, const CommandLine& commandLine);
+    ~TrackingSources();
+
+    // Another scene was loaded (the viewer's drag and drop): rebuilds the scene's and the
+    // file's objects for it; objects the feed created are dropped (the feed re-creates them).
+    // Returns the file entries that no longer apply, as one line ("" when all do); also logged.
+    std::string sceneChanged(const Scene& scene);
+
+    // Applies the feed's pending updates, then moves node-following objects. Never blocks.
+    const std::vector<TrackedObject>& update(const Scene& scene);
+    const std::vector<TrackedObject>& objects() const { return mRegistry.objects(); }
+    const TrackedObjects& registry() const { return mRegistry; }
+    // Null without --feed.
+    const FeedReader* feed() const { return mFeed.get(); }
+
+private:
+    std::vector<TrackFileEntry> mFileEntries;
+    TrackedObjects mRegistry;
+    UpdateQueue mQueue;
+    std::vector<FeedItem> mTaken;
+    RateLimit mLimit{5, 1.0};
+    std::unique_ptr<FeedReader> mFeed; // last: its thread stops before the queue goes
+};
+
+} // namespace cliphud

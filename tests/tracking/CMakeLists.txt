@@ -1,0 +1,14 @@
+# Tracked-object sources (app/tracking): scene tracks, tracks files, the live feed and its
+# queue and reader thread, the registry, and --tracks/--feed through the cliphud binary.
+add_executable(test_tracking
+    feed_line_test.cpp
+    feed_reader_test.cpp
+    tracked_objects_test.cpp
+    tracks_file_test.cpp
+    update_queue_test.cpp
+)
+target_link_libraries(test_tracking PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_tracking cliphud)
+target_compile_definitions(test_tracking PRIVATE CLIPHUD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cliphud_warnings(test_tracking)
+gtest_discover_tests(test_tracking DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
