@@ -8,6 +8,7 @@
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/egl_context.h"
+#include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
 #include "render/renderer.h"
@@ -30,7 +31,9 @@ int runRender(const std::vector<std::string>& args) {
          {"camera", "N", "index of the scene camera to use (default: the first)"},
          {"fps", "N", "scene clock steps per second between frames (default 30)"},
          {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
-         {"stats", "FILE.json", "write per-frame passes, times and target memory"}},
+         {"stats", "FILE.json", "write per-frame passes, times and target memory"},
+         {"tracks", "FILE.json", "tracked objects to add to the scene's (README: Tracked objects)"},
+         {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"}},
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -56,6 +59,7 @@ int runRender(const std::vector<std::string>& args) {
     }
 
     Scene scene = loadScene(scenePath);
+    TrackingSources tracking(scene, cl); // --tracks, --feed
     Camera camera = defaultCamera(scene);
     int cameraIndex = -1;
     for (std::size_t c = 0; c < scene.cameras.size() && cameraIndex < 0; ++c) {
@@ -102,6 +106,8 @@ int runRender(const std::vector<std::string>& args) {
         frame.settings = &settings;
         frame.sceneSeconds = double(i) / double(fps);
         animateScene(scene, float(frame.sceneSeconds));
+        const std::vector<TrackedObject>& tracked = tracking.update(scene);
+        frame.trackedObjects = tracked.size();
         if (cameraIndex >= 0) {
             frame.camera = cameraFromScene(scene, cameraIndex); // follows an animated node
         }

@@ -9,6 +9,7 @@
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/glfw_window.h"
+#include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
 #include "render/log.h"
@@ -91,7 +92,9 @@ int runView(const std::vector<std::string>& args) {
         {{"size", "WxH", "initial window size (default 1280x720)"},
          {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
          {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
-         {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"}},
+         {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
+         {"tracks", "FILE.json", "tracked objects to add to the scene's (README: Tracked objects)"},
+         {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"}},
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -116,6 +119,7 @@ int runView(const std::vector<std::string>& args) {
 
     // Load before opening the window, so a bad file fails fast with exit code 3.
     Scene scene = loadScene(scenePath);
+    TrackingSources tracking(scene, cl); // --tracks, --feed
 
     // GL objects are declared after the window so they are destroyed while its context lives.
     GlfwWindow window("cliphud", size.width, size.height);
@@ -143,6 +147,7 @@ int runView(const std::vector<std::string>& args) {
                 scene = std::move(next);
                 gpu = std::make_unique<GpuScene>(scene);
                 describe(panel, scene);
+                tracking.sceneChanged(scene);
                 start = defaultCamera(scene);
                 orbit.reset(start);
                 panel.fovDegrees = glm::degrees(start.fovY);
@@ -225,6 +230,7 @@ int runView(const std::vector<std::string>& args) {
 
         sceneClock += paused ? 0.0 : double(io.DeltaTime);
         animateScene(scene, float(sceneClock));
+        const std::vector<TrackedObject>& tracked = tracking.update(scene);
         Camera camera = orbit.camera();
         camera.fovY = glm::radians(panel.fovDegrees);
         if (panel.sceneCamera >= 0) {
@@ -237,6 +243,7 @@ int runView(const std::vector<std::string>& args) {
         input.target = target;
         input.settings = &settings;
         input.sceneSeconds = sceneClock;
+        input.trackedObjects = tracked.size();
         renderer.render(input);
         ImGui::Render();
         glViewport(0, 0, target.width, target.height);

@@ -4,6 +4,7 @@ add_executable(test_tracking
     feed_line_test.cpp
     feed_reader_test.cpp
     tracked_objects_test.cpp
+    tracking_cli_test.cpp
     tracks_file_test.cpp
     update_queue_test.cpp
 )

@@ -1,0 +1,98 @@
+// --tracks and --feed through the cliphud binary: bad tracks files exit with 3 and one line
+// naming the file and the field, before any window or GL context; a bad --feed is a usage
+// error; a feed on standard input that ends at once does not end the render.
+
+#include "tests/support/run_command.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/socket.h>
+#include <netinet/in.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace cliphud::test {
+namespace {
+
+const char* kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+TEST(TrackingCli, BadTracksFilesExitWith3AndNameFileAndField) {
+    std::string dir = freshDir("tracking_cli_bad");
+    struct Case {
+        std::string name;
+        std::string text;
+        std::string mentions;
+    } cases[] = {
+        {"broken.json", "{\"objects\": [", "broken.json: not valid JSON"},
+        {"position.json",
+         R"({"objects": [{"id": "a", "position": [0, 0, 0]}, {"id": "b"}, {"id": "c"},
+                         {"id": "d", "position": [1, "x", 3]}]})",
+         "position.json: objects[3].position: expected an array of 3 finite numbers"},
+        {"node.json", R"({"objects": [{"id": "a", "node": "tractor"}]})",
+         "node.json: objects[0].node: no node named 'tractor' in the scene"},
+        {"new.json", R"({"objects": [{"id": "a", "label": "no place"}]})",
+         "new.json: objects[0].position: a new object needs a position or a node"},
+        {"missing.json", "", "missing.json: "},
+    };
+    for (const Case& c : cases) {
+        std::string path = dir + "/" + c.name;
+        if (!c.text.empty()) {
+            writeText(path, c.text);
+        }
+        for (const std::string& cmd :
+             {"render --out " + dir + "/o --size 32x18 --tracks ", std::string("view --tracks ")}) {
+            CommandResult r = runCliphud(cmd + path, kNoDisplay);
+            EXPECT_EQ(r.exitCode, 3) << cmd << path << ": " << r.err;
+            EXPECT_NE(r.err.find(dir + "/" + c.mentions), std::string::npos) << r.err;
+            EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line expected: " << r.err;
+        }
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir + "/o/frame_00000.png"));
+}
+
+TEST(TrackingCli, BadFeedIsAUsageError) {
+    for (const char* feed : {"tcp:9000", "udp:0", "udp:70000", "stdin2"}) {
+        for (const std::string cmd : {"render --out x --feed ", "view --feed "}) {
+            CommandResult r = runCliphud(cmd + feed, kNoDisplay);
+            EXPECT_EQ(r.exitCode, 2) << cmd << feed << ": " << r.err;
+            EXPECT_NE(r.err.find("--feed: expected stdin or udp:PORT"), std::string::npos) << r.err;
+        }
+    }
+}
+
+TEST(TrackingCli, GoodTracksFileAndAFeedThatEndsAtOnceRender) {
+    std::string dir = freshDir("tracking_cli_good");
+    CommandResult r = runCliphud("render --out " + dir + " --size 64x36 --frames 2 --tracks " +
+                                     std::string(CLIPHUD_SOURCE_DIR) +
+                                     "/assets/tracks/road_extra.json --feed stdin",
+                                 kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("wrote 2 frames"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
+}
+
+TEST(TrackingCli, BusyUdpPortIsARuntimeFailure) {
+    int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof addr;
+    ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&addr), len), 0);
+    ASSERT_EQ(getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+    std::string port = std::to_string(ntohs(addr.sin_port));
+    CommandResult r = runCliphud("render --out " + freshDir("tracking_cli_busy") +
+                                     " --size 32x18 --feed udp:" + port,
+                                 kNoDisplay);
+    close(fd);
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    EXPECT_NE(r.err.find("cannot listen on 127.0.0.1:" + port), std::string::npos) << r.err;
+}
+
+} // namespace
+} // namespace cliphud::test
