@@ -77,6 +77,18 @@ TEST(TrackingCli, GoodTracksFileAndAFeedThatEndsAtOnceRender) {
     EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
 }
 
+TEST(TrackingCli, ViewerRunsWithATracksFileAndAStdinFeed) {
+    ASSERT_EQ(runShell("command -v xvfb-run").exitCode, 0) << "xvfb-run is missing";
+    std::string feed = "{\"id\": \"buoy\", \"kind\": \"waypoint\", \"position\": [0, 0, -80]}\n"
+                       "not json\n{\"id\": \"buoy\", \"remove\": true}\n";
+    CommandResult r =
+        runShell("printf '" + feed + "' | xvfb-run -a -s '-screen 0 640x360x24' " + CLIPHUD_EXE +
+                 " view --size 160x90 --frames 5 --tracks " + std::string(CLIPHUD_SOURCE_DIR) +
+                 "/assets/tracks/road_extra.json --feed stdin");
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
+}
+
 TEST(TrackingCli, BusyUdpPortIsARuntimeFailure) {
     int fd = socket(AF_INET, SOCK_DGRAM, 0);
     sockaddr_in addr{};
