@@ -65,9 +65,9 @@ std::vector<SettingSpec> makeTable() {
          10.0,
          {},
          "view-space metres per step: longer reaches further but skips thin objects"},
-        // Default from `cliphud bench ssr` on the H100 (README): linear at 64 steps had the
-        // lowest error per millisecond of the screen-space methods.
-        {"ssr.method", T::Choice, 0, 0, 0, {"linear", "refine", "dda", "hiz", "planar"},
+        // Default from `cliphud bench ssr` (README): Hi-Z at 64 steps reflects the most of what
+        // is on screen (coverage, PSNR) with a third of the linear march's depth fetches.
+        {"ssr.method", T::Choice, 3, 0, 0, {"linear", "refine", "dda", "hiz", "planar"},
          "linear: the seed's march; refine: + binary search; dda: per-pixel screen DDA; hiz: "
          "depth-pyramid traversal; planar: exact mirror render (a second scene pass)"},
         {"ssr.stage", T::Choice, 0, 0, 0, {"compute", "fragment"},

@@ -176,7 +176,7 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
             EXPECT_GE(p["ms"].get<double>(), 0.0);
         }
     }
-    EXPECT_EQ(ran, (std::vector<std::string>{"forward", "msaa-resolve", "ssr-trace",
+    EXPECT_EQ(ran, (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
                                              "ssr-composite", "tonemap", "present"}));
     std::size_t bytes = 0;
     for (const auto& t : f["targets"]) {
@@ -224,13 +224,13 @@ std::vector<std::string> lines(const std::string& text) {
 
 TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
     std::string dir = freshDir("bench_ssr");
-    CommandResult r = runCliphud("bench ssr --size 96x54 --frames 4 --only 'linear 64 step 0.5 "
-                                 "thick 0.6' --out " +
+    CommandResult r = runCliphud("bench ssr --size 96x54 --frames 4 --only 'hiz 64 thick 0.6' "
+                                 "--out " +
                                      dir,
                                  kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    // The default row and its three variants that share the name, plus the goals summary.
-    EXPECT_NE(r.out.find("**linear 64 step 0.5 thick 0.6** (default)"), std::string::npos) << r.out;
+    // The default row and its variants that share the name, plus the goals summary.
+    EXPECT_NE(r.out.find("**hiz 64 thick 0.6** (default)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("default PSNR, object on screen"), std::string::npos) << r.out;
     std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
     ASSERT_GE(csv.size(), 2u);
@@ -238,7 +238,7 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
                            "psnr_on_screen_db,psnr_hits_db,ssim,",
                            0),
               0u);
-    EXPECT_EQ(csv[1].rfind("\"linear 64 step 0.5 thick 0.6\",linear,,64,0.5,", 0), 0u) << csv[1];
+    EXPECT_EQ(csv[1].rfind("\"hiz 64 thick 0.6\",hiz,,64,0.5,", 0), 0u) << csv[1];
     EXPECT_NE(readText(dir + "/ssr.gp").find("Pareto front"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/ssr.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {

@@ -70,8 +70,10 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     Renderer r;
     Settings s;
     const FrameStats on = frame(r, scene, gpu, s); // a copy: the next frame replaces stats()
-    EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "ssr-trace", "ssr-composite", "tonemap",
-                                                 "present"}));
+    // The default method is hiz: its pyramid pass runs before the trace.
+    EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "hiz-build", "ssr-trace",
+                                                 "ssr-composite", "tonemap", "present"}));
+    EXPECT_TRUE(hasTarget(on, "hi-z pyramid"));
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
     std::size_t withSsr = on.poolBytes;
     s.set("ssr.enabled", "false");
@@ -79,11 +81,13 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     EXPECT_EQ(ran(off), (std::vector<std::string>{"forward", "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(off, "normal+roughness"));
     EXPECT_FALSE(hasTarget(off, "ssr reflection"));
-    // A 96x54 RGBA16F target is 41472 bytes; SSR's are freed the frame after it is turned off.
+    EXPECT_FALSE(hasTarget(off, "hi-z pyramid"));
+    // A 96x54 RGBA16F target is 41472 bytes; SSR's (normals, reflection, composite, the R32F
+    // pyramid with its mips) are freed the frame after it is turned off.
     const std::size_t target = 96u * 54u * 8u;
+    const std::size_t pyramid = 96u * 54u * 4u; // level 0 alone
     ASSERT_GT(withSsr, off.poolBytes);
-    EXPECT_EQ((withSsr - off.poolBytes) % target, 0u);
-    EXPECT_GE(withSsr - off.poolBytes, 2u * target);
+    EXPECT_GE(withSsr - off.poolBytes, 3u * target + pyramid);
 }
 
 TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
@@ -93,7 +97,7 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
     Settings s;
     s.set("render.msaa", "4");
     const FrameStats& f = frame(r, scene, gpu, s);
-    EXPECT_EQ(ran(f), (std::vector<std::string>{"forward", "msaa-resolve", "ssr-trace",
+    EXPECT_EQ(ran(f), (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
                                                 "ssr-composite", "tonemap", "present"}));
     for (const TargetRecord& t : f.targets) {
         if (t.name == "hdr colour" || t.name == "depth") {
