@@ -9,22 +9,27 @@ void followNode(const Scene& scene, TrackedObject& object, bool extentFromNode) 
         return;
     }
     const Node& node = scene.nodes[std::size_t(object.node)];
-    Bounds world;
+    Bounds local;
     if (node.mesh >= 0 && std::size_t(node.mesh) < scene.meshes.size()) {
         for (const Primitive& prim : scene.meshes[std::size_t(node.mesh)].primitives) {
-            world.add(prim.bounds.transformed(node.world));
+            local.add(prim.bounds);
         }
     }
-    if (world.empty) {
+    if (local.empty) {
         object.position = glm::vec3(node.world[3]);
         if (extentFromNode) {
             object.halfExtent = glm::vec3(0.0f);
         }
         return;
     }
-    object.position = world.centre();
+    // The world box of the mesh's box without its eight corners (Arvo): centre through the
+    // matrix, half size through its absolute values. It runs for every follower every frame.
+    object.position = glm::vec3(node.world * glm::vec4(local.centre(), 1.0f));
     if (extentFromNode) {
-        object.halfExtent = (world.max - world.min) * 0.5f;
+        const glm::vec3 h = (local.max - local.min) * 0.5f;
+        object.halfExtent = glm::abs(glm::vec3(node.world[0])) * h.x +
+                            glm::abs(glm::vec3(node.world[1])) * h.y +
+                            glm::abs(glm::vec3(node.world[2])) * h.z;
     }
 }
 

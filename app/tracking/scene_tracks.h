@@ -3,8 +3,9 @@
 // or the built-in road scene), and how any node-following object keeps up with its node.
 //
 // Ids: the node's name; "node N" for a nameless node; "NAME (node N)" when several tracked
-// nodes share a name, so ids stay unique. A node with a mesh is followed by the centre of its
-// world-space bounds (the halfExtent frames them); a node without one by its origin, as a point.
+// nodes share a name, so ids stay unique. A node with a mesh is followed by the centre of the
+// world-space box around its mesh's bounds (the halfExtent frames that box, which is the mesh's
+// bounds transformed: Bounds::transformed); a node without a mesh by its origin, as a point.
 // Colour: the track's, else the TrackedObject default.
 
 #include "overlay/tracked_object.h"

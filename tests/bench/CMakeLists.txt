@@ -15,3 +15,11 @@ cliphud_warnings(bench_hud)
 add_test(NAME bench_hud_smoke
          COMMAND bench_hud --benchmark_min_time=0.001 --benchmark_filter=/1000$)
 set_tests_properties(bench_hud_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+
+# Tracked-object sources: feed-line parsing, registry updates, per-frame node following.
+add_executable(bench_tracking bench_tracking.cpp)
+target_link_libraries(bench_tracking PRIVATE cliphud_appcore benchmark::benchmark)
+cliphud_warnings(bench_tracking)
+add_test(NAME bench_tracking_smoke
+         COMMAND bench_tracking --benchmark_min_time=0.001 --benchmark_filter=/1000$|Parse)
+set_tests_properties(bench_tracking_smoke PROPERTIES TIMEOUT 120 LABELS bench)

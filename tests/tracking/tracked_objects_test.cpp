@@ -51,6 +51,33 @@ TEST(SceneTracks, RoadSceneDeclaresItsFiveObjects) {
     expectNear(objects[4].halfExtent, glm::vec3(0.0f), "waypoint is a point");
 }
 
+TEST(SceneTracks, ARotatedScaledNodeIsFramedByItsTransformedBounds) {
+    Scene scene;
+    Mesh mesh;
+    mesh.primitives.resize(2);
+    mesh.primitives[0].bounds.add(glm::vec3(-1.0f, 0.0f, -2.0f));
+    mesh.primitives[0].bounds.add(glm::vec3(1.0f, 1.0f, 2.0f));
+    mesh.primitives[1].bounds.add(glm::vec3(0.0f, 1.0f, 0.0f));
+    mesh.primitives[1].bounds.add(glm::vec3(0.5f, 3.0f, 1.0f));
+    scene.meshes.push_back(mesh);
+    Node node;
+    node.mesh = 0;
+    node.translation = glm::vec3(10.0f, -2.0f, 5.0f);
+    node.rotation = glm::angleAxis(0.7f, glm::normalize(glm::vec3(0.3f, 1.0f, -0.2f)));
+    node.scale = glm::vec3(2.0f, 0.5f, 1.5f);
+    node.track = TrackInfo{};
+    scene.nodes.push_back(node);
+    scene.updateWorldTransforms();
+    Bounds local;
+    local.add(mesh.primitives[0].bounds);
+    local.add(mesh.primitives[1].bounds);
+    Bounds world = local.transformed(scene.nodes[0].world);
+    std::vector<TrackedObject> objects = sceneTrackedObjects(scene);
+    ASSERT_EQ(objects.size(), 1u);
+    expectNear(objects[0].position, world.centre(), "centre of the transformed box");
+    expectNear(objects[0].halfExtent, (world.max - world.min) * 0.5f, "its half size");
+}
+
 TEST(SceneTracks, IdsStayUniqueForNamelessAndSharedNames) {
     Scene scene;
     scene.nodes.resize(4);
