@@ -18,6 +18,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <emmintrin.h>
+
 #include <glm/ext/matrix_projection.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -174,9 +176,10 @@ void BM_BatchSoA(benchmark::State& state) {
 
 // Memory bandwidth of this run, in the batch kernel's own mix: per point 12 bytes read (packed
 // vec3) and 21 written (five floats and a flag byte), block by block, with next to no arithmetic
-// (integer sums and plain stores, which vectorise even for baseline x86-64). At 16M points this is
-// the floor for the batch kernel: bytes_per_second counts the same 33 logical bytes per point.
-// MemoryRead is the read half alone (12 bytes per point).
+// (integer sums and plain stores, which vectorise even for baseline x86-64). At 16M points the
+// faster of this and MemoryStreamsNonTemporal is the floor for the batch kernel: bytes_per_second
+// counts the same 33 logical bytes per point. MemoryRead is the read half alone (12 bytes per
+// point).
 std::uint32_t sumWords(const std::uint32_t* __restrict words, std::size_t n) {
     std::uint32_t sum = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -222,6 +225,50 @@ void BM_MemoryStreams(benchmark::State& state) {
                 flags[i] = std::uint8_t(sum);
             }
         }
+        benchmark::DoNotOptimize(s.sx.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.SetBytesProcessed(
+        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+}
+
+// The same mix with non-temporal (streaming) stores, which skip reading each output line before
+// writing it: 33 bytes of memory traffic per point instead of 54 with write-allocate. The kernel
+// itself does not stream (staging blocks in L1 and streaming them out measured 20-40% slower at
+// 16M points here), but the floor must not depend on that choice.
+void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    const auto* words = reinterpret_cast<const std::uint32_t*>(in.data());
+    BatchStorage s(n);
+    constexpr std::size_t kBlock = 256;
+    const auto aligned = [](const void* p) {
+        return (reinterpret_cast<std::uintptr_t>(p) & 15) == 0;
+    };
+    if (n % 16 != 0 || !aligned(s.sx.data()) || !aligned(s.sy.data()) || !aligned(s.dx.data()) ||
+        !aligned(s.dy.data()) || !aligned(s.depth.data()) || !aligned(s.flags.data())) {
+        state.SkipWithError("streaming stores need 16-byte aligned arrays of 16k points");
+        return;
+    }
+    for (auto _ : state) {
+        for (std::size_t base = 0; base < n; base += kBlock) {
+            const std::size_t m = std::min(kBlock, n - base);
+            const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
+            const __m128 v = _mm_set1_ps(float(sum & 0xffu));
+            const __m128i f = _mm_set1_epi8(char(sum));
+            float* const arrays[] = {s.sx.data() + base, s.sy.data() + base, s.dx.data() + base,
+                                     s.dy.data() + base, s.depth.data() + base};
+            for (float* a : arrays) {
+                for (std::size_t i = 0; i < m; i += 4) {
+                    _mm_stream_ps(a + i, v);
+                }
+            }
+            for (std::size_t i = 0; i < m; i += 16) {
+                _mm_stream_si128(reinterpret_cast<__m128i*>(s.flags.data() + base + i), f);
+            }
+        }
+        _mm_sfence();
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
     }
@@ -409,6 +456,7 @@ BENCHMARK(BM_Batch)->Apply(batchSizes);
 BENCHMARK(BM_BatchSoA)->Apply(sizes);
 BENCHMARK(BM_MemoryRead)->Apply(sizes);
 BENCHMARK(BM_MemoryStreams)->Apply(sizes);
+BENCHMARK(BM_MemoryStreamsNonTemporal)->Apply(sizes);
 BENCHMARK(BM_LargeWorldSeed)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloat)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloatBatch)->Arg(kInCache);

@@ -69,6 +69,27 @@ TEST(Batch, MatchesScalarBitForBitAtEveryLengthAndInstructionSet) {
     }
 }
 
+// Over 2^20 + 37 points (hard cases, varied), each instruction set, the tail block included.
+TEST(Batch, MillionPointsMatchScalarForEveryInstructionSet) {
+    const std::size_t n = (std::size_t{1} << 20) + 37;
+    const std::vector<glm::vec3> in = hardInputs(n);
+    ClipOptions o;
+    o.safeArea = {30, 10, 50, 70};
+    std::vector<ClipResult> scalar(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        scalar[i] = projectAndClip(in[i], glUnit(), kFullHd, o);
+    }
+    for (BatchIsa isa : {BatchIsa::Baseline, BatchIsa::Avx2, BatchIsa::Avx512}) {
+        BatchBuffers b(n);
+        projectAndClipBatch(in.data(), n, glUnit(), kFullHd, o, b.out(), isa);
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            mismatches += !identical(clipResultAt(b.out(), i), scalar[i]);
+        }
+        EXPECT_EQ(mismatches, 0u) << "isa " << int(isa);
+    }
+}
+
 TEST(Batch, InstructionSetIsCappedAtWhatTheCpuHas) {
     const BatchIsa widest = batchIsa();
     EXPECT_NE(widest, BatchIsa::Automatic);
