@@ -8,6 +8,8 @@
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/egl_context.h"
+#include "app/commands/hud_hook.h"
+#include "app/io/markers_file.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
@@ -33,7 +35,9 @@ int runRender(const std::vector<std::string>& args) {
          {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
          {"stats", "FILE.json", "write per-frame passes, times and target memory"},
          {"tracks", "FILE.json", "tracked objects to add to the scene's (README: Tracked objects)"},
-         {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"}},
+         {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"},
+         {"markers", "FILE.jsonl",
+          "write every tracked object's HUD state per frame (README: HUD overlay)"}},
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -92,6 +96,11 @@ int runRender(const std::vector<std::string>& args) {
     EglContext context(size.width, size.height);
     GpuScene gpu(scene);
     Renderer renderer;
+    HudHook hud(HudHook::Mode::Headless);
+    std::optional<MarkersFile> markers;
+    if (cl.has("markers")) {
+        markers.emplace(cl.value("markers"));
+    }
     std::optional<StatsFile> stats;
     if (statsPath) {
         stats.emplace(*statsPath, context.description());
@@ -107,11 +116,15 @@ int runRender(const std::vector<std::string>& args) {
         frame.sceneSeconds = double(i) / double(fps);
         animateScene(scene, float(frame.sceneSeconds));
         const std::vector<TrackedObject>& tracked = tracking.update(scene);
-        frame.trackedObjects = tracked.size();
         if (cameraIndex >= 0) {
             frame.camera = cameraFromScene(scene, cameraIndex); // follows an animated node
         }
+        hud.attach(frame, tracked, settings);
         renderer.render(frame);
+        if (markers) {
+            markers->write(i, frame.sceneSeconds, tracked,
+                           hud.markers(tracked, frame.camera, target, settings));
+        }
         if (stats) {
             stats->add(renderer.stats());
         }
@@ -127,6 +140,9 @@ int runRender(const std::vector<std::string>& args) {
     }
     if (stats) {
         stats->write();
+    }
+    if (markers) {
+        markers->finish();
     }
     std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames, frames == 1 ? "" : "s",
                 size.width, size.height, out.string().c_str(), context.description().c_str());

@@ -9,6 +9,7 @@
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/glfw_window.h"
+#include "app/commands/hud_hook.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
@@ -127,6 +128,7 @@ int runView(const std::vector<std::string>& args) {
     ImGuiSession imgui(window.handle());
     auto gpu = std::make_unique<GpuScene>(scene);
     Renderer renderer;
+    HudHook hud(HudHook::Mode::ViewerFrame);
 
     PanelState panel;
     panel.contextDescription = window.description();
@@ -197,6 +199,10 @@ int runView(const std::vector<std::string>& args) {
             if (ImGui::IsKeyPressed(GLFW_KEY_F2)) {
                 settings.setNumber("ssr.enabled", settings.getBool("ssr.enabled") ? 0.0 : 1.0);
             }
+            if (ImGui::IsKeyPressed(GLFW_KEY_F3)) {
+                settings.setNumber("overlay.enabled",
+                                   settings.getBool("overlay.enabled") ? 0.0 : 1.0);
+            }
             if (ImGui::IsKeyPressed(GLFW_KEY_F4)) {
                 int next = settings.getInt("render.msaa") * 2;
                 settings.setNumber("render.msaa", next > 8 ? 1 : next);
@@ -243,8 +249,10 @@ int runView(const std::vector<std::string>& args) {
         input.target = target;
         input.settings = &settings;
         input.sceneSeconds = sceneClock;
-        input.trackedObjects = tracked.size();
+        hud.attach(input, tracked, settings); // markers, arrows, labels into ImGui's background
         renderer.render(input);
+        panel.tracked = &tracked;
+        panel.markers = &hud.markers(tracked, camera, target, settings);
         ImGui::Render();
         glViewport(0, 0, target.width, target.height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -26,6 +26,7 @@ const char* viewerHotkeysText() {
            "  V             toggle vsync\n"
            "  Space         pause or play the scene clock (animations)\n"
            "  F2            toggle screen-space reflections (ssr.enabled)\n"
+           "  F3            toggle the HUD overlay (overlay.enabled)\n"
            "  F4            cycle MSAA: off, 2x, 4x, 8x (render.msaa)\n"
            "  F12           save a screenshot (cliphud_NNN.png in the current folder)\n"
            "  Esc           quit\n"

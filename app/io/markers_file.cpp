@@ -1,5 +1,7 @@
 #include "app/io/markers_file.h"
 
+#include "app/exit_codes.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -41,7 +43,7 @@ MarkersFile::MarkersFile(std::string path)
     : mPath(std::move(path)), mPartial(mPath + ".partial"),
       mOut(mPartial, std::ios::binary | std::ios::trunc) {
     if (!mOut) {
-        throw std::runtime_error(mPath + ": cannot write the markers file");
+        throw OutputError(mPath + ": cannot write the markers file");
     }
 }
 
@@ -56,7 +58,7 @@ void MarkersFile::write(int frame, double seconds, const std::vector<TrackedObje
                         const std::vector<PlacedMarker>& markers) {
     mOut << markersLine(frame, seconds, objects, markers) << '\n';
     if (!mOut) {
-        throw std::runtime_error(mPath + ": write failed (disk full?)");
+        throw OutputError(mPath + ": write failed (disk full?)");
     }
 }
 
@@ -70,7 +72,7 @@ void MarkersFile::finish() {
     }
     if (!ok || ec) {
         std::remove(mPartial.c_str());
-        throw std::runtime_error(mPath + ": cannot write the markers file");
+        throw OutputError(mPath + ": cannot write the markers file");
     }
     mFinished = true;
 }

@@ -9,7 +9,7 @@
 // the arrow is drawn after stacking; angle: radians, atan2 of the direction in screen space
 // (y down). wasInside is the projection's flag (true also for an occluded on-screen object).
 // The file is written to FILE.partial and renamed by finish(), so an interrupted run never
-// leaves a file that looks complete. Errors throw std::runtime_error naming the file.
+// leaves a file that looks complete. Errors throw OutputError naming the file.
 
 #include "overlay/marker_layout.h"
 #include "overlay/tracked_object.h"

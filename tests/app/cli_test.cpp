@@ -176,8 +176,10 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
             EXPECT_GE(p["ms"].get<double>(), 0.0);
         }
     }
+    // The road scene has tracked objects, so the HUD's depth test and overlay run too.
     EXPECT_EQ(ran, (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
-                                             "ssr-composite", "tonemap", "present"}));
+                                             "ssr-composite", "tonemap", "present",
+                                             "overlay-occlusion", "overlay"}));
     std::size_t bytes = 0;
     for (const auto& t : f["targets"]) {
         bytes += t["bytes"].get<std::size_t>();
