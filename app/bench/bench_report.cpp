@@ -68,21 +68,35 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
     return out.str();
 }
 
+// "EGL device 0 | llvmpipe (LLVM 15.0.6, 256 bits) | OpenGL 4.5 ..." -> "llvmpipe (LLVM ...)".
+static std::string shortDevice(const std::string& device) {
+    const std::size_t a = device.find(" | ");
+    if (a == std::string::npos) {
+        return device;
+    }
+    const std::size_t b = device.find(" | ", a + 3);
+    return device.substr(a + 3, b == std::string::npos ? std::string::npos : b - a - 3);
+}
+
 std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& info,
                        const std::string& pngName) {
     std::ostringstream gp;
-    gp << "# Drawn by `cliphud bench ssr`: run `gnuplot "
-       << "ssr.gp` in this folder.\n"
+    gp << "# Drawn by `cliphud bench ssr`: run `gnuplot ssr.gp` in this folder.\n"
        << "set terminal pngcairo size 1200,760 font 'Sans,11'\n"
        << "set output '" << pngName << "'\n"
        << "set title \"SSR accuracy against time, " << info.width << "x" << info.height << ", "
-       << info.device << " (" << info.clock << ")\" noenhanced\n"
-       << "set xlabel 'SSR pass time per frame, ms (log scale)'\n"
-       << "set ylabel 'PSNR against the planar reference, dB (reflected object on screen)'\n"
+       << shortDevice(info.device) << ", " << info.clock << "\" noenhanced\n"
+       << "set xlabel 'SSR passes per frame, ms (log scale)'\n"
+       << "set ylabel 'PSNR vs planar reference, dB (reflected object on screen)'\n"
        << "set logscale x\nset grid\nset key outside right top noenhanced\n";
     std::map<std::string, std::vector<const SsrBenchRow*>> byMethod;
     std::vector<const SsrBenchRow*> front;
+    const SsrBenchRow* planar = nullptr;
     for (const SsrBenchRow& r : rows) {
+        if (r.config.method == "planar") {
+            planar = &r; // exact by definition: drawn as its cost, not as a point at 100 dB
+            continue;
+        }
         std::string group = r.config.method;
         if (r.config.variant == "fragment") {
             group += " (fragment)";
@@ -98,6 +112,14 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
     }
     std::sort(front.begin(), front.end(),
               [](const SsrBenchRow* a, const SsrBenchRow* b) { return a->medianMs < b->medianMs; });
+    if (planar) {
+        gp << "set arrow from " << format("%.5f", std::max(planar->medianMs, 1e-4))
+           << ", graph 0 to " << format("%.5f", std::max(planar->medianMs, 1e-4))
+           << ", graph 1 nohead dt 2 lw 2 lc rgb 'grey40'\n"
+           << "set label 'planar reference (exact)' at "
+           << format("%.5f", std::max(planar->medianMs, 1e-4))
+           << ", graph 0.97 offset 0.5,0 left tc rgb 'grey30'\n";
+    }
     int block = 0;
     std::vector<std::string> plots;
     for (const auto& [group, members] : byMethod) {
@@ -112,18 +134,20 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
         ++block;
     }
     gp << "$front << EOD\n";
-    for (const SsrBenchRow* r : front) {
+    for (std::size_t i = 0; i < front.size(); ++i) {
+        const SsrBenchRow* r = front[i];
         gp << format("%.5f", std::max(r->medianMs, 1e-4)) << ' ' << format("%.3f", r->psnrOnScreen)
            << " \"" << r->config.name << "\"\n";
     }
     gp << "EOD\n";
     plots.push_back("$front using 1:2 with linespoints lw 2 lc rgb 'black' pt 6 ps 2.2 title "
                     "'Pareto front'");
-    plots.push_back("$front using 1:2:3 with labels offset 1,0.8 left font ',8' notitle");
+    plots.push_back("$front using 1:2:3 with labels offset 0.8,0.8 left rotate by 25 font ',8' "
+                    "notitle");
     for (const SsrBenchRow& r : rows) {
         if (r.config.name == info.defaultName) {
             gp << "set label 1 'default' at " << format("%.5f", std::max(r.medianMs, 1e-4)) << ','
-               << format("%.3f", r.psnrOnScreen) << " offset -1,-1.2 right tc rgb 'red'\n";
+               << format("%.3f", r.psnrOnScreen) << " offset 0,-1.2 center tc rgb 'red'\n";
         }
     }
     gp << "plot ";
