@@ -1,5 +1,7 @@
 #include "app/tracking/scene_tracks.h"
 
+#include "app/tracking/printable.h"
+
 #include <map>
 
 namespace cliphud {
@@ -76,8 +78,8 @@ int findNodeByName(const Scene& scene, const std::string& name, std::string& err
     if (count == 1) {
         return found;
     }
-    error = count == 0 ? "no node named '" + name + "' in the scene"
-                       : std::to_string(count) + " nodes are named '" + name + "'";
+    error = count == 0 ? "no node named '" + printable(name) + "' in the scene"
+                       : std::to_string(count) + " nodes are named '" + printable(name) + "'";
     return -1;
 }
 

@@ -1,5 +1,7 @@
 #include "app/tracking/track_json.h"
 
+#include "app/tracking/printable.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -64,7 +66,8 @@ std::string readTrackUpdate(const json& object, bool allowRemove, TrackUpdate& o
             known = known || (item.key() == f && (allowRemove || item.key() != "remove"));
         }
         if (!known) {
-            return item.key() + ": unknown field (known: id, label, kind, priority, colour, " +
+            return printable(item.key()) +
+                   ": unknown field (known: id, label, kind, priority, colour, " +
                    "position, halfExtent, node" + (allowRemove ? ", remove)" : ")");
         }
     }

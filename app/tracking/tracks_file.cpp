@@ -2,6 +2,7 @@
 
 #include "app/exit_codes.h"
 #include "app/io/file_bytes.h"
+#include "app/tracking/printable.h"
 #include "app/tracking/track_json.h"
 
 #include <nlohmann/json.hpp>
@@ -36,7 +37,8 @@ std::vector<TrackFileEntry> parseTracksFile(std::string_view text, const std::st
     }
     for (const auto& item : doc.items()) {
         if (item.key() != "objects") {
-            throw BadInputError(name + ": " + item.key() + ": unknown field (known: objects)");
+            throw BadInputError(name + ": " + printable(item.key()) +
+                                ": unknown field (known: objects)");
         }
     }
     auto objects = doc.find("objects");
@@ -57,7 +59,7 @@ std::vector<TrackFileEntry> parseTracksFile(std::string_view text, const std::st
         }
         auto [it, fresh] = firstIndex.emplace(entry.update.id, i);
         if (!fresh) {
-            throw BadInputError(entry.where + ".id: '" + entry.update.id +
+            throw BadInputError(entry.where + ".id: '" + printable(entry.update.id) +
                                 "' is already used by objects[" + std::to_string(it->second) + "]");
         }
         entries.push_back(std::move(entry));

@@ -100,6 +100,7 @@ TEST(FeedLine, ErrorsNameTheFieldAndTheProblem) {
          "node: give a position or a node, not both"},
         {R"({"id": "a", "node": 3})", "node: expected the non-empty name of a scene node"},
         {R"({"id": "a", "postion": [0, 0, 0]})", "postion: unknown field"},
+        {R"({"id": "a", "pos\nition": [0, 0, 0]})", "pos\\x0aition: unknown field"},
     };
     for (const Case& c : cases) {
         FeedLine l = parseFeedLine(c.line);
