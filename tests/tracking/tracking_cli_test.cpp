@@ -5,13 +5,18 @@
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/socket.h>
 #include <netinet/in.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <thread>
 
 namespace cliphud::test {
 namespace {
@@ -87,6 +92,52 @@ TEST(TrackingCli, ViewerRunsWithATracksFileAndAStdinFeed) {
                  "/assets/tracks/road_extra.json --feed stdin");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
+}
+
+// The "a marker moved from another process": this test process sends a moving object
+// over UDP while `cliphud render` runs, and the markers file shows it at changing distances.
+TEST(TrackingCli, UdpFeedFromAnotherProcessMovesAMarkerInRender) {
+    int probe = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof addr;
+    ASSERT_EQ(bind(probe, reinterpret_cast<sockaddr*>(&addr), len), 0);
+    ASSERT_EQ(getsockname(probe, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+    close(probe); // free again for cliphud to bind
+    const int port = ntohs(addr.sin_port);
+
+    std::atomic<bool> done{false};
+    std::thread sender([&] {
+        int fd = socket(AF_INET, SOCK_DGRAM, 0);
+        for (int k = 0; !done.load(); ++k) {
+            std::string line = "{\"id\": \"probe\", \"kind\": \"drone\", \"position\": [0, 2, " +
+                               std::to_string(-20.0 - 0.5 * (k % 200)) + "]}\n";
+            sendto(fd, line.data(), line.size(), 0, reinterpret_cast<const sockaddr*>(&addr),
+                   sizeof addr);
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        close(fd);
+    });
+    std::string dir = freshDir("tracking_cli_udp");
+    CommandResult r = runCliphud("render --out " + dir + " --size 32x18 --frames 300 --feed udp:" +
+                                     std::to_string(port) + " --markers " + dir + "/m.jsonl",
+                                 kNoDisplay);
+    done.store(true);
+    sender.join();
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(dir + "/m.jsonl");
+    std::set<double> distances;
+    std::string line;
+    while (std::getline(in, line)) {
+        const nlohmann::json frame = nlohmann::json::parse(line);
+        for (const auto& o : frame["objects"]) {
+            if (o["id"] == "probe") {
+                distances.insert(o["distance"].get<double>());
+            }
+        }
+    }
+    EXPECT_GE(distances.size(), 2u) << "the probe never showed up or never moved";
 }
 
 TEST(TrackingCli, BusyUdpPortIsARuntimeFailure) {
