@@ -20,6 +20,11 @@ add_library(cliphud_render STATIC
     graph/texture_desc.cpp
     passes/forward_pass.cpp
     passes/occlusion_pass.cpp
+    path/camera_path.cpp
+    path/easing.cpp
+    path/path_events.cpp
+    path/path_playback.cpp
+    path/spline.cpp
     passes/screen_passes.cpp
     passes/ssr_pass.cpp
     scene/animation.cpp

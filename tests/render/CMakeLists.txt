@@ -1,6 +1,7 @@
 # Headless EGL tests of the renderer (Mesa llvmpipe here, any EGL device elsewhere).
 add_executable(test_render
     animation_test.cpp
+    camera_path_test.cpp
     gl_context_test.cpp
     gltf_import_test.cpp
     frame_graph_test.cpp
