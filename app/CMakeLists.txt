@@ -24,9 +24,11 @@ add_library(cliphud_appcore STATIC
     cli/setting_overrides.cpp
     io/file_bytes.cpp
     io/markers_file.cpp
+    io/path_file.cpp
     io/png_file.cpp
     io/scene_file.cpp
     io/stats_file.cpp
+    io/video_file.cpp
     tracking/feed_line.cpp
     tracking/feed_reader.cpp
     tracking/printable.cpp

@@ -21,9 +21,11 @@ add_library(cliphud_render STATIC
     passes/forward_pass.cpp
     passes/occlusion_pass.cpp
     path/camera_path.cpp
+    path/default_drive.cpp
     path/easing.cpp
     path/path_events.cpp
     path/path_playback.cpp
+    path/scene_camera_path.cpp
     path/spline.cpp
     passes/screen_passes.cpp
     passes/ssr_pass.cpp

@@ -1,21 +1,27 @@
 // `cliphud render [SCENE] --out DIR`: headless frames to numbered PNG files, no display needed.
 
 #include "app/cli/command_line.h"
+#include "app/cli/progress_bar.h"
 #include "app/cli/setting_overrides.h"
 #include "app/io/stats_file.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
+#include "app/io/path_file.h"
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
+#include "app/io/video_file.h"
 #include "app/platform/egl_context.h"
 #include "app/commands/hud_hook.h"
 #include "app/io/markers_file.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
+#include "render/path/path_playback.h"
 #include "render/renderer.h"
 #include "render/scene/animation.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -26,10 +32,16 @@ int runRender(const std::vector<std::string>& args) {
     CommandLine cl(
         "cliphud render", "[SCENE]",
         "Renders frames headless (EGL, no window system) into DIR/frame_NNNNN.png.\n"
-        "Without SCENE, renders the built-in road scene from its default camera.",
+        "Without SCENE, renders the built-in road scene from its default camera.\n"
+        "With --path, the camera follows a camera path (its events change settings on the\n"
+        "way) on a fixed time step of 1/fps; --frames defaults to the whole path.",
         {{"out", "DIR", "folder for the PNG files (created if missing)"},
          {"size", "WxH", "image size in pixels (default 1280x720)"},
-         {"frames", "N", "number of frames to render (default 1)"},
+         {"frames", "N", "number of frames to render (default 1, or the whole --path)"},
+         {"path", "PATH",
+          "camera path: FILE.json, 'default' (the built-in drive), 'scene' or "
+          "'scene:N' (a camera animated in the scene)"},
+         {"video", "FILE.mp4", "also encode the frames into a video with ffmpeg"},
          {"camera", "N", "index of the scene camera to use (default: the first)"},
          {"fps", "N", "scene clock steps per second between frames (default 30)"},
          {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
@@ -48,8 +60,19 @@ int runRender(const std::vector<std::string>& args) {
         throw UsageError("cliphud render: --out DIR is required");
     }
     Size size = parseSize("size", cl.valueOr("size", "1280x720"));
-    int frames = parseInt("frames", cl.valueOr("frames", "1"), 1, 1000000);
     int fps = parseInt("fps", cl.valueOr("fps", "30"), 1, 1000);
+    int frames = cl.has("frames") ? parseInt("frames", cl.value("frames"), 1, 1000000) : 1;
+    std::string ffmpeg;
+    if (cl.has("video")) {
+        ffmpeg = findFfmpeg();
+        if (ffmpeg.empty()) {
+            throw OutputError("--video: ffmpeg is not installed (on Debian: apt-get install "
+                              "ffmpeg); render without --video for the PNG frames alone");
+        }
+    }
+    if (cl.has("path") && cl.has("camera")) {
+        throw UsageError("cliphud render: give --path or --camera, not both");
+    }
     Settings settings;
     applySettingOverrides(settings, cl.values("set"));
     std::optional<std::string> statsPath;
@@ -85,6 +108,18 @@ int runRender(const std::vector<std::string>& args) {
         camera = cameraFromScene(scene, index);
     }
 
+    std::optional<PathPlayback> path;
+    if (cl.has("path")) {
+        path.emplace(resolvePath(cl.value("path"), scene));
+        path->setPlaying(false); // seeked to each frame's time instead
+        if (!cl.has("frames")) {
+            const PathEvaluator& e = path->evaluator();
+            double seconds = (e.end() - e.start()) / path->speed();
+            // A loop's last frame would repeat its first; an open path ends on its last key.
+            frames = std::max(1, int(std::floor(seconds * fps + 1e-9)) + (e.loop() ? 0 : 1));
+        }
+    }
+
     std::filesystem::path out = cl.value("out");
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
@@ -105,6 +140,10 @@ int runRender(const std::vector<std::string>& args) {
     if (statsPath) {
         stats.emplace(*statsPath, context.description());
     }
+    std::optional<ProgressBar> progress;
+    if (frames > 1) {
+        progress.emplace(frames, "render");
+    }
     for (int i = 0; i < frames; ++i) {
         RenderTarget target = context.target();
         FrameInput frame;
@@ -118,6 +157,12 @@ int runRender(const std::vector<std::string>& args) {
         const std::vector<TrackedObject>& tracked = tracking.update(scene);
         if (cameraIndex >= 0) {
             frame.camera = cameraFromScene(scene, cameraIndex); // follows an animated node
+        }
+        if (path) {
+            // Path time from the frame number alone, so two runs give the same images.
+            path->seek(path->evaluator().start() + double(i) / double(fps) * path->speed());
+            path->applyEvents(settings);
+            frame.camera = path->pose().camera(camera);
         }
         hud.attach(frame, tracked, settings);
         renderer.render(frame);
@@ -137,7 +182,11 @@ int runRender(const std::vector<std::string>& args) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", i);
         writePng(out / name, image);
+        if (progress) {
+            progress->step(name);
+        }
     }
+    progress.reset();
     if (stats) {
         stats->write();
     }
@@ -146,6 +195,10 @@ int runRender(const std::vector<std::string>& args) {
     }
     std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames, frames == 1 ? "" : "s",
                 size.width, size.height, out.string().c_str(), context.description().c_str());
+    if (cl.has("video")) {
+        encodeVideo(ffmpeg, out, fps, cl.value("video"));
+        std::printf("wrote %s\n", cl.value("video").c_str());
+    }
     return kExitOk;
 }
 

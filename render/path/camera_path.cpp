@@ -120,7 +120,8 @@ PathEvaluator::PathEvaluator(const CameraPath& path) : mLoop(path.loop) {
         }
         mEnd = mStart + period;
         // Indices 0..mCycle-1 are the distinct nodes of the loop; a closing node aliases node 0.
-        mCycle = closed ? int(mNodes.size()) - 1 : int(mNodes.size());
+        // A loop whose seam is a cut (too short a period) is spliced like an open path.
+        mCycle = closed ? int(mNodes.size()) - 1 : 0;
     }
 
     int n = int(mNodes.size());

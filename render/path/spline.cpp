@@ -99,6 +99,9 @@ glm::dquat squad(const glm::dquat& q1, glm::dquat q2, const glm::dquat& s1, glm:
         q2 = -q2;
         s2 = -s2;
     }
+    if (glm::dot(q1, q2) > 1.0 - 1e-15) {
+        return q1; // the same orientation at both ends holds still, whatever the neighbours
+    }
     u = std::clamp(u, 0.0, 1.0);
     glm::dquat outer = slerpShortest(q1, q2, u);
     glm::dquat inner = slerpShortest(s1, s2, u);

@@ -30,6 +30,7 @@ glm::dquat squadControl(const glm::dquat& previous, const glm::dquat& q, const g
 
 // Squad from q1 to q2 with control points s1, s2 (from squadControl) at u in [0, 1]; q2 and s2
 // are flipped together when q2 lies in the other hemisphere, so the shortest arc is taken.
+// Equal ends give that orientation throughout (a hold does not wobble towards its neighbours).
 glm::dquat squad(const glm::dquat& q1, glm::dquat q2, const glm::dquat& s1, glm::dquat s2,
                  double u);
 

@@ -3,6 +3,8 @@ add_executable(test_app
     bench_metrics_test.cpp
     cli_test.cpp
     command_line_test.cpp
+    path_file_test.cpp
+    path_render_test.cpp
     viewer_smoke_test.cpp
 )
 target_link_libraries(test_app PRIVATE cliphud_test_support GTest::gtest_main)

@@ -126,6 +126,20 @@ TEST(CameraPath, ZeroLengthSegmentHoldsStillAndTurns) {
     EXPECT_LT(s.maxStep, 0.05);
 }
 
+TEST(CameraPath, HoldIsStillWhenTheNeighboursTurn) {
+    // Two equal keys between keys that look elsewhere: the camera must not move at all.
+    CameraPath p;
+    p.keys = {key(0, {0, 2, 0}, {10, 2, 0}), key(1, {0, 2, -4}, {0, 2, 20}),
+              key(3, {0, 2, -4}, {0, 2, 20}), key(4, {5, 2, -8}, {-10, 2, -8})};
+    PathEvaluator e(p);
+    CameraPose start = e.at(1.0);
+    for (double t = 1.0; t <= 3.0; t += 0.01) {
+        CameraPose pose = e.at(t);
+        EXPECT_EQ(pose.eye, start.eye) << t;
+        EXPECT_LT(angleBetween(pose.forward(), start.forward()), 1e-12) << t;
+    }
+}
+
 TEST(CameraPath, AntipodalQuaternionsDoNotSpin) {
     // q and -q are the same rotation: the camera must not turn at all between them.
     glm::dquat q = glm::angleAxis(0.7, glm::normalize(glm::dvec3(0.2, 1, 0.1)));
