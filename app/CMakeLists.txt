@@ -46,6 +46,15 @@ target_link_libraries(cliphud_appcore PUBLIC cliphud_render cliphud_overlay Thre
                       PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_appcore)
 
+# The viewer's camera and path state without ImGui or GLFW, shared with the app tests.
+add_library(cliphud_viewer STATIC
+    viewer/fly_camera.cpp
+    viewer/path_session.cpp
+)
+target_include_directories(cliphud_viewer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cliphud_viewer PUBLIC cliphud_render)
+cliphud_warnings(cliphud_viewer)
+
 add_executable(cliphud
     main.cpp
     bench/bench_report.cpp
@@ -55,11 +64,15 @@ add_executable(cliphud
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp
+    gui/path_panel.cpp
     gui/settings_panel.cpp
     gui/tracked_objects_panel.cpp
     gui/viewer_panel.cpp
+    viewer/camera_controls.cpp
+    viewer/view_options.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_appcore cliphud_platform cliphud_overlay cliphud_hud
+target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_viewer cliphud_appcore cliphud_platform
+                      cliphud_overlay cliphud_hud
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

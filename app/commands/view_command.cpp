@@ -5,12 +5,16 @@
 #include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
+#include "app/gui/path_panel.h"
 #include "app/gui/viewer_panel.h"
+#include "app/io/path_file.h"
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/glfw_window.h"
 #include "app/commands/hud_hook.h"
 #include "app/tracking/tracking_sources.h"
+#include "app/viewer/camera_controls.h"
+#include "app/viewer/view_options.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
 #include "render/log.h"
@@ -89,13 +93,16 @@ int runView(const std::vector<std::string>& args) {
         "cliphud view", "[SCENE]",
         std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
                     "road scene.\n\nhotkeys:\n") +
-            viewerHotkeysText(),
+            viewerHotkeysText() + cameraHotkeysText(),
         {{"size", "WxH", "initial window size (default 1280x720)"},
          {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
          {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
          {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
          {"tracks", "FILE.json", "tracked objects to add to the scene's (README: Tracked objects)"},
-         {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"}},
+         {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"},
+         {"path", "PATH", "play a camera path: FILE.json, 'default', 'scene' or 'scene:N'"},
+         {"step", "SECONDS", "advance the clocks by a fixed step per frame (tests, recordings)"},
+         {"shot", "N=FILE", "save frame N (1 = first) as a PNG (repeatable)"}},
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -117,10 +124,21 @@ int runView(const std::vector<std::string>& args) {
     }
     Settings settings;
     applySettingOverrides(settings, cl.values("set"));
+    std::optional<double> fixedStep;
+    if (cl.has("step")) {
+        fixedStep = parseSeconds("step", cl.value("step"));
+    }
+    std::vector<std::pair<int, std::string>> shots = parseShots(cl.values("shot"));
 
     // Load before opening the window, so a bad file fails fast with exit code 3.
     Scene scene = loadScene(scenePath);
     TrackingSources tracking(scene, cl); // --tracks, --feed
+    CameraControls controls;
+    PathPanelState pathPanel;
+    if (cl.has("path")) {
+        controls.path().set(resolvePath(cl.value("path"), scene), cl.value("path"), settings);
+        std::snprintf(pathPanel.file, sizeof pathPanel.file, "%s", cl.value("path").c_str());
+    }
 
     // GL objects are declared after the window so they are destroyed while its context lives.
     GlfwWindow window("cliphud", size.width, size.height);
@@ -136,6 +154,10 @@ int runView(const std::vector<std::string>& args) {
     Camera start = defaultCamera(scene);
     panel.fovDegrees = glm::degrees(start.fovY);
     OrbitCamera orbit(start);
+    if (cl.has("path")) {
+        controls.setMode(CameraMode::Path, start, settings);
+    }
+    Camera shown = start; // the camera of the last frame: what record mode adds
 
     auto last = std::chrono::steady_clock::now();
     double sceneClock = 0.0;
@@ -208,7 +230,9 @@ int runView(const std::vector<std::string>& args) {
                 settings.setNumber("render.msaa", next > 8 ? 1 : next);
             }
         }
-        if (!io.WantCaptureMouse) {
+        double step = fixedStep ? *fixedStep : double(io.DeltaTime);
+        controls.handleInput(shown, settings, float(step));
+        if (!io.WantCaptureMouse && controls.mode() == CameraMode::Orbit) {
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
                 orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
                 panel.sceneCamera = -1;
@@ -223,7 +247,11 @@ int runView(const std::vector<std::string>& args) {
             }
         }
         drawViewerPanel(panel, scene, settings, renderer.stats());
+        if (panel.showPanel) {
+            drawPathPanel(pathPanel, controls, scene, settings, shown);
+        }
         drawHelpOverlay(panel);
+        drawCameraHelp(panel.showHelp);
         if (panel.resetCamera) {
             orbit.reset(start);
             panel.fovDegrees = glm::degrees(start.fovY);
@@ -234,7 +262,7 @@ int runView(const std::vector<std::string>& args) {
             window.setVsync(panel.vsync);
         }
 
-        sceneClock += paused ? 0.0 : double(io.DeltaTime);
+        sceneClock += paused ? 0.0 : step;
         animateScene(scene, float(sceneClock));
         const std::vector<TrackedObject>& tracked = tracking.update(scene);
         Camera camera = orbit.camera();
@@ -242,6 +270,10 @@ int runView(const std::vector<std::string>& args) {
         if (panel.sceneCamera >= 0) {
             camera = cameraFromScene(scene, panel.sceneCamera);
         }
+        if (controls.mode() != CameraMode::Orbit) {
+            camera = controls.camera(camera, camera, step, settings);
+        }
+        shown = camera;
         FrameInput input;
         input.scene = &scene;
         input.gpu = gpu.get();
@@ -258,6 +290,11 @@ int runView(const std::vector<std::string>& args) {
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
         bool lastFrame = maxFrames > 0 && frame + 1 >= maxFrames;
+        for (const auto& [number, file] : shots) {
+            if (number == frame + 1) {
+                writePng(file, gl::readPixels(0, target.width, target.height));
+            }
+        }
         if (panel.screenshotRequested || (lastFrame && screenshot)) {
             std::filesystem::path path = (lastFrame && screenshot)
                                              ? std::filesystem::path(*screenshot)

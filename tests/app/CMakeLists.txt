@@ -5,9 +5,10 @@ add_executable(test_app
     command_line_test.cpp
     path_file_test.cpp
     path_render_test.cpp
+    viewer_path_test.cpp
     viewer_smoke_test.cpp
 )
-target_link_libraries(test_app PRIVATE cliphud_test_support GTest::gtest_main)
+target_link_libraries(test_app PRIVATE cliphud_test_support cliphud_viewer GTest::gtest_main)
 add_dependencies(test_app cliphud)
 cliphud_warnings(test_app)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
