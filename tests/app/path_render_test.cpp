@@ -129,6 +129,14 @@ TEST(RenderPath, VideoThroughFfmpegWhenInstalled) {
                                  dir + " --video " + dir + "/drive.mp4");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_GT(std::filesystem::file_size(dir + "/drive.mp4"), 1000u);
+    // Every frame made it in, padded to the even size yuv420p needs.
+    CommandResult probe = runShell("ffprobe -v error -show_entries stream=width,height,nb_frames "
+                                   "-of compact " +
+                                   dir + "/drive.mp4");
+    if (probe.exitCode == 0) {
+        EXPECT_NE(probe.out.find("width=162|height=92|nb_frames=10"), std::string::npos)
+            << probe.out;
+    }
 }
 
 TEST(RenderPath, PathAndCameraTogetherIsAUsageError) {
