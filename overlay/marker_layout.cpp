@@ -421,7 +421,8 @@ void MarkerLayout::radixSort(std::vector<RankKey>& keys, std::vector<RankKey>& s
 
 void MarkerLayout::stack(const SafeRect& safe, const MarkerLayoutOptions& options) {
     const Perimeter border(safe);
-    const float spacing = finiteOr(options.arrowSize, 0.0f);
+    const float spacing = std::max(finiteOr(options.arrowSize, 0.0f),
+                                   options.labels ? finiteOr(options.labelHeight, 0.0f) : 0.0f);
     if (!options.stacking || !(spacing > 0.0f) || !(border.length > 0.0f)) {
         for (std::uint32_t i : mArrows) {
             PlacedMarker& m = mMarkers[i];

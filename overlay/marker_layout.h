@@ -23,7 +23,8 @@
 //    duplicate ids). Candidates are the valid markers that the options do not hide (arrows off,
 //    occlusion mode hide, faded to alpha 0); the best maxMarkers of them are visible.
 //  * Stacking: visible arrows are placed in rank order, each at the point of the border nearest
-//    its own that keeps at least arrowSize (along the border) from every arrow placed before;
+//    its own that keeps at least max(arrowSize, labelHeight when labels are on) along the border
+//    from every arrow placed before, so neither arrows nor their labels overlap;
 //    so the best-ranked arrow sits exactly where it points, and lower ones fan out beside it.
 //    The border is walked clockwise from the top-left corner, which is its one seam (arrows on
 //    both sides of that corner are not kept apart). An arrow for which the border has no room
@@ -70,7 +71,8 @@ struct MarkerLayoutOptions {
     float fadeStart = 150.0f;    // m: full alpha up to here
     float fadeEnd = 600.0f;      // m: fadeMinAlpha from here on
     float fadeMinAlpha = 0.25f;  // 0 hides markers beyond fadeEnd
-    float arrowSize = 16.0f;     // px: arrow length and the spacing kept between arrows
+    float arrowSize = 16.0f;     // px: arrow length and the least spacing between arrows
+    float labelHeight = 0.0f;    // px: label box height, the spacing stacked labels need
     float markerSize = 10.0f;    // px: radius of a point marker, used to place its label
     float labelGap = 4.0f;       // px between a marker or arrow and its label
     HysteresisOptions hysteresis{};

@@ -127,7 +127,7 @@ void drawLabel(ImDrawList& list, const ImFont* font, float size, const PlacedMar
     n += formatDistance(m.distance, text + n);
     const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, text, text + n);
     const ImVec2 clipLo = list.GetClipRectMin(), clipHi = list.GetClipRectMax();
-    constexpr float pad = 2.0f;
+    constexpr float pad = kLabelPadding;
     ImVec2 pos(m.label.x - m.labelAlign.x * extent.x, m.label.y - m.labelAlign.y * extent.y);
     pos.x = std::max(clipLo.x + pad, std::min(pos.x, clipHi.x - pad - extent.x));
     pos.y = std::max(clipLo.y + pad, std::min(pos.y, clipHi.y - pad - extent.y));

@@ -24,6 +24,8 @@
 
 namespace cliphud {
 
+constexpr float kLabelPadding = 2.0f; // px around label text, inside its box
+
 struct HudStyle {
     float arrowSize = 16.0f;                  // px, tip to base
     float markerSize = 10.0f;                 // px, ring radius

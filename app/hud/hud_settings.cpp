@@ -2,7 +2,7 @@
 
 namespace cliphud {
 
-MarkerLayoutOptions markerLayoutOptions(const Settings& s) {
+MarkerLayoutOptions markerLayoutOptions(const Settings& s, float fontSize) {
     MarkerLayoutOptions o;
     o.arrows = s.getBool("overlay.arrows");
     o.labels = s.getBool("overlay.labels");
@@ -20,6 +20,7 @@ MarkerLayoutOptions markerLayoutOptions(const Settings& s) {
     o.fadeMinAlpha = s.getFloat("overlay.fadeMinAlpha");
     o.arrowSize = s.getFloat("overlay.arrowSize");
     o.markerSize = s.getFloat("overlay.markerSize");
+    o.labelHeight = fontSize * s.getFloat("overlay.textScale") + 2.0f * kLabelPadding + 1.0f;
     return o;
 }
 

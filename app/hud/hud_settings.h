@@ -12,7 +12,9 @@
 
 namespace cliphud {
 
-MarkerLayoutOptions markerLayoutOptions(const Settings& settings);
+// fontSize: the HUD font's size in pixels (ImGui's default font is 13), for the spacing that
+// stacked labels need.
+MarkerLayoutOptions markerLayoutOptions(const Settings& settings, float fontSize = 13.0f);
 HudStyle hudStyle(const Settings& settings);
 
 } // namespace cliphud

@@ -259,6 +259,7 @@ TEST(HudSettings, OverlaySettingsReachTheLayoutAndTheStyle) {
     EXPECT_EQ(o.maxMarkers, 7);
     EXPECT_FALSE(o.arrows);
     EXPECT_EQ(o.arrowSize, 30.0f);
+    EXPECT_EQ(o.labelHeight, 2.0f * 13.0f + 2.0f * kLabelPadding + 1.0f); // textScale 2
     const HudStyle style = hudStyle(s);
     EXPECT_EQ(style.arrowSize, 30.0f);
     EXPECT_EQ(style.textScale, 2.0f);

@@ -337,6 +337,28 @@ TEST(MarkerLayout, StackingSpreadsOverlappingArrowsInRankOrder) {
     EXPECT_GT(previousOffset, 3.0f * 20.0f); // they really were spread
 }
 
+TEST(MarkerLayout, StackedArrowsLeaveRoomForTheirLabels) {
+    MarkerLayoutOptions options;
+    options.arrowSize = 10.0f;
+    options.labelHeight = 22.0f;
+    for (bool labels : {true, false}) {
+        options.labels = labels;
+        MarkerLayout layout;
+        const auto& markers = layout.update(crowdOnTheLeft(6), camera(), options);
+        std::vector<float> ys;
+        for (std::uint32_t i : layout.visibleOrder()) {
+            ys.push_back(markers[i].arrow.y);
+        }
+        ASSERT_EQ(ys.size(), 6u);
+        std::sort(ys.begin(), ys.end());
+        float closest = 1e9f;
+        for (std::size_t k = 1; k < ys.size(); ++k) {
+            closest = std::min(closest, ys[k] - ys[k - 1]);
+        }
+        EXPECT_NEAR(closest, labels ? 22.0f : 10.0f, 1e-3f) << (labels ? "labels" : "none");
+    }
+}
+
 TEST(MarkerLayout, StackingIsDeterministicAcrossRunsAndInputOrders) {
     const std::vector<TrackedObject> objects = crowdOnTheLeft(12);
     MarkerLayoutOptions options;
