@@ -24,8 +24,8 @@
 //    occlusion mode hide, faded to alpha 0); the best maxMarkers of them are visible.
 //  * Stacking: visible arrows are placed in rank order, each at the point of the border nearest
 //    its own that keeps at least max(arrowSize, labelHeight when labels are on) along the border
-//    from every arrow placed before, so neither arrows nor their labels overlap;
-//    so the best-ranked arrow sits exactly where it points, and lower ones fan out beside it.
+//    from every arrow placed before, so neither arrows nor their labels overlap. The best-ranked
+//    arrow sits exactly where it points, and lower ones fan out beside it.
 //    The border is walked clockwise from the top-left corner, which is its one seam (arrows on
 //    both sides of that corner are not kept apart). An arrow for which the border has no room
 //    left is dropped (visible = false, crowded = true). O(n log n) in the number of arrows.
@@ -60,6 +60,7 @@ struct HudCamera {
     bool infiniteFarPlane = false;
 };
 
+// The app fills these from the overlay.* settings (app/hud/hud_settings.h).
 struct MarkerLayoutOptions {
     bool arrows = true; // off: outside and behind markers are hidden
     bool labels = true;
@@ -92,11 +93,11 @@ struct PlacedMarker {
     glm::vec2 boundsMin{0.0f}, boundsMax{0.0f}; // px, clamped to the viewport
     glm::vec2 arrow{0.0f};                      // arrow tip on the border, after stacking
     glm::vec2 direction{0.0f, 1.0f};            // unit, from the safe centre toward the target
-    float angle = 0.0f;                         // atan2(direction.y, direction.x)
-    float distance = 0.0f;                      // m from the eye (0 when not finite)
-    float depth = 0.0f;                         // viewport depth of the point, when inside
-    float alpha = 0.0f;                         // fade x occlusion dim, in [0, 1]
-    glm::vec2 label{0.0f};                      // label anchor
+    float angle = 0.0f;               // atan2(direction.y, direction.x) for arrows; 0 when inside
+    float distance = 0.0f;            // m from the eye (0 when not finite)
+    float depth = 0.0f;               // viewport depth of the point, when inside
+    float alpha = 0.0f;               // fade x occlusion dim, in [0, 1]
+    glm::vec2 label{0.0f};            // label anchor
     glm::vec2 labelAlign{0.5f, 0.0f}; // the anchor is at labelAlign * text size within the text
     static constexpr std::uint32_t kUnranked = 0xffffffffu;
 };

@@ -118,6 +118,8 @@ std::vector<SettingSpec> makeTable() {
         {"overlay.arrows", T::Bool, 1, 0, 1, {},
          "arrows on the safe-area border for objects off screen or behind (off: hide them)"},
         {"overlay.labels", T::Bool, 1, 0, 1, {}, "label every marker with its name and distance"},
+        {"overlay.declutter", T::Bool, 1, 0, 1, {},
+         "leave out a label that would overlap a better-ranked marker's label"},
         {"overlay.stacking", T::Bool, 1, 0, 1, {},
          "spread arrows that would overlap along the border (off: they may pile up)"},
         {"overlay.occlusion", T::Choice, 1, 0, 0, {"hide", "dim", "show"},

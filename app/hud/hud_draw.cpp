@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <string>
 
 namespace cliphud {
 
@@ -114,8 +116,16 @@ void drawArrow(ImDrawList& list, const PlacedMarker& m, ImU32 colour, ImU32 outl
     list.AddTriangle(tip, a, b, outline, 1.5f);
 }
 
-void drawLabel(ImDrawList& list, const ImFont* font, float size, const PlacedMarker& m,
-               const TrackedObject& o, ImU32 colour, ImU32 back) {
+// A label's text and its box, decided before anything is drawn.
+struct LabelPlan {
+    ImVec2 pos{0.0f, 0.0f}, extent{0.0f, 0.0f}; // text origin and size
+    std::uint32_t text = 0, length = 0;         // in the text arena
+    bool shown = false;
+};
+
+LabelPlan planLabel(const ImDrawList& list, const ImFont* font, float size, const PlacedMarker& m,
+                    const TrackedObject& o, std::vector<char>& arena) {
+    LabelPlan plan;
     char text[kMaxLabelBytes + 24];
     const std::string& name = o.label.empty() ? o.id : o.label;
     std::size_t n = std::min(name.size(), kMaxLabelBytes);
@@ -125,15 +135,93 @@ void drawLabel(ImDrawList& list, const ImFont* font, float size, const PlacedMar
         text[n++] = ' ';
     }
     n += formatDistance(m.distance, text + n);
-    const ImVec2 extent = font->CalcTextSizeA(size, 1e30f, 0.0f, text, text + n);
+    plan.text = std::uint32_t(arena.size());
+    plan.length = std::uint32_t(n);
+    arena.insert(arena.end(), text, text + n);
+    plan.extent = font->CalcTextSizeA(size, 1e30f, 0.0f, text, text + n);
     const ImVec2 clipLo = list.GetClipRectMin(), clipHi = list.GetClipRectMax();
     constexpr float pad = kLabelPadding;
-    ImVec2 pos(m.label.x - m.labelAlign.x * extent.x, m.label.y - m.labelAlign.y * extent.y);
-    pos.x = std::max(clipLo.x + pad, std::min(pos.x, clipHi.x - pad - extent.x));
-    pos.y = std::max(clipLo.y + pad, std::min(pos.y, clipHi.y - pad - extent.y));
-    list.AddRectFilled(ImVec2(pos.x - pad, pos.y - pad),
-                       ImVec2(pos.x + extent.x + pad, pos.y + extent.y + pad), back);
-    list.AddText(font, size, pos, colour, text, text + n);
+    ImVec2 pos(m.label.x - m.labelAlign.x * plan.extent.x,
+               m.label.y - m.labelAlign.y * plan.extent.y);
+    pos.x = std::max(clipLo.x + pad, std::min(pos.x, clipHi.x - pad - plan.extent.x));
+    pos.y = std::max(clipLo.y + pad, std::min(pos.y, clipHi.y - pad - plan.extent.y));
+    plan.pos = pos;
+    plan.shown = true;
+    return plan;
+}
+
+// Label boxes taken so far, bucketed in 32 px cells of the clip rectangle, so each new label is
+// tested against its neighbours only: linear in the number of labels.
+class LabelGrid {
+public:
+    void reset(ImVec2 lo, ImVec2 hi) {
+        mLo = lo;
+        mCols = cellCount(hi.x - lo.x);
+        mRows = cellCount(hi.y - lo.y);
+        mHeads.assign(std::size_t(mCols) * std::size_t(mRows), -1);
+        mNodes.clear();
+        mBoxes.clear();
+    }
+    // Takes the box unless it overlaps one taken before; says whether it did.
+    bool take(ImVec2 lo, ImVec2 hi) {
+        int c0, r0, c1, r1;
+        cells(lo, hi, c0, r0, c1, r1);
+        for (int r = r0; r <= r1; ++r) {
+            for (int c = c0; c <= c1; ++c) {
+                for (int k = mHeads[std::size_t(r * mCols + c)]; k >= 0;
+                     k = mNodes[std::size_t(k)].next) {
+                    const ImVec4& b = mBoxes[mNodes[std::size_t(k)].box];
+                    if (lo.x < b.z && b.x < hi.x && lo.y < b.w && b.y < hi.y) {
+                        return false;
+                    }
+                }
+            }
+        }
+        const std::uint32_t box = std::uint32_t(mBoxes.size());
+        mBoxes.push_back(ImVec4(lo.x, lo.y, hi.x, hi.y));
+        for (int r = r0; r <= r1; ++r) {
+            for (int c = c0; c <= c1; ++c) {
+                int& head = mHeads[std::size_t(r * mCols + c)];
+                mNodes.push_back({head, box});
+                head = int(mNodes.size() - 1);
+            }
+        }
+        return true;
+    }
+
+private:
+    static constexpr float kCell = 32.0f;
+    static int cellCount(float extent) {
+        return std::clamp(int(std::isfinite(extent) ? extent / kCell : 0.0f) + 1, 1, 4096);
+    }
+    void cells(ImVec2 lo, ImVec2 hi, int& c0, int& r0, int& c1, int& r1) const {
+        const auto cell = [](float v, int count) {
+            return std::clamp(int(std::isfinite(v) ? v / kCell : 0.0f), 0, count - 1);
+        };
+        c0 = cell(lo.x - mLo.x, mCols);
+        c1 = cell(hi.x - mLo.x, mCols);
+        r0 = cell(lo.y - mLo.y, mRows);
+        r1 = cell(hi.y - mLo.y, mRows);
+    }
+    struct Node {
+        int next;
+        std::uint32_t box;
+    };
+    ImVec2 mLo{0.0f, 0.0f};
+    int mCols = 1, mRows = 1;
+    std::vector<int> mHeads;
+    std::vector<Node> mNodes;
+    std::vector<ImVec4> mBoxes;
+};
+
+void drawLabel(ImDrawList& list, const ImFont* font, float size, const LabelPlan& plan,
+               const std::vector<char>& arena, ImU32 colour, ImU32 back) {
+    constexpr float pad = kLabelPadding;
+    list.AddRectFilled(ImVec2(plan.pos.x - pad, plan.pos.y - pad),
+                       ImVec2(plan.pos.x + plan.extent.x + pad, plan.pos.y + plan.extent.y + pad),
+                       back);
+    const char* text = arena.data() + plan.text;
+    list.AddText(font, size, plan.pos, colour, text, text + plan.length);
 }
 
 } // namespace
@@ -191,12 +279,35 @@ HudDrawCounts drawHud(ImDrawList& list, const std::vector<TrackedObject>& object
     const bool wide = (list.Flags & ImDrawListFlags_AllowVtxOffset) != 0;
     const float opacity =
         std::clamp(std::isfinite(style.opacity) ? style.opacity : 1.0f, 0.0f, 1.0f);
-    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    // Labels are decided best rank first, so where they would overlap the better one stays;
+    // everything is then drawn best rank last, so it ends up on top.
+    static thread_local std::vector<LabelPlan> plans;
+    static thread_local std::vector<char> arena;
+    static thread_local LabelGrid grid;
+    plans.assign(order.size(), LabelPlan{});
+    arena.clear();
+    grid.reset(list.GetClipRectMin(), list.GetClipRectMax());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::uint32_t i = order[k];
+        if (i >= markers.size() || i >= objects.size() || !markers[i].showLabel) {
+            continue;
+        }
+        plans[k] = planLabel(list, font, fontSize, markers[i], objects[i], arena);
+        if (style.declutterLabels) {
+            const LabelPlan& p = plans[k];
+            constexpr float pad = kLabelPadding;
+            plans[k].shown =
+                grid.take(ImVec2(p.pos.x - pad, p.pos.y - pad),
+                          ImVec2(p.pos.x + p.extent.x + pad, p.pos.y + p.extent.y + pad));
+            counts.labelsHidden += plans[k].shown ? 0 : 1;
+        }
+    }
+    for (std::size_t k = order.size(); k-- > 0;) {
         if (!wide && list._VtxCurrentIdx > 65535u - kMarkerVertexBudget) {
             counts.truncated = true;
             break;
         }
-        const std::uint32_t i = *it;
+        const std::uint32_t i = order[k];
         if (i >= markers.size() || i >= objects.size()) {
             continue;
         }
@@ -216,8 +327,9 @@ HudDrawCounts drawHud(ImDrawList& list, const std::vector<TrackedObject>& object
             drawArrow(list, m, colour, outline, style);
             ++counts.arrows;
         }
-        if (m.showLabel) {
-            drawLabel(list, font, fontSize, m, o, colour, scaleAlpha(style.labelBack, alpha));
+        if (plans[k].shown) {
+            drawLabel(list, font, fontSize, plans[k], arena, colour,
+                      scaleAlpha(style.labelBack, alpha));
             ++counts.labels;
         }
     }

@@ -12,7 +12,8 @@
 // With 16-bit indices (Debian's ImGui) a list holds 64K vertices unless it has
 // ImDrawListFlags_AllowVtxOffset (set by backends with RendererHasVtxOffset, OpenGL3 included);
 // without that flag drawing stops before the limit and the returned count says how far it got.
-// Labels are kept inside the list's clip rectangle.
+// Labels are kept inside the list's clip rectangle; with declutterLabels a label that would
+// overlap the label of a better-ranked marker is left out (the marker itself is drawn).
 
 #include "overlay/marker_layout.h"
 #include "overlay/tracked_object.h"
@@ -35,13 +36,15 @@ struct HudStyle {
     ImU32 outline = IM_COL32(0, 0, 0, 170);   // dark edge around shapes, for any background
     ImU32 labelBack = IM_COL32(0, 0, 0, 120); // box behind label text
     ImFont* font = nullptr;
+    bool declutterLabels = true; // drop a label that would overlap a better-ranked one
 };
 
 struct HudDrawCounts {
     std::size_t markers = 0; // on-screen markers drawn
     std::size_t arrows = 0;
     std::size_t labels = 0;
-    bool truncated = false; // stopped at the 16-bit vertex limit
+    std::size_t labelsHidden = 0; // dropped by declutterLabels
+    bool truncated = false;       // stopped at the 16-bit vertex limit
 };
 
 HudDrawCounts drawHud(ImDrawList& list, const std::vector<TrackedObject>& objects,

@@ -30,6 +30,7 @@ HudStyle hudStyle(const Settings& s) {
     style.markerSize = s.getFloat("overlay.markerSize");
     style.textScale = s.getFloat("overlay.textScale");
     style.opacity = s.getFloat("overlay.opacity");
+    style.declutterLabels = s.getBool("overlay.declutter");
     return style;
 }
 

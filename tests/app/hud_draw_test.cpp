@@ -194,6 +194,36 @@ TEST_F(HudDraw, BestRankedMarkerIsDrawnLast) {
     EXPECT_EQ(list.VtxBuffer.back().col & ~IM_COL32_A_MASK, IM_COL32(255, 0, 0, 0));
 }
 
+TEST_F(HudDraw, OverlappingLabelsKeepTheBetterRankedOne) {
+    // Three markers a few pixels apart: their labels would overlap; the nearest (best ranked)
+    // keeps its label, and a fourth far away keeps its own.
+    const std::vector<TrackedObject> objects = {
+        object("far", kEye + glm::vec3(0.1f, 0, -42), glm::vec4(1, 0, 0, 1)),
+        object("near", kEye + glm::vec3(0, 0, -40), glm::vec4(0, 1, 0, 1)),
+        object("mid", kEye + glm::vec3(-0.1f, 0, -41), glm::vec4(0, 0, 1, 1)),
+        object("apart", kEye + glm::vec3(8, 0, -40), glm::vec4(1, 1, 0, 1))};
+    MarkerLayout layout;
+    layout.update(objects, camera(), {});
+    ImDrawList& list = begin();
+    HudStyle style;
+    HudDrawCounts counts = drawHud(list, objects, layout, style);
+    EXPECT_EQ(counts.markers, 4u);
+    EXPECT_EQ(counts.labels, 2u);
+    EXPECT_EQ(counts.labelsHidden, 2u);
+    // The label text drawn last among the three is the green one's (near), on top and alone.
+    const auto greenText =
+        std::count_if(list.VtxBuffer.begin() + base, list.VtxBuffer.end(),
+                      [](const ImDrawVert& v) { return v.col == IM_COL32(0, 255, 0, 255); });
+    const auto redText =
+        std::count_if(list.VtxBuffer.begin() + base, list.VtxBuffer.end(),
+                      [](const ImDrawVert& v) { return v.col == IM_COL32(255, 0, 0, 255); });
+    EXPECT_GT(greenText, redText); // same ring, plus the label's glyphs
+    style.declutterLabels = false;
+    counts = drawHud(list, objects, layout, style);
+    EXPECT_EQ(counts.labels, 4u);
+    EXPECT_EQ(counts.labelsHidden, 0u);
+}
+
 TEST_F(HudDraw, FadedAndInvisibleMarkersCarryTheirAlpha) {
     std::vector<TrackedObject> objects = {
         object("far", kEye + glm::vec3(0, 0, -400), glm::vec4(1, 1, 1, 1))};
@@ -252,6 +282,7 @@ TEST(HudSettings, OverlaySettingsReachTheLayoutAndTheStyle) {
     s.set("overlay.arrows", "false");
     s.set("overlay.arrowSize", "30");
     s.set("overlay.textScale", "2");
+    s.set("overlay.declutter", "off");
     const MarkerLayoutOptions o = markerLayoutOptions(s);
     EXPECT_EQ(o.occlusion, OcclusionMode::Hide);
     EXPECT_EQ(o.safeArea.left, 40.0f);
@@ -263,6 +294,7 @@ TEST(HudSettings, OverlaySettingsReachTheLayoutAndTheStyle) {
     const HudStyle style = hudStyle(s);
     EXPECT_EQ(style.arrowSize, 30.0f);
     EXPECT_EQ(style.textScale, 2.0f);
+    EXPECT_FALSE(style.declutterLabels);
     EXPECT_EQ(markerLayoutOptions(Settings{}).occlusion, OcclusionMode::Dim);
 }
 
