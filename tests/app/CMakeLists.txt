@@ -2,6 +2,7 @@
 add_executable(test_app
     bench_metrics_test.cpp
     cli_test.cpp
+    hud_render_test.cpp
     command_line_test.cpp
     path_file_test.cpp
     path_render_test.cpp
