@@ -129,5 +129,35 @@ TEST(HudRender, CrossingTheBorderIsContinuous) {
     EXPECT_GT(crossings, 0) << "the drive should carry some object across the border";
 }
 
+TEST(HudRender, GoldenImageWithArrowsAndLabels) {
+    const std::string dir = freshDir("hud_golden");
+    CommandResult r = runCliphud("render --size 320x180 --out " + dir, kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const std::filesystem::path golden =
+        std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "hud_default_320x180.png";
+    Image actual = readPng(dir + "/frame_00000.png");
+    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
+        writePng(golden, actual);
+        GTEST_SKIP() << "rewrote " << golden;
+    }
+    Image expected = readPng(golden);
+    ImageDifference d = compareImages(expected, actual);
+    const bool ok = d.sameSize && d.meanChannel <= 0.6 && d.fractionOver <= 0.006;
+    if (!ok) {
+        writePng(dir + "/hud_actual.png", actual);
+        if (d.sameSize) {
+            writePng(dir + "/hud_diff.png", diffImage(expected, actual));
+        }
+    }
+    EXPECT_TRUE(ok) << "HUD render differs from " << golden << ": mean " << d.meanChannel
+                    << ", pixels over 8: " << d.fractionOver * 100 << "%; see " << dir;
+    // The same view without the HUD must fail the same check: the HUD is really drawn.
+    CommandResult off = runCliphud(
+        "render --size 320x180 --set overlay.enabled=false --out " + dir + "/off", kNoDisplay);
+    ASSERT_EQ(off.exitCode, 0) << off.err;
+    ImageDifference without = compareImages(expected, readPng(dir + "/off/frame_00000.png"));
+    EXPECT_TRUE(without.meanChannel > 0.6 || without.fractionOver > 0.006);
+}
+
 } // namespace
 } // namespace cliphud::test
