@@ -7,7 +7,7 @@ namespace cliphud {
 HudHook::HudHook(Mode mode) : mMode(mode) {}
 
 void HudHook::attach(FrameInput& frame, const std::vector<TrackedObject>& objects,
-                     const Settings& settings) {
+                     const Settings& settings, const Insets& extraInsets) {
     mPlaced = false;
     frame.trackedObjects = 0;
     frame.overlay = nullptr;
@@ -23,7 +23,11 @@ void HudHook::attach(FrameInput& frame, const std::vector<TrackedObject>& object
     frame.trackedObjects = objects.size();
     frame.occlusionProbes = &probes;
     frame.occlusionResults = &mResults;
-    const MarkerLayoutOptions options = markerLayoutOptions(settings);
+    MarkerLayoutOptions options = markerLayoutOptions(settings);
+    options.safeArea.left += extraInsets.left;
+    options.safeArea.top += extraInsets.top;
+    options.safeArea.right += extraInsets.right;
+    options.safeArea.bottom += extraInsets.bottom;
     const HudStyle style = hudStyle(settings);
     if (mMode == Mode::Headless && !mImGui) {
         mImGui = std::make_unique<HeadlessImGui>();

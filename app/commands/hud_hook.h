@@ -25,8 +25,9 @@ public:
 
     // Call before renderer.render(frame); frame.camera and frame.target must be set. objects
     // must stay alive until after the render.
+    // extraInsets: added to overlay.safeMargin (the viewer keeps arrows clear of its panel).
     void attach(FrameInput& frame, const std::vector<TrackedObject>& objects,
-                const Settings& settings);
+                const Settings& settings, const Insets& extraInsets = {});
     // After the render: this frame's markers (placed by the overlay pass, or here when it did
     // not run).
     const std::vector<PlacedMarker>& markers(const std::vector<TrackedObject>& objects,

@@ -281,7 +281,13 @@ int runView(const std::vector<std::string>& args) {
         input.target = target;
         input.settings = &settings;
         input.sceneSeconds = sceneClock;
-        hud.attach(input, tracked, settings); // markers, arrows, labels into ImGui's background
+        // Markers, arrows and labels into ImGui's background; arrows keep clear of a panel
+        // docked at the left edge, which would hide them.
+        Insets clearOfPanel;
+        if (panel.panelRight > 0.0f && panel.panelLeft < 0.25f * float(target.width)) {
+            clearOfPanel.left = panel.panelRight;
+        }
+        hud.attach(input, tracked, settings, clearOfPanel);
         renderer.render(input);
         panel.tracked = &tracked;
         panel.markers = &hud.markers(tracked, camera, target, settings);

@@ -35,12 +35,17 @@ const char* viewerHotkeysText() {
 
 void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
                      const FrameStats& stats) {
+    s.panelLeft = s.panelRight = 0.0f;
     if (!s.showPanel) {
         return;
     }
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(330, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("cliphud", &s.showPanel);
+    if (!ImGui::IsWindowCollapsed()) {
+        s.panelLeft = ImGui::GetWindowPos().x;
+        s.panelRight = s.panelLeft + ImGui::GetWindowSize().x;
+    }
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::TextWrapped("%s", s.sceneName.c_str());
         ImGui::Text("%zu nodes, %zu meshes, %zu triangles", s.nodes, s.meshes, s.triangles);

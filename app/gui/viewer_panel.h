@@ -32,6 +32,9 @@ struct PanelState {
 
     // What the user changes.
     bool showPanel = true;
+    // Where the panel was drawn last frame (pixels), so the HUD can keep its arrows clear of it;
+    // zero size when hidden.
+    float panelLeft = 0.0f, panelRight = 0.0f;
     bool showHelp = false;
     bool vsync = true;
     float fovDegrees = 60.0f;
