@@ -14,9 +14,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(CLIPHUD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CLIPHUD_NATIVE "Tune for this CPU (-march=native); for benchmarks only, not portable" OFF)
 option(CLIPHUD_BUILD_TESTS "Build the tests and benchmarks" ON)
+# libFuzzer targets (tests/fuzz): clang only, in a build dir of their own (see README, Reliability).
+option(CLIPHUD_FUZZ "Build the libFuzzer targets (clang; use a separate build dir)" OFF)
 
 if(CLIPHUD_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(CLIPHUD_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "CLIPHUD_FUZZ needs clang: configure with CC=clang CXX=clang++")
+    endif()
+    # Coverage and sanitizers in all our code the targets link; only the targets link libFuzzer.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                         -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
@@ -46,4 +57,6 @@ add_subdirectory(app)
 if(CLIPHUD_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+elseif(CLIPHUD_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()

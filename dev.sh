@@ -4,11 +4,13 @@
 #                   (with no display: render the default view headless and say where)
 #   ./dev.sh test   install what is missing, build (Release and ASan+UBSan), run every test
 # Both are fast when nothing changed: packages are checked with dpkg, builds are incremental.
+# `./dev.sh test` ends with every libFuzzer target for CLIPHUD_FUZZ_SECONDS (default 40) each.
 set -euo pipefail
 cd "$(dirname "$0")"
 
 # Debian 12 packages the build, the tests and the viewer need (assimp-testmodels: third-party
-# glTF files the import tests load; gnuplot-nox: the plot of `cliphud bench ssr`).
+# glTF files the import tests load; gnuplot-nox: the plot of `cliphud bench ssr`; clang, llvm and
+# libclang-rt-dev: the libFuzzer build and readable sanitizer stacks).
 PACKAGES=(
     cmake g++ make pkgconf
     libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
@@ -16,6 +18,7 @@ PACKAGES=(
     libegl-dev libegl1 libegl-mesa0 libgl1 libglx-mesa0 libgl1-mesa-dri
     xvfb xauth gnuplot-nox
     assimp-testmodels
+    clang llvm libclang-rt-dev
 )
 
 log() { printf 'dev.sh: %s\n' "$*" >&2; }
@@ -43,6 +46,30 @@ build() {
         cmake -S . -B "$dir" "$@" >/dev/null
     fi
     cmake --build "$dir" -j"$(nproc)"
+}
+
+# fuzz SECONDS: builds the libFuzzer targets (clang, build/fuzz) and runs each for SECONDS,
+# starting from its corpus in tests/fuzz/corpus/; what a run finds goes to build/fuzz only.
+fuzz() {
+    local seconds=$1 dir=build/fuzz status=0
+    if [ ! -f "$dir/CMakeCache.txt" ]; then
+        CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+            -DCLIPHUD_FUZZ=ON -DCLIPHUD_BUILD_TESTS=OFF >/dev/null
+    fi
+    cmake --build "$dir" -j"$(nproc)" --target fuzz | grep -v '^\[' || true
+    for exe in "$dir"/tests/fuzz/fuzz_*; do
+        local name=${exe##*/fuzz_}
+        mkdir -p "$dir/found/$name" "$dir/artifacts"
+        log "fuzzing $name for ${seconds} s"
+        if ! "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+            -artifact_prefix="$dir/artifacts/$name-" "$dir/found/$name" \
+            "tests/fuzz/corpus/$name" >"$dir/$name.log" 2>&1; then
+            tail -n 60 "$dir/$name.log" >&2
+            log "fuzz_$name failed; the input is in $dir/artifacts/ (add it to the corpus once fixed)"
+            status=1
+        fi
+    done
+    return $status
 }
 
 jobs=$(nproc)
@@ -73,6 +100,8 @@ test)
         ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir build/asan -j"$jobs" --output-on-failure -LE benchmark || status=1
+    log "fuzzing (libFuzzer + ASan/UBSan, clang)"
+    fuzz "${CLIPHUD_FUZZ_SECONDS:-40}" || status=1
     exit $status
     ;;
 *)

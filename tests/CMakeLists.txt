@@ -34,6 +34,7 @@ add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(tracking)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P

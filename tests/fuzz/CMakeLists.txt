@@ -1,0 +1,30 @@
+# Fuzz targets, one per kind of untrusted input. Each source defines LLVMFuzzerTestOneInput and
+# is built one of two ways: with libFuzzer in the clang fuzz build (CLIPHUD_FUZZ), or with
+# replay_main.cpp in the normal builds, where a CTest feeds it the corpus in corpus/<target>/
+# (seeds and every input that once crashed), so the GCC Release and ASan builds check those too.
+set(CLIPHUD_FUZZ_TARGETS gltf tracks_file feed_line settings)
+set(CLIPHUD_FUZZ_LIBS_gltf cliphud_render)
+set(CLIPHUD_FUZZ_LIBS_tracks_file cliphud_appcore)
+set(CLIPHUD_FUZZ_LIBS_feed_line cliphud_appcore)
+set(CLIPHUD_FUZZ_LIBS_settings cliphud_render)
+
+if(CLIPHUD_FUZZ)
+    add_custom_target(fuzz)
+endif()
+foreach(name IN LISTS CLIPHUD_FUZZ_TARGETS)
+    if(CLIPHUD_FUZZ)
+        set(exe fuzz_${name})
+        add_executable(${exe} fuzz_${name}.cpp)
+        target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+        add_dependencies(fuzz ${exe})
+    else()
+        set(exe fuzz_replay_${name})
+        add_executable(${exe} fuzz_${name}.cpp replay_main.cpp)
+        add_test(NAME fuzz_corpus_${name}
+                 COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+        set_tests_properties(fuzz_corpus_${name} PROPERTIES LABELS "fuzz")
+    endif()
+    target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${exe} PRIVATE ${CLIPHUD_FUZZ_LIBS_${name}})
+    cliphud_warnings(${exe})
+endforeach()

@@ -1,0 +1,106 @@
+#!/usr/bin/env python3
+"""Writes the seed corpora in corpus/<target>/: small valid inputs and typical broken ones, so
+the fuzzers start from inputs that reach deep into each parser. Regression inputs (crash-*
+files, named after what they broke) are added by hand and never rewritten here.
+
+Run it from this folder; the output is deterministic, so a rerun changes nothing.
+"""
+import base64
+import copy
+import json
+import os
+import struct
+
+GOLDEN = os.path.join('..', 'golden', 'gltf')
+
+
+def write(target, name, data):
+    os.makedirs(os.path.join('corpus', target), exist_ok=True)
+    if isinstance(data, str):
+        data = data.encode()
+    with open(os.path.join('corpus', target, name), 'wb') as f:
+        f.write(data)
+
+
+def data_uri(path, mime):
+    with open(os.path.join(GOLDEN, path), 'rb') as f:
+        return 'data:%s;base64,%s' % (mime, base64.b64encode(f.read()).decode())
+
+
+def gltf_seeds():
+    with open(os.path.join(GOLDEN, 'textured_quad.gltf')) as f:
+        quad = json.load(f)
+    write('gltf', 'external_quad.gltf', json.dumps(quad))  # external URIs: an error here
+    quad['buffers'][0]['uri'] = data_uri('textured_quad.bin', 'application/octet-stream')
+    quad['images'][0]['uri'] = data_uri('checker.png', 'image/png')
+    write('gltf', 'embedded_quad.gltf', json.dumps(quad))
+
+    broken = copy.deepcopy(quad)
+    broken['accessors'][0]['count'] = 4000000000
+    write('gltf', 'accessor_count_huge.gltf', json.dumps(broken))
+    broken = copy.deepcopy(quad)
+    broken['meshes'][0]['primitives'][0]['indices'] = 7
+    write('gltf', 'index_out_of_range.gltf', json.dumps(broken))
+    broken = copy.deepcopy(quad)
+    broken['nodes'] = [{'children': [1]}, {'children': [0], 'mesh': 0}]
+    write('gltf', 'node_cycle.gltf', json.dumps(broken))
+    broken = copy.deepcopy(quad)
+    broken['nodes'][0]['translation'] = [1e39, 0, 0]
+    write('gltf', 'translation_overflow.gltf', json.dumps(broken))
+    broken = copy.deepcopy(quad)
+    broken['bufferViews'][2]['byteOffset'] = 90
+    write('gltf', 'view_past_buffer.gltf', json.dumps(broken))
+    write('gltf', 'empty_object.gltf', '{}')
+    write('gltf', 'not_json.gltf', '{"asset": {"version": "2.0"}, "nodes": [')
+
+    with open(os.path.join(GOLDEN, 'animated_cube.glb'), 'rb') as f:
+        glb = f.read()
+    write('gltf', 'animated_cube.glb', glb)
+    write('gltf', 'truncated.glb', glb[:200])
+    # Header claims a JSON chunk far longer than the file.
+    write('gltf', 'chunk_too_long.glb', glb[:12] + struct.pack('<I', 0x7fffffff) + glb[16:])
+
+
+def tracks_seeds():
+    write('tracks_file', 'two_objects.json', json.dumps({'objects': [
+        {'id': 'exit4', 'label': 'Exit 4', 'kind': 'waypoint', 'position': [1.9, 0, -320],
+         'colour': [0.2, 1, 0.4], 'priority': 2},
+        {'id': 'car red', 'label': 'Car 12 (tracked)', 'priority': 5}]}))
+    write('tracks_file', 'empty.json', '{"objects": []}')
+    write('tracks_file', 'bad_position.json',
+          '{"objects": [{"id": "a", "position": [1, "x", 3]}]}')
+    write('tracks_file', 'duplicate_id.json',
+          '{"objects": [{"id": "a", "position": [0,0,0]}, {"id": "a", "position": [1,0,0]}]}')
+    write('tracks_file', 'unknown_field.json', '{"objects": [], "extra": 1}')
+    write('tracks_file', 'not_object.json', '[1, 2, 3]')
+    write('tracks_file', 'truncated.json', '{"objects": [{"id": "a", "position": [1, 2')
+
+
+def feed_seeds():
+    lines = {
+        'full.jsonl': '{"id": "car7", "position": [1.5, 0, -40], "label": "Car 7", '
+                      '"kind": "vehicle"}',
+        'partial.jsonl': '{"id": "car7", "position": [1.5, 0, -42]}',
+        'remove.jsonl': '{"id": "car7", "remove": true}',
+        'blank.jsonl': ' \t\r',
+        'not_object.jsonl': '"car7"',
+        'bad_colour.jsonl': '{"id": "x", "colour": [2, 0]}',
+        'nan.jsonl': '{"id": "x", "position": [NaN, 0, 0]}',
+        'huge_number.jsonl': '{"id": "x", "position": [1e400, 0, 0], "priority": 1e30}',
+    }
+    for name, line in lines.items():
+        write('feed_line', name, line)
+
+
+def settings_seeds():
+    write('settings', 'valid.txt', 'ssr.maxSteps=32\nssr.enabled=false\nssr.method=linear\n'
+          'render.exposure=1.5\noverlay.opacity=0.5')
+    write('settings', 'bad_values.txt', 'ssr.maxSteps=abc\nssr.enabled=maybe\nnokey=1\n=\n'
+          'ssr.maxSteps=1e400\nrender.exposure=nan\nssr.stride=-0')
+    write('settings', 'no_equals.txt', 'ssr.maxSteps')
+
+
+gltf_seeds()
+tracks_seeds()
+feed_seeds()
+settings_seeds()
