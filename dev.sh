@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# cliphud's two Quick start commands (see README.md):
+# cliphud's Quick start commands (see README.md):
 #   ./dev.sh view   install what is missing, build, open the viewer on the default scene
 #                   (with no display: render the default view headless and say where)
-#   ./dev.sh test   install what is missing, build (Release and ASan+UBSan), run every test
-# Both are fast when nothing changed: packages are checked with dpkg, builds are incremental.
-# `./dev.sh test` ends with every libFuzzer target for CLIPHUD_FUZZ_SECONDS (default 40) each.
+#   ./dev.sh test   install what is missing, build (Release and ASan+UBSan), run every test,
+#                   then each libFuzzer target for CLIPHUD_FUZZ_SECONDS (default 40)
+#   ./dev.sh fuzz [SECONDS]   only the libFuzzer targets (clang), each for SECONDS (300)
+# All are fast when nothing changed: packages are checked with dpkg, builds are incremental.
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -56,7 +57,11 @@ fuzz() {
         CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
             -DCLIPHUD_FUZZ=ON -DCLIPHUD_BUILD_TESTS=OFF >/dev/null
     fi
-    cmake --build "$dir" -j"$(nproc)" --target fuzz | grep -v '^\[' || true
+    if ! cmake --build "$dir" -j"$(nproc)" --target fuzz >"$dir/build.log" 2>&1; then
+        tail -n 40 "$dir/build.log" >&2
+        log "the fuzz build failed (log: $dir/build.log)"
+        return 1
+    fi
     for exe in "$dir"/tests/fuzz/fuzz_*; do
         local name=${exe##*/fuzz_}
         mkdir -p "$dir/found/$name" "$dir/artifacts"
@@ -104,8 +109,12 @@ test)
     fuzz "${CLIPHUD_FUZZ_SECONDS:-40}" || status=1
     exit $status
     ;;
+fuzz)
+    install_missing
+    fuzz "${2:-300}"
+    ;;
 *)
-    sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//' >&2
+    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//' >&2
     exit 2
     ;;
 esac

@@ -260,7 +260,7 @@ CameraPath parsePathJson(const std::string& text, const std::string& name) {
     Json root;
     try {
         root = Json::parse(text);
-    } catch (const Json::parse_error& e) {
+    } catch (const Json::exception& e) { // parse_error, and out_of_range for 1e999
         std::string what = e.what();
         auto colon = what.find("] ");
         throw BadInputError(name + ": not valid JSON: " +

@@ -12,7 +12,10 @@ PathEventPlayer::PathEventPlayer(std::vector<PathEvent> events) : mEvents(std::m
 void PathEventPlayer::update(double t, Settings& settings) {
     if (!mHaveBase) {
         for (const PathEvent& e : mEvents) {
-            for (const auto& [key, value] : e.set) {
+            for (const auto& entry : e.set) {
+                // A named reference, not a structured binding: clang before 16 (the fuzz
+                // build) cannot capture those in a lambda.
+                const std::string& key = entry.first;
                 bool known = std::any_of(mBase.begin(), mBase.end(),
                                          [&](const auto& b) { return b.first == key; });
                 if (!known) {

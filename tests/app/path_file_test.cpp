@@ -82,6 +82,9 @@ TEST(PathFile, BadFieldsAreNamedInOneLine) {
     };
     const Case cases[] = {
         {"{", "p.json: not valid JSON: "},
+        // Found by fuzz_path_file: nlohmann reports this as out_of_range, not parse_error.
+        {R"({"keys": [{"t": 1e400, "eye": [0, 0, 0]}]})",
+         "p.json: not valid JSON: number overflow parsing '1e400'"},
         {"[1]", "p.json: expected a JSON object with \"keys\""},
         {"{}", "p.json: keys: expected a non-empty array of keys"},
         {R"({"keys": [], "lop": true})", "p.json: lop: unknown field"},

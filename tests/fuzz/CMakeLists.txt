@@ -2,8 +2,9 @@
 # is built one of two ways: with libFuzzer in the clang fuzz build (CLIPHUD_FUZZ), or with
 # replay_main.cpp in the normal builds, where a CTest feeds it the corpus in corpus/<target>/
 # (seeds and every input that once crashed), so the GCC Release and ASan builds check those too.
-set(CLIPHUD_FUZZ_TARGETS gltf tracks_file feed_line settings)
+set(CLIPHUD_FUZZ_TARGETS gltf path_file tracks_file feed_line settings)
 set(CLIPHUD_FUZZ_LIBS_gltf cliphud_render)
+set(CLIPHUD_FUZZ_LIBS_path_file cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_tracks_file cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_feed_line cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_settings cliphud_render)

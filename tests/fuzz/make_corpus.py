@@ -100,7 +100,40 @@ def settings_seeds():
     write('settings', 'no_equals.txt', 'ssr.maxSteps')
 
 
+def path_seeds():
+    for name in ('default_drive.json', 'ssr_toggle.json'):
+        with open(os.path.join('..', '..', 'assets', 'paths', name)) as f:
+            write('path_file', name, f.read())
+    readme = {'version': 1, 'loop': False, 'speed': 1, 'keys': [
+        {'t': 0, 'eye': [0.5, 2.0, -4.0], 'target': [-0.5, 0.3, 24.0], 'fov': 55},
+        {'t': 2, 'eye': [0.5, 2.0, -4.0], 'target': [-0.5, 0.3, 24.0], 'ease': 'ease-in-out'},
+        {'t': 5, 'eye': [1.9, 1.5, 6.0], 'orientation': [0, 0, 0, 1], 'fov': 60}],
+        'events': [{'t': 1, 'set': {'ssr.enabled': False}},
+                   {'t': 3, 'set': {'ssr.enabled': True, 'ssr.method': 'dda'}}]}
+    write('path_file', 'readme_example.json', json.dumps(readme))
+    loop = copy.deepcopy(readme)
+    loop['loop'] = True
+    loop['period'] = 8
+    loop['speed'] = 2.5
+    write('path_file', 'loop.json', json.dumps(loop))
+    cut = copy.deepcopy(readme)
+    cut['keys'][1]['t'] = 0
+    cut['keys'][2]['ease'] = 'hold'
+    write('path_file', 'cut_and_hold.json', json.dumps(cut))
+    far = copy.deepcopy(readme)
+    for k in far['keys']:
+        k['eye'][0] += 1e7
+    write('path_file', 'far_from_origin.json', json.dumps(far))
+    write('path_file', 'bad_eye.json', '{"version": 1, "keys": [{"t": 0, "eye": [1, 2]}]}')
+    write('path_file', 'unsorted.json', '{"version": 1, "keys": [{"t": 2, "eye": [0, 0, 0]}, '
+          '{"t": 1, "eye": [1, 0, 0]}]}')
+    write('path_file', 'bad_event.json', '{"version": 1, "keys": [{"t": 0, "eye": [0, 0, 0]}], '
+          '"events": [{"t": 0, "set": {"render.msaa": 3}}]}')
+    write('path_file', 'no_keys.json', '{"version": 1, "keys": []}')
+
+
 gltf_seeds()
+path_seeds()
 tracks_seeds()
 feed_seeds()
 settings_seeds()
