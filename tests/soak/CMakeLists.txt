@@ -1,0 +1,21 @@
+# The soak run (README: Reliability): cliphud_soak renders the road scene with SSR and the HUD
+# for many frames and fails if GL errors appear or memory or GL objects grow. CTest runs a short
+# form; the full 10,000 frames is `build/release/tests/soak/cliphud_soak`.
+add_executable(cliphud_soak soak.cpp ${PROJECT_SOURCE_DIR}/app/commands/hud_hook.cpp)
+target_include_directories(cliphud_soak PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(cliphud_soak PRIVATE cliphud_platform cliphud_appcore cliphud_hud
+                      PkgConfig::IMGUI)
+cliphud_warnings(cliphud_soak)
+set(CLIPHUD_SOAK_ARGS --frames 400 --warmup 150 --size 160x90)
+if(CLIPHUD_SANITIZE)
+    # ASan holds freed memory in quarantine (up to 256 MiB), so resident memory grows by design
+    # there; GL errors and GL objects are still checked, and LeakSanitizer checks the heap.
+    list(APPEND CLIPHUD_SOAK_ARGS --rss-slack-mib 1024)
+endif()
+add_test(NAME soak_short COMMAND cliphud_soak ${CLIPHUD_SOAK_ARGS})
+set_tests_properties(soak_short PROPERTIES LABELS "soak;gl" TIMEOUT 600)
+# The same run with one texture leaked per frame must fail: the check can see a leak.
+add_test(NAME soak_detects_leak
+         COMMAND cliphud_soak --frames 200 --warmup 100 --size 160x90 --inject-leak)
+set_tests_properties(soak_detects_leak PROPERTIES LABELS "soak;gl"
+                     PASS_REGULAR_EXPRESSION "live textures grew after warm-up")
