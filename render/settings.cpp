@@ -92,9 +92,12 @@ std::vector<SettingSpec> makeTable() {
          10.0,
          {},
          "how far behind the depth buffer a ray may pass and still hit: more hits, more halos"},
+        // 1000 m, the road scene's far plane: at 120 m rays missed the buildings further down the
+        // road that are on screen (`cliphud bench ssr`); Hi-Z and the DDA pay per screen cell,
+        // not per metre, and the linear march stops at its steps long before.
         {"ssr.maxDistance",
          T::Float,
-         120.0,
+         1000.0,
          1.0,
          10000.0,
          {},
@@ -105,7 +108,8 @@ std::vector<SettingSpec> makeTable() {
          0.0,
          0.5,
          {},
-         "fraction of the screen at its border where reflections fade out (hides the cut-off)"},
+         "fade hits whose ray runs off the screen within this fraction of it, measured along "
+         "the ray (hides the cut-off; rays leaving through another border keep full strength)"},
         {"ssr.facingFade",
          T::Float,
          0.3,

@@ -310,6 +310,38 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
     return h;
 }
 
+// Fades hits whose ray is about to leave the screen, so the cut where rays run off it does not
+// pop: by how far the ray would still travel on screen past the hit, in screen fractions along
+// its own direction. A ray heading up the screen near its left border leaves through the top,
+// not the left: its reflected object stays on screen as long as the reflection does, and
+// fading it by the distance to the left border would only remove a correct reflection.
+float edgeFade(vec2 startUv, vec2 hitUv) {
+    if (uEdgeFade <= 0.0) {
+        return 1.0;
+    }
+    vec2 dir = hitUv - startUv;
+    vec2 edge = min(hitUv, 1.0 - hitUv);
+    float room = min(edge.x, edge.y); // no direction (a hit at the start): the nearest border
+    if (dot(dir, dir) > 1e-12) {
+        dir = normalize(dir);
+        room = 1e30;
+        for (int axis = 0; axis < 2; ++axis) {
+            if (abs(dir[axis]) > 1e-6) {
+                float ahead = dir[axis] > 0.0 ? 1.0 - hitUv[axis] : hitUv[axis];
+                room = min(room, max(ahead, 0.0) / abs(dir[axis]));
+            }
+        }
+    }
+    return clamp(room / uEdgeFade, 0.0, 1.0);
+}
+
+// The colour of the texel the hit lies in. Not a bilinear sample at the hit's sub-pixel
+// position: that blends a one-pixel lamp post with the sky beside it, a colour no surface has.
+vec3 hitColour(vec2 uv) {
+    ivec2 size = textureSize(uColour, 0);
+    return texelFetch(uColour, clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1), 0).rgb;
+}
+
 void main() {
 #ifdef FRAGMENT
     ivec2 p = ivec2(gl_FragCoord.xy);
@@ -348,10 +380,8 @@ void main() {
 #endif
             steps = hit.steps;
             if (hit.found) {
-                vec2 edge = min(hit.uv, 1.0 - hit.uv);
-                float fade = uEdgeFade > 0.0 ? clamp(min(edge.x, edge.y) / uEdgeFade, 0.0, 1.0)
-                                             : 1.0;
-                vec3 c = textureLod(uColour, hit.uv, 0.0).rgb;
+                float fade = edgeFade(toMarched(origin).xy, hit.uv);
+                vec3 c = hitColour(hit.uv);
                 float confidence = fade * facing;
                 if (any(isnan(c)) || any(isinf(c))) {
                     confidence = 0.0;
