@@ -76,8 +76,11 @@ std::vector<SettingSpec> makeTable() {
          "dda: pixels per step; larger reaches further for the same steps, misses thin objects"},
         {"ssr.jitter", T::Float, 1.0, 0.0, 1.0, {},
          "per-pixel random start offset: trades banding for noise"},
-        {"ssr.resolution", T::Choice, 0, 0, 0, {"full", "half"},
-         "trace at full or half resolution: half is about 4x cheaper, softer and less exact"},
+        // Half by default (`cliphud bench ssr`): with ssr-resolve it is as accurate on what is on
+        // screen as full resolution (within a dB either way) for about 40% of the depth reads.
+        {"ssr.resolution", T::Choice, 1, 0, 0, {"full", "half"},
+         "trace one ray per 2x2 pixels (half) and give each pixel its own hit from its "
+         "neighbours', or one ray per pixel (full): half is cheaper, misses more thin things"},
         {"ssr.source", T::Choice, 0, 0, 0, {"current", "previous"},
          "current: this frame's colour and depth; previous: last frame's copies, as the seed did"},
         {"ssr.reprojection", T::Bool, 1, 0, 1, {},

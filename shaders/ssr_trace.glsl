@@ -9,6 +9,12 @@
 //             of, descend where it might hit (Uludag, GPU Pro 5)
 // Writes the reflected colour and a confidence (hit x screen-edge fade x facing fade) in alpha;
 // with DEBUG_STEPS also the steps taken. A miss is confidence 0.
+// HITS (half resolution): writes the hit's uv and confidence instead, for RESOLVE.
+// RESOLVE: no march; a full-resolution pass that gives every pixel its own reflection from the
+// half-resolution hits around it: each neighbour's hit point is moved onto this pixel's own ray
+// and kept only if the depth buffer has a surface there, then the colour is that texel's.
+// Reflections keep full-resolution edges, and a neighbour's hit on another object is never
+// smeared across a silhouette the way a bilinear upsample of colours would.
 #ifdef FRAGMENT
 // The same march as a fragment shader, kept to measure against the compute version.
 layout(location = 0) out vec4 oReflectionFragment;
@@ -22,7 +28,15 @@ layout(binding = 1) uniform sampler2D uDepth;           // window depth the rays
 layout(binding = 2) uniform sampler2D uNormalRoughness; // oct normal, roughness (2: none), weight
 layout(binding = 3) uniform sampler2D uOriginDepth;     // this frame's depth (ray origins)
 layout(binding = 4) uniform sampler2D uHiZ;             // closest depth, all mips (hiz only)
-#ifndef FRAGMENT
+#ifdef RESOLVE
+layout(binding = 5) uniform sampler2D uHits; // half resolution: hit uv, confidence, found
+#ifdef DEBUG_STEPS
+layout(binding = 6) uniform sampler2D uTraceSteps; // half resolution: the trace's steps
+#endif
+#endif
+#if defined(HITS) && !defined(FRAGMENT)
+layout(binding = 0, rgba32f) uniform writeonly image2D oReflection;
+#elif !defined(FRAGMENT)
 layout(binding = 0, rgba16f) uniform writeonly image2D oReflection;
 #endif
 #ifdef DEBUG_STEPS
@@ -32,6 +46,7 @@ layout(binding = 1, r32f) uniform writeonly image2D oSteps;
 uniform mat4 uProj;
 uniform mat4 uInvProj;
 uniform mat4 uReproject; // this frame's view space -> the marched buffers' clip space
+uniform mat4 uInvReproject;
 uniform int uMaxSteps;
 uniform float uStepSize;  // linear/refine: metres per step
 uniform float uStride;    // dda: pixels per step
@@ -65,6 +80,12 @@ vec3 viewFromWindow(vec2 uv, float depth) {
 float viewZ(float depth) {
     vec4 v = uInvProj * vec4(0.0, 0.0, depth * 2.0 - 1.0, 1.0);
     return v.z / v.w;
+}
+
+// This frame's view-space point of a texel of the marched buffers.
+vec3 viewFromMarched(vec2 uv, float depth) {
+    vec4 v = uInvReproject * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+    return v.xyz / v.w;
 }
 
 // The marched buffers' uv and window depth of a view-space point of this frame.
@@ -342,6 +363,110 @@ vec3 hitColour(vec2 uv) {
     return texelFetch(uColour, clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1), 0).rgb;
 }
 
+// This frame's reflected ray at a pixel of the full-resolution depth: origin (a hair off the
+// surface), direction, and the facing fade; false where the pixel does not reflect.
+bool reflectedRay(ivec2 fp, out vec3 origin, out vec3 r, out float facing) {
+    ivec2 size = textureSize(uOriginDepth, 0);
+    vec4 nr = texelFetch(uNormalRoughness, fp, 0);
+    float depth = texelFetch(uOriginDepth, fp, 0).r;
+    origin = vec3(0.0);
+    r = vec3(0.0, 0.0, -1.0);
+    facing = 0.0;
+    if (!(nr.z < uRoughnessCutoff && depth < 1.0)) {
+        return false;
+    }
+    // The pixel's own centre: the depth read is that pixel's, so is the position.
+    origin = viewFromWindow((vec2(fp) + 0.5) / vec2(size), depth);
+    vec3 n = octDecode(nr.xy);
+    r = normalize(reflect(normalize(origin), n));
+    // View space looks down -Z: r.z > 0 heads back toward the camera.
+    facing = 1.0 - smoothstep(0.0, max(uFacingFade, 1e-4), r.z);
+    // Start a hair off the surface so it does not hit itself.
+    origin += n * 0.01;
+    return true;
+}
+
+#ifdef RESOLVE
+void main() {
+    ivec2 q = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 outSize = imageSize(oReflection);
+    if (any(greaterThanEqual(q, outSize))) {
+        return;
+    }
+    vec3 origin;
+    vec3 r;
+    float facing;
+    vec4 result = vec4(0.0);
+    float steps = 0.0; // this pixel's own depth reads (its share of the trace's is added below)
+    if (reflectedRay(q, origin, r, facing) && facing > 0.0) {
+        // The half-resolution texel p traced full-resolution pixel 2p + 1 (see main below):
+        // the four whose traced pixels surround this one.
+        ivec2 hitsSize = textureSize(uHits, 0);
+        ivec2 base = ivec2(floor((vec2(q) - 1.0) * 0.5));
+        vec2 best = vec2(-1.0);
+        float bestMiss = 1e30;
+        bool neighbourHit = false;
+        vec2 size = vec2(fullSize());
+        for (int k = 0; k < 4; ++k) {
+            ivec2 c = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), hitsSize - 1);
+            vec4 h = texelFetch(uHits, c, 0);
+            if (h.w <= 0.0) {
+                continue;
+            }
+            neighbourHit = true;
+            steps += 2.0;
+            // The neighbour's hit point, and the point of this pixel's ray nearest to it.
+            vec2 huv = (floor(h.xy * size) + 0.5) / size;
+            vec3 hit = viewFromMarched(huv, sceneDepthAt(huv));
+            float t = dot(hit - origin, r);
+            if (t <= 0.0) {
+                continue;
+            }
+            vec3 onRay = origin + r * t;
+            vec2 uv = toMarched(onRay).xy;
+            if (!onScreen(uv)) {
+                continue;
+            }
+            // Is there a surface where this ray passes? Then that is this pixel's hit.
+            float behind = behindSurface(onRay, uv);
+            float miss = length(hit - onRay);
+            if (abs(behind) < uThickness && miss < bestMiss) {
+                bestMiss = miss;
+                best = uv;
+            }
+        }
+        if (best.x < 0.0 && neighbourHit) {
+            // A neighbour hit something this ray does not pass: an edge of the reflected image
+            // or an object thinner than two pixels. March this pixel's own ray.
+#if METHOD == 1 || METHOD == 2
+            Hit own = marchLinear(origin, r, uJitter * interleavedGradientNoise(vec2(q)));
+#elif METHOD == 3
+            Hit own = marchDda(origin, r, uJitter * interleavedGradientNoise(vec2(q)));
+#else
+            Hit own = marchHiZ(origin, r);
+#endif
+            best = own.found ? own.uv : best;
+            steps += own.steps;
+        }
+        if (best.x >= 0.0) {
+            vec3 c = hitColour(best);
+            float confidence = edgeFade(toMarched(origin).xy, best) * facing;
+            if (any(isnan(c)) || any(isinf(c))) {
+                confidence = 0.0;
+                c = vec3(0.0);
+            }
+            result = vec4(c, confidence);
+        }
+    }
+    imageStore(oReflection, q, result);
+#ifdef DEBUG_STEPS
+    // One half-resolution ray serves a 2x2 quad: a quarter of its steps is this pixel's.
+    ivec2 traced = clamp(q / 2, ivec2(0), textureSize(uTraceSteps, 0) - 1);
+    float share = texelFetch(uTraceSteps, traced, 0).r * float(max(uMaxSteps, 1)) * 0.25;
+    imageStore(oSteps, q, vec4((share + steps) / float(max(uMaxSteps, 1))));
+#endif
+}
+#else
 void main() {
 #ifdef FRAGMENT
     ivec2 p = ivec2(gl_FragCoord.xy);
@@ -353,24 +478,18 @@ void main() {
         return;
     }
 #endif
-    vec2 uv = (vec2(p) + 0.5) / vec2(outSize);
-    ivec2 fp = clamp(ivec2(uv * vec2(textureSize(uOriginDepth, 0))), ivec2(0),
-                     textureSize(uOriginDepth, 0) - 1);
-    vec4 nr = texelFetch(uNormalRoughness, fp, 0);
-    float depth = texelFetch(uOriginDepth, fp, 0).r;
+    // The full-resolution pixel this one traces: itself, or at half resolution pixel 2p + 1, and
+    // the ray starts at that pixel's centre (its depth is that pixel's, not the quad corner's).
+    ivec2 fullPixels = textureSize(uOriginDepth, 0);
+    ivec2 fp = outSize == fullPixels ? p : min(p * 2 + 1, fullPixels - 1);
     vec4 result = vec4(0.0);
     float steps = 0.0;
-    if (nr.z < uRoughnessCutoff && depth < 1.0) {
-        vec3 origin = viewFromWindow(uv, depth);
-        vec3 v = normalize(origin);
-        vec3 n = octDecode(nr.xy);
-        vec3 r = normalize(reflect(v, n));
-        // View space looks down -Z: r.z > 0 heads back toward the camera.
-        float facing = 1.0 - smoothstep(0.0, max(uFacingFade, 1e-4), r.z);
+    vec3 origin;
+    vec3 r;
+    float facing;
+    if (reflectedRay(fp, origin, r, facing)) {
         if (facing > 0.0) {
             float jitter = uJitter * interleavedGradientNoise(vec2(p));
-            // Start a hair off the surface so it does not hit itself.
-            origin += n * 0.01;
 #if METHOD == 1 || METHOD == 2
             Hit hit = marchLinear(origin, r, jitter);
 #elif METHOD == 3
@@ -388,6 +507,9 @@ void main() {
                     c = vec3(0.0);
                 }
                 result = vec4(c, confidence);
+#ifdef HITS
+                result = vec4(hit.uv, confidence, 1.0);
+#endif
             }
         }
     }
@@ -400,3 +522,4 @@ void main() {
     imageStore(oSteps, p, vec4(steps / float(max(uMaxSteps, 1))));
 #endif
 }
+#endif

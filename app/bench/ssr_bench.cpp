@@ -92,9 +92,9 @@ std::vector<std::string> SsrBenchConfig::settings() const {
     s.push_back("ssr.stepSize=" + number(stepSize));
     s.push_back("ssr.stride=" + number(stride));
     s.push_back("ssr.thickness=" + number(thickness));
-    if (variant == "half") {
-        s.push_back("ssr.resolution=half");
-    } else if (variant == "fragment") {
+    // Every row names its resolution, so the grid does not move with the default.
+    s.push_back(variant == "half" ? "ssr.resolution=half" : "ssr.resolution=full");
+    if (variant == "fragment") {
         s.push_back("ssr.stage=fragment");
     } else if (variant == "previous") {
         s.push_back("ssr.source=previous");
@@ -376,12 +376,12 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
         if (ref.onScreen.count() > 0) {
             onScreenPsnrs.push_back(psnr(img, ref.planar, ref.onScreen));
         }
-        // Hits and fetches from the traced targets, which may be half size.
         const std::vector<float>& refl = rb["ssr reflection"];
         const std::vector<float>& stepData = steps["ssr steps"];
-        const bool half = config.variant == "half"; // the trace's size rule (ssr_pass.cpp)
-        const int reflW = refl.empty() ? 0 : half ? std::max(1, st.width / 2) : st.width;
-        const int reflH = half ? std::max(1, st.height / 2) : st.height;
+        // Full size, also at half resolution: ssr-resolve makes the reflection and counts each
+        // pixel's share of the half-resolution ray plus its own reads.
+        const int reflW = refl.empty() ? 0 : st.width;
+        const int reflH = st.height;
         std::size_t objects = 0, hits = 0, reflective = 0;
         double stepSum = 0.0;
         PixelMask fullHits(st.width, st.height);

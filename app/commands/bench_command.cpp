@@ -25,7 +25,9 @@ namespace {
 std::string defaultRowName(const std::vector<SsrBenchRow>& rows, const Settings& d) {
     for (const SsrBenchRow& r : rows) {
         const SsrBenchConfig& c = r.config;
-        if (c.variant.empty() && c.method == d.getChoice("ssr.method") &&
+        // The row the defaults run: half resolution is the "half" variant, the rest default.
+        const std::string variant = d.getChoice("ssr.resolution") == "half" ? "half" : "";
+        if (c.variant == variant && c.method == d.getChoice("ssr.method") &&
             c.steps == d.getInt("ssr.maxSteps") &&
             (c.method == "dda" ? c.stride == d.getFloat("ssr.stride")
                                : c.stepSize == d.getFloat("ssr.stepSize")) &&

@@ -45,26 +45,26 @@ SsrPass::SsrPass()
     mEmptyVao = gl::VertexArrayHandle(vao);
 }
 
-const gl::Program& SsrPass::traceProgram(SsrMethod method, bool steps, bool fragment) {
-    int index = int(method);
-    std::string defines = "#define METHOD " + std::to_string(index + 1) + "\n";
-    if (fragment) {
-        gl::Program& p = mTraceFragment[index];
-        if (!p.name()) {
-            p = gl::Program::graphics("fullscreen.vert", "ssr_trace.glsl",
-                                      defines + "#define FRAGMENT 1\n");
-        }
-        return p;
-    }
-    gl::Program& p = steps ? mTraceSteps[index] : mTrace[index];
+const gl::Program& SsrPass::program(const std::string& defines, bool fragment) {
+    gl::Program& p = mPrograms[defines + (fragment ? "fragment" : "")];
     if (!p.name()) {
         // Variants compile on first use: most runs need one method only.
-        if (steps) {
-            defines += "#define DEBUG_STEPS 1\n";
-        }
-        p = gl::Program::compute("ssr_trace.glsl", defines);
+        p = fragment ? gl::Program::graphics("fullscreen.vert", "ssr_trace.glsl",
+                                             defines + "#define FRAGMENT 1\n")
+                     : gl::Program::compute("ssr_trace.glsl", defines);
     }
     return p;
+}
+
+const gl::Program& SsrPass::traceProgram(SsrMethod method, bool steps, bool fragment, bool hits) {
+    std::string defines = "#define METHOD " + std::to_string(int(method) + 1) + "\n";
+    if (steps && !fragment) {
+        defines += "#define DEBUG_STEPS 1\n";
+    }
+    if (hits) {
+        defines += "#define HITS 1\n";
+    }
+    return program(defines, fragment);
 }
 
 void SsrPass::releaseHistory() {
@@ -144,6 +144,46 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
     ResourceId reflection = -1;
     ResourceId steps = -1;
     if (traceNeeded) {
+        glm::mat4 reproject = proj;
+        if (useHistory && settings.getBool("ssr.reprojection")) {
+            reproject = mHistoryViewProj * glm::inverse(viewMatrix);
+        }
+        const gl::Texture* hc = useHistory ? &mHistoryColour : nullptr;
+        const gl::Texture* hd = useHistory ? &mHistoryDepth : nullptr;
+        const int levels = 1 + int(std::floor(std::log2(double(std::max(f.width, f.height)))));
+        struct Params {
+            int maxSteps;
+            float stepSize, stride, thickness, maxDistance, edgeFade, facingFade, cutoff, jitter;
+        } pr{settings.getInt("ssr.maxSteps"),      settings.getFloat("ssr.stepSize"),
+             settings.getFloat("ssr.stride"),      settings.getFloat("ssr.thickness"),
+             settings.getFloat("ssr.maxDistance"), settings.getFloat("ssr.edgeFade"),
+             settings.getFloat("ssr.facingFade"),  settings.getFloat("ssr.roughnessCutoff"),
+             settings.getFloat("ssr.jitter")};
+        const SsrFrame fr = f;
+        // What the trace and the resolve share: the rays' parameters and the marched buffers.
+        auto bindCommon = [=](const gl::Program* program, PassContext& ctx) {
+            program->use();
+            program->set("uProj", proj);
+            program->set("uInvProj", glm::inverse(proj));
+            program->set("uReproject", reproject);
+            program->set("uInvReproject", glm::inverse(reproject));
+            program->set("uMaxSteps", pr.maxSteps);
+            program->set("uStepSize", pr.stepSize);
+            program->set("uStride", pr.stride);
+            program->set("uThickness", pr.thickness);
+            program->set("uMaxDistance", pr.maxDistance);
+            program->set("uEdgeFade", pr.edgeFade);
+            program->set("uFacingFade", pr.facingFade);
+            program->set("uRoughnessCutoff", pr.cutoff);
+            program->set("uJitter", pr.jitter);
+            program->set("uFrame", fr.frameIndex);
+            program->set("uHiZLevels", levels);
+            glBindTextureUnit(0, hc ? hc->name() : ctx.texture(fr.colour));
+            glBindTextureUnit(1, hd ? hd->name() : ctx.texture(fr.depth));
+            glBindTextureUnit(2, ctx.texture(fr.normalRoughness));
+            glBindTextureUnit(3, ctx.texture(fr.depth));
+        };
+        ResourceId traced = -1;
         graph.addPass("ssr-trace", reason, [&](PassBuilder& b) {
             b.read(f.colour);
             b.read(f.depth);
@@ -153,54 +193,23 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
             }
             int w = half ? std::max(1, f.width / 2) : f.width;
             int h = half ? std::max(1, f.height / 2) : f.height;
-            reflection = b.create("ssr reflection", {GL_RGBA16F, w, h, 1, 1});
+            // Half resolution keeps hit positions (32-bit: a 16-bit uv is a pixel off at 1080p)
+            // for ssr-resolve; full resolution the colours themselves.
+            traced = half ? b.create("ssr hits", {GL_RGBA32F, w, h, 1, 1})
+                          : b.create("ssr reflection", {GL_RGBA16F, w, h, 1, 1});
             if (view == 3) {
-                steps = b.create("ssr steps", {GL_R32F, w, h, 1, 1});
+                steps = b.create(half ? "ssr trace steps" : "ssr steps", {GL_R32F, w, h, 1, 1});
             }
             // The steps view needs image stores: it always runs as compute.
             const bool fragment = settings.getChoice("ssr.stage") == "fragment" && view != 3;
-            const gl::Program* program = &traceProgram(method, view == 3, fragment);
+            const gl::Program* program = &traceProgram(method, view == 3, fragment, half);
             GLuint vao = mEmptyVao.get();
-            glm::mat4 reproject = proj;
-            if (useHistory && settings.getBool("ssr.reprojection")) {
-                reproject = mHistoryViewProj * glm::inverse(viewMatrix);
-            }
-            SsrFrame fr = f;
-            ResourceId out = reflection;
+            ResourceId out = traced;
             ResourceId stepsOut = steps;
             ResourceId pyramid = hiz;
-            const gl::Texture* hc = useHistory ? &mHistoryColour : nullptr;
-            const gl::Texture* hd = useHistory ? &mHistoryDepth : nullptr;
-            int levels = 1 + int(std::floor(std::log2(double(std::max(f.width, f.height)))));
-            struct Params {
-                int maxSteps;
-                float stepSize, stride, thickness, maxDistance, edgeFade, facingFade, cutoff,
-                    jitter;
-            } pr{settings.getInt("ssr.maxSteps"),      settings.getFloat("ssr.stepSize"),
-                 settings.getFloat("ssr.stride"),      settings.getFloat("ssr.thickness"),
-                 settings.getFloat("ssr.maxDistance"), settings.getFloat("ssr.edgeFade"),
-                 settings.getFloat("ssr.facingFade"),  settings.getFloat("ssr.roughnessCutoff"),
-                 settings.getFloat("ssr.jitter")};
+            const GLenum format = half ? GL_RGBA32F : GL_RGBA16F;
             return [=](PassContext& ctx) {
-                program->use();
-                program->set("uProj", proj);
-                program->set("uInvProj", glm::inverse(proj));
-                program->set("uReproject", reproject);
-                program->set("uMaxSteps", pr.maxSteps);
-                program->set("uStepSize", pr.stepSize);
-                program->set("uStride", pr.stride);
-                program->set("uThickness", pr.thickness);
-                program->set("uMaxDistance", pr.maxDistance);
-                program->set("uEdgeFade", pr.edgeFade);
-                program->set("uFacingFade", pr.facingFade);
-                program->set("uRoughnessCutoff", pr.cutoff);
-                program->set("uJitter", pr.jitter);
-                program->set("uFrame", fr.frameIndex);
-                program->set("uHiZLevels", levels);
-                glBindTextureUnit(0, hc ? hc->name() : ctx.texture(fr.colour));
-                glBindTextureUnit(1, hd ? hd->name() : ctx.texture(fr.depth));
-                glBindTextureUnit(2, ctx.texture(fr.normalRoughness));
-                glBindTextureUnit(3, ctx.texture(fr.depth));
+                bindCommon(program, ctx);
                 glBindTextureUnit(4, pyramid >= 0 ? ctx.texture(pyramid) : 0);
                 const TextureDesc& d = ctx.desc(out);
                 if (fragment) {
@@ -216,8 +225,7 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
                     glEnable(GL_DEPTH_TEST);
                     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
                 } else {
-                    glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                       GL_RGBA16F);
+                    glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY, format);
                     if (stepsOut >= 0) {
                         glBindImageTexture(1, ctx.texture(stepsOut), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                                            GL_R32F);
@@ -227,6 +235,50 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
                 unbindUnits(5);
             };
         });
+        reflection = traced;
+        if (half) {
+            graph.addPass(
+                "ssr-resolve", "ssr.resolution=half: each pixel's hit from its neighbours'",
+                [&](PassBuilder& b) {
+                    b.read(f.colour);
+                    b.read(f.depth);
+                    b.read(f.normalRoughness);
+                    b.read(traced);
+                    if (hiz >= 0) {
+                        b.read(hiz);
+                    }
+                    ResourceId traceSteps = steps;
+                    if (traceSteps >= 0) {
+                        b.read(traceSteps);
+                        steps = b.create("ssr steps", {GL_R32F, f.width, f.height, 1, 1});
+                    }
+                    reflection = b.create("ssr reflection", {GL_RGBA16F, f.width, f.height, 1, 1});
+                    std::string defines = "#define RESOLVE 1\n#define METHOD " +
+                                          std::to_string(int(method) + 1) + "\n";
+                    if (traceSteps >= 0) {
+                        defines += "#define DEBUG_STEPS 1\n";
+                    }
+                    const gl::Program* program = &this->program(defines, false);
+                    ResourceId stepsOut = steps;
+                    ResourceId hits = traced;
+                    ResourceId out = reflection;
+                    ResourceId pyramid = hiz;
+                    return [=](PassContext& ctx) {
+                        bindCommon(program, ctx);
+                        glBindTextureUnit(4, pyramid >= 0 ? ctx.texture(pyramid) : 0);
+                        glBindTextureUnit(5, ctx.texture(hits));
+                        glBindTextureUnit(6, traceSteps >= 0 ? ctx.texture(traceSteps) : 0);
+                        glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                                           GL_RGBA16F);
+                        if (stepsOut >= 0) {
+                            glBindImageTexture(1, ctx.texture(stepsOut), 0, GL_FALSE, 0,
+                                               GL_WRITE_ONLY, GL_R32F);
+                        }
+                        dispatchOver(fr.width, fr.height);
+                        unbindUnits(7);
+                    };
+                });
+        }
     }
 
     ResourceId result = -1;

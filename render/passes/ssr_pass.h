@@ -2,6 +2,8 @@
 // Screen-space reflections as frame-graph passes, chosen by ssr.method:
 //   linear | refine | dda   ssr-trace (compute) -> ssr-composite
 //   hiz                     hiz-build -> ssr-trace -> ssr-composite
+//   ssr.resolution=half     ... ssr-trace (half size, hit positions) -> ssr-resolve (full size:
+//                           each pixel's own hit from its neighbours') -> ssr-composite
 //   planar                  forward-planar (the scene mirrored about the road plane, clipped
 //                           below it) -> ssr-composite: the exact reference, at the cost of a
 //                           second scene render
@@ -16,6 +18,9 @@
 #include "render/graph/frame_graph.h"
 #include "render/passes/forward_pass.h"
 #include "render/settings.h"
+
+#include <map>
+#include <string>
 
 namespace cliphud {
 
@@ -49,11 +54,11 @@ public:
     }
 
 private:
-    const gl::Program& traceProgram(SsrMethod method, bool steps, bool fragment);
+    // hits: the half-resolution trace, which writes hit positions for ssr-resolve.
+    const gl::Program& traceProgram(SsrMethod method, bool steps, bool fragment, bool hits);
+    const gl::Program& program(const std::string& defines, bool fragment);
 
-    gl::Program mTrace[4];
-    gl::Program mTraceSteps[4];
-    gl::Program mTraceFragment[4];
+    std::map<std::string, gl::Program> mPrograms; // ssr_trace.glsl variants, by their defines
     gl::VertexArrayHandle mEmptyVao;
     gl::Program mHiZ;
     gl::Program mComposite;

@@ -178,7 +178,7 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
     }
     // The road scene has tracked objects, so the HUD's depth test and overlay run too.
     EXPECT_EQ(ran, (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
-                                             "ssr-composite", "tonemap", "present",
+                                             "ssr-resolve", "ssr-composite", "tonemap", "present",
                                              "overlay-occlusion", "overlay"}));
     std::size_t bytes = 0;
     for (const auto& t : f["targets"]) {
@@ -232,7 +232,7 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
                                  kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     // The default row and its variants that share the name, plus the goals summary.
-    EXPECT_NE(r.out.find("**hiz 64 thick 0.6** (default)"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("**hiz 64 thick 0.6, half** (default)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("default PSNR, object on screen"), std::string::npos) << r.out;
     std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
     ASSERT_GE(csv.size(), 2u);

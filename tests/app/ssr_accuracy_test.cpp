@@ -1,15 +1,17 @@
 // `cliphud bench ssr` end to end at a small size: the screen-space reflection gets right what is
 // on screen. On the pixels whose reflected object is visible (where a screen-space method can
-// be right at all) the default Hi-Z trace must come within 27 dB PSNR of the exact planar
-// reference. It stayed near 20 dB while the edge fade removed correct reflections near the
-// left border and rays stopped 120 m out, short of the buildings further down the road.
+// be right at all) the Hi-Z trace must come within 27 dB PSNR of the exact planar reference
+// at full resolution. It stayed near 20 dB while the edge fade removed correct reflections near
+// the left border and rays stopped 120 m out, short of the buildings further down the road.
+// At half resolution (the default) 25 dB: ssr-resolve gives each pixel its own hit; the
+// bilinear upsample of half-size colours it replaced stayed near 22 dB. At this small size
+// half resolution misses more of the one-pixel lamp posts than at the sizes the default is for.
 
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,18 +20,21 @@ namespace {
 
 const char* kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
 
-// The CSV's rows as fields (no quoted commas in the names this test reads).
+// The CSV's rows as fields; names are quoted and may hold commas ("hiz 64 thick 0.6, half").
 std::vector<std::vector<std::string>> readCsv(const std::string& path) {
     std::ifstream in(path);
     std::vector<std::vector<std::string>> rows;
     for (std::string line; std::getline(in, line);) {
-        std::vector<std::string> fields;
-        std::istringstream fs(line);
-        for (std::string f; std::getline(fs, f, ',');) {
-            if (f.size() >= 2 && f.front() == '"' && f.back() == '"') {
-                f = f.substr(1, f.size() - 2);
+        std::vector<std::string> fields(1);
+        bool quoted = false;
+        for (char c : line) {
+            if (c == '"') {
+                quoted = !quoted;
+            } else if (c == ',' && !quoted) {
+                fields.emplace_back();
+            } else {
+                fields.back() += c;
             }
-            fields.push_back(f);
         }
         rows.push_back(fields);
     }
@@ -60,6 +65,16 @@ TEST(SsrAccuracy, HiZReflectsWhatIsOnScreen) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto csv = readCsv(dir + "/ssr.csv");
     EXPECT_GE(onScreenPsnr(csv, "hiz 64 thick 0.6"), 27.0) << r.out;
+}
+
+TEST(SsrAccuracy, HalfResolutionReflectsWhatIsOnScreen) {
+    const std::string dir = freshDir("ssr_accuracy_half");
+    CommandResult r = runCliphud(
+        "bench ssr --size 160x90 --frames 5 --only 'hiz 64 thick 0.6, half' --out " + dir,
+        kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto csv = readCsv(dir + "/ssr.csv");
+    EXPECT_GE(onScreenPsnr(csv, "hiz 64 thick 0.6, half"), 25.0) << r.out;
 }
 
 } // namespace

@@ -70,8 +70,9 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     Renderer r;
     Settings s;
     const FrameStats on = frame(r, scene, gpu, s); // a copy: the next frame replaces stats()
-    // The default method is hiz: its pyramid pass runs before the trace.
-    EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "hiz-build", "ssr-trace",
+    // The default method is hiz: its pyramid pass runs before the trace; the default half
+    // resolution resolves the trace's hits to full size before the composite.
+    EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "hiz-build", "ssr-trace", "ssr-resolve",
                                                  "ssr-composite", "tonemap", "present"}));
     EXPECT_TRUE(hasTarget(on, "hi-z pyramid"));
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
@@ -97,8 +98,9 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
     Settings s;
     s.set("render.msaa", "4");
     const FrameStats& f = frame(r, scene, gpu, s);
-    EXPECT_EQ(ran(f), (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
-                                                "ssr-composite", "tonemap", "present"}));
+    EXPECT_EQ(ran(f),
+              (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
+                                        "ssr-resolve", "ssr-composite", "tonemap", "present"}));
     for (const TargetRecord& t : f.targets) {
         if (t.name == "hdr colour" || t.name == "depth") {
             EXPECT_EQ(t.desc.samples, 4) << t.name;

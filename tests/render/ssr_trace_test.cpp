@@ -2,7 +2,8 @@
 // and its default camera (Hi-Z, full resolution, no MSAA):
 //  * the colour it stores is a texel of the lit colour it marched, never a blend of two
 //    neighbouring texels (a bilinear sample at the hit's sub-pixel position blends a thin lamp
-//    post with the sky behind it, which the planar reference never shows);
+//    post with the sky behind it, which the planar reference never shows), also at half
+//    resolution after ssr-resolve;
 //  * the screen-edge fade only fades rays about to run off the screen: the reflection of the
 //    building at the left border, whose rays head up the screen, keeps full confidence.
 
@@ -50,8 +51,10 @@ Settings hizFullResolution() {
     return s;
 }
 
-TEST_F(SsrTrace, HitColoursAreTexelsOfTheMarchedColour) {
-    Readback rb = renderDefault(hizFullResolution());
+void expectHitColoursAreTexels(const std::string& resolution) {
+    Settings s = hizFullResolution();
+    s.set("ssr.resolution", resolution);
+    Readback rb = renderDefault(s);
     const std::vector<float>& colour = rb["hdr colour"];
     const std::vector<float>& reflection = rb["ssr reflection"];
     ASSERT_EQ(colour.size(), std::size_t(kWidth) * kHeight * 4);
@@ -69,8 +72,18 @@ TEST_F(SsrTrace, HitColoursAreTexelsOfTheMarchedColour) {
         ++hits;
         blended += texels.count({reflection[i], reflection[i + 1], reflection[i + 2]}) ? 0 : 1;
     }
-    EXPECT_GT(hits, 2000);
-    EXPECT_EQ(blended, 0) << "of " << hits << " hits";
+    EXPECT_GT(hits, 2000) << resolution;
+    EXPECT_EQ(blended, 0) << "of " << hits << " hits at " << resolution << " resolution";
+}
+
+TEST_F(SsrTrace, HitColoursAreTexelsOfTheMarchedColour) {
+    expectHitColoursAreTexels("full");
+}
+
+// At half resolution ssr-resolve gives each pixel its own hit: still one texel's colour, not a
+// bilinear upsample that blends reflections of different objects along their edges.
+TEST_F(SsrTrace, HalfResolutionHitColoursAreTexelsToo) {
+    expectHitColoursAreTexels("half");
 }
 
 TEST_F(SsrTrace, EdgeFadeKeepsRaysThatLeaveThroughAnotherBorder) {
