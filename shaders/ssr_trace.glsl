@@ -276,11 +276,20 @@ Hit marchHiZ(vec3 origin, vec3 dir) {
     for (int i = 0; i < uMaxSteps && t < tMax && level >= 0; ++i) {
         h.steps = float(i + 1) + candidateFetches;
         vec3 pos = s + d * t;
-        vec2 cellCount = max(floor(size / exp2(float(level))), vec2(1.0));
-        vec2 cell = floor(pos.xy * cellCount);
+        // A texel of level L covers 2^L full-resolution pixels a side, except the last of a
+        // row or column, which hiz_build.comp widens to the image border (odd sizes). Cells
+        // are those texels: spreading the level's texel count evenly over the screen instead
+        // put a cell's bounds up to half a cell away from the pixels its depth is the minimum
+        // of, and rays skipped the objects in the gap (the lamps, at 1080p).
+        vec2 cellUv = exp2(float(level)) / size;
+        // The level's size by the mip rule, not textureSize(uHiZ, level): llvmpipe answers that
+        // with one lane's level for all lanes when the level differs between them.
+        vec2 lastCell = vec2(max(fullSize() >> level, ivec2(1)) - 1);
+        vec2 cell = min(floor(pos.xy / cellUv), lastCell);
         float minDepth = texelFetch(uHiZ, ivec2(cell), level).r;
         // t at which the ray leaves this cell.
-        vec2 boundary = (cell + step(0.0, d.xy)) / cellCount;
+        vec2 upper = mix((cell + 1.0) * cellUv, vec2(1.0), equal(cell, lastCell));
+        vec2 boundary = mix(cell * cellUv, upper, step(0.0, d.xy));
         vec2 tCell = vec2(1e30);
         for (int axis = 0; axis < 2; ++axis) {
             if (abs(d[axis]) > 1e-12) {

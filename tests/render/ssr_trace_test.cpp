@@ -12,6 +12,7 @@
 #include "tests/support/gl_test.h"
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <set>
 #include <vector>
@@ -106,6 +107,57 @@ TEST_F(SsrTrace, EdgeFadeKeepsRaysThatLeaveThroughAnotherBorder) {
     }
     ASSERT_GT(hits, 200);
     EXPECT_GT(confidence / hits, 0.95);
+}
+
+// Hi-Z may only skip cells the ray passes in front of: the lamp heads' reflections that a fine
+// view-space march finds (12 cm steps, 60 m of reach), Hi-Z finds too. At 640x360 the
+// pyramid's coarse levels have odd sizes (45, 22, 11 rows); when the trace spread each level's
+// texels evenly over the screen its cells drifted off the pixels they hold the minimum of, and
+// rays passed the lamps. The camera is the bench drive's fourth frame, where they showed.
+TEST_F(SsrTrace, HiZFindsTheLampsAFineMarchFinds) {
+    Settings fine = hizFullResolution();
+    fine.set("ssr.method", "linear");
+    fine.set("ssr.maxSteps", "512");
+    fine.set("ssr.stepSize", "0.12");
+    fine.set("ssr.jitter", "0");
+    sharedContext().resize(640, 360);
+    auto render = [](const Settings& s) {
+        Scene scene = makeDefaultScene();
+        GpuScene gpu(scene);
+        Camera c = defaultCamera(scene);
+        const glm::vec3 forward = glm::normalize(c.target - c.eye);
+        const float yaw = glm::radians(1.5f);
+        c.eye.z -= 1.2f;
+        c.target =
+            c.eye + glm::vec3(forward.x * std::cos(yaw) - forward.z * std::sin(yaw), forward.y,
+                              forward.x * std::sin(yaw) + forward.z * std::cos(yaw)) *
+                        10.0f;
+        Renderer renderer;
+        Readback rb{{"ssr reflection", {}}};
+        FrameInput in;
+        in.scene = &scene;
+        in.gpu = &gpu;
+        in.camera = c;
+        in.target = sharedContext().target();
+        in.settings = &s;
+        in.readback = &rb;
+        renderer.render(in);
+        return rb["ssr reflection"];
+    };
+    const std::vector<float> marched = render(fine);
+    const std::vector<float> hiz = render(hizFullResolution());
+    ASSERT_EQ(marched.size(), hiz.size());
+    int lamps = 0;
+    int missed = 0;
+    for (std::size_t i = 0; i < marched.size(); i += 4) {
+        // Only the emissive lamp heads are this bright (radiance 8, 6, 3).
+        if (marched[i + 3] > 0.0f && marched[i] > 4.0f) {
+            ++lamps;
+            missed += hiz[i + 3] > 0.0f && hiz[i] > 4.0f ? 0 : 1;
+        }
+    }
+    ASSERT_GT(lamps, 50);
+    EXPECT_LE(missed, lamps / 20) << "of " << lamps << " lamp pixels";
 }
 
 } // namespace
