@@ -3,8 +3,10 @@
 #   ./dev.sh view   install what is missing, build, open the viewer on the default scene
 #                   (with no display: render the default view headless and say where)
 #   ./dev.sh test   install what is missing, build (Release and ASan+UBSan), run every test,
-#                   then each libFuzzer target for CLIPHUD_FUZZ_SECONDS (default 40)
-#   ./dev.sh fuzz [SECONDS]   only the libFuzzer targets (clang), each for SECONDS (300)
+#                   then each libFuzzer target for CLIPHUD_FUZZ_SECONDS (default 40) from
+#                   the fixed seed CLIPHUD_FUZZ_SEED (default 1)
+#   ./dev.sh fuzz [SECONDS]   only the libFuzzer targets (clang), each for SECONDS (300),
+#                   from a random seed unless CLIPHUD_FUZZ_SEED is set
 # All are fast when nothing changed: packages are checked with dpkg, builds are incremental.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -49,10 +51,12 @@ build() {
     cmake --build "$dir" -j"$(nproc)"
 }
 
-# fuzz SECONDS: builds the libFuzzer targets (clang, build/fuzz) and runs each for SECONDS,
-# starting from its corpus in tests/fuzz/corpus/; what a run finds goes to build/fuzz only.
+# fuzz SECONDS [SEED]: builds the libFuzzer targets (clang, build/fuzz) and runs each for
+# SECONDS, starting from its corpus in tests/fuzz/corpus/; what a run finds goes to build/fuzz
+# only. SEED 0 lets libFuzzer pick one; the test run fixes it, so a run on a slower machine
+# explores a prefix of what a faster one does instead of a different random walk.
 fuzz() {
-    local seconds=$1 dir=build/fuzz status=0
+    local seconds=$1 seed=${2:-0} dir=build/fuzz status=0
     if [ ! -f "$dir/CMakeCache.txt" ]; then
         CC=clang CXX=clang++ cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
             -DCLIPHUD_FUZZ=ON -DCLIPHUD_BUILD_TESTS=OFF >/dev/null
@@ -66,7 +70,7 @@ fuzz() {
         local name=${exe##*/fuzz_}
         mkdir -p "$dir/found/$name" "$dir/artifacts"
         log "fuzzing $name for ${seconds} s"
-        if ! "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+        if ! "$exe" -max_total_time="$seconds" -seed="$seed" -rss_limit_mb=2048 -timeout=10 \
             -artifact_prefix="$dir/artifacts/$name-" "$dir/found/$name" \
             "tests/fuzz/corpus/$name" >"$dir/$name.log" 2>&1; then
             tail -n 60 "$dir/$name.log" >&2
@@ -106,15 +110,15 @@ test)
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir build/asan -j"$jobs" --output-on-failure -LE benchmark || status=1
     log "fuzzing (libFuzzer + ASan/UBSan, clang)"
-    fuzz "${CLIPHUD_FUZZ_SECONDS:-40}" || status=1
+    fuzz "${CLIPHUD_FUZZ_SECONDS:-40}" "${CLIPHUD_FUZZ_SEED:-1}" || status=1
     exit $status
     ;;
 fuzz)
     install_missing
-    fuzz "${2:-300}"
+    fuzz "${2:-300}" "${CLIPHUD_FUZZ_SEED:-0}"
     ;;
 *)
-    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//' >&2
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//' >&2
     exit 2
     ;;
 esac

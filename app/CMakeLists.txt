@@ -31,7 +31,6 @@ add_library(cliphud_appcore STATIC
     io/video_file.cpp
     tracking/feed_line.cpp
     tracking/feed_reader.cpp
-    tracking/printable.cpp
     tracking/rate_limit.cpp
     tracking/scene_tracks.cpp
     tracking/track_json.cpp

@@ -1,7 +1,10 @@
 #pragma once
 // The process exit codes every subcommand uses, and the errors that map onto them.
 
+#include "render/printable.h"
+
 #include <stdexcept>
+#include <string>
 
 namespace cliphud {
 
@@ -16,10 +19,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// An input file that cannot be used; the message starts with the file's name.
+// An input file that cannot be used; the message starts with the file's name. It is always
+// one line: control bytes quoted from the file are escaped here, whoever built the message.
 class BadInputError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit BadInputError(const std::string& message)
+        : std::runtime_error(escapeControlBytes(message)) {}
 };
 
 // Writing an output failed (disk full, no permission); nothing partial is left behind.

@@ -1,5 +1,7 @@
 #include "render/log.h"
 
+#include "render/printable.h"
+
 #include <cstdio>
 #include <mutex>
 
@@ -39,11 +41,13 @@ void setLogSink(LogSink sink) {
 }
 
 void logMessage(LogLevel level, std::string_view message) {
+    // One message, one line, whatever a file or the feed put into it.
+    std::string line = escapeControlBytes(message);
     std::lock_guard<std::mutex> lock(gLogMutex);
     if (gSink) {
-        gSink(level, message);
+        gSink(level, line);
     } else {
-        defaultSink(level, message);
+        defaultSink(level, line);
     }
 }
 

@@ -1,5 +1,7 @@
 #include "render/settings.h"
 
+#include "render/printable.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -220,7 +222,7 @@ std::size_t Settings::index(const std::string& key, SettingType expected) const 
             return i;
         }
     }
-    throw SettingError("unknown setting '" + key + "'");
+    throw SettingError("unknown setting '" + printable(key) + "'");
 }
 
 bool Settings::getBool(const std::string& key) const {
@@ -240,7 +242,7 @@ const std::string& Settings::getChoice(const std::string& key) const {
 double Settings::number(const std::string& key) const {
     const SettingSpec* spec = findSetting(key);
     if (spec == nullptr) {
-        throw SettingError("unknown setting '" + key + "'");
+        throw SettingError("unknown setting '" + printable(key) + "'");
     }
     return mValues[std::size_t(spec - settingSpecs().data())];
 }
@@ -248,7 +250,7 @@ double Settings::number(const std::string& key) const {
 void Settings::setNumber(const std::string& key, double value) {
     const SettingSpec* spec = findSetting(key);
     if (spec == nullptr) {
-        throw SettingError("unknown setting '" + key + "'");
+        throw SettingError("unknown setting '" + printable(key) + "'");
     }
     std::size_t i = std::size_t(spec - settingSpecs().data());
     if (spec->type == SettingType::Int || spec->type == SettingType::Float) {
@@ -267,7 +269,7 @@ void Settings::set(const std::string& key, const std::string& value) {
         for (const SettingSpec& s : settingSpecs()) {
             known += (known.empty() ? "" : ", ") + s.key;
         }
-        throw SettingError("unknown setting '" + key + "' (known: " + known + ")");
+        throw SettingError("unknown setting '" + printable(key) + "' (known: " + known + ")");
     }
     std::size_t i = std::size_t(spec - settingSpecs().data());
     double parsed = 0.0;
@@ -275,7 +277,7 @@ void Settings::set(const std::string& key, const std::string& value) {
     case SettingType::Bool: {
         bool b = false;
         if (!parseBool(value, b)) {
-            throw SettingError(key + ": expected true or false, got '" + value + "'");
+            throw SettingError(key + ": expected true or false, got '" + printable(value) + "'");
         }
         parsed = b ? 1.0 : 0.0;
         break;
@@ -295,14 +297,15 @@ void Settings::set(const std::string& key, const std::string& value) {
             for (const std::string& c : spec->choices) {
                 accepted += " " + c;
             }
-            throw SettingError(key + ": expected " + accepted + ", got '" + value + "'");
+            throw SettingError(key + ": expected " + accepted + ", got '" + printable(value) + "'");
         }
         break;
     }
     case SettingType::Float:
         if (!parseNumber(value, parsed) || parsed < spec->minimum || parsed > spec->maximum) {
             throw SettingError(key + ": expected a number from " + formatNumber(spec->minimum) +
-                               " to " + formatNumber(spec->maximum) + ", got '" + value + "'");
+                               " to " + formatNumber(spec->maximum) + ", got '" + printable(value) +
+                               "'");
         }
         break;
     case SettingType::Choice: {
@@ -312,7 +315,8 @@ void Settings::set(const std::string& key, const std::string& value) {
             for (const std::string& c : spec->choices) {
                 accepted += (accepted.empty() ? "" : ", ") + c;
             }
-            throw SettingError(key + ": expected one of " + accepted + ", got '" + value + "'");
+            throw SettingError(key + ": expected one of " + accepted + ", got '" +
+                               printable(value) + "'");
         }
         parsed = double(it - spec->choices.begin());
         break;
@@ -327,7 +331,7 @@ void Settings::set(const std::string& key, const std::string& value) {
 void Settings::assign(const std::string& keyEqualsValue) {
     auto eq = keyEqualsValue.find('=');
     if (eq == std::string::npos || eq == 0) {
-        throw SettingError("expected KEY=VALUE, got '" + keyEqualsValue + "'");
+        throw SettingError("expected KEY=VALUE, got '" + printable(keyEqualsValue) + "'");
     }
     set(keyEqualsValue.substr(0, eq), keyEqualsValue.substr(eq + 1));
 }
@@ -335,7 +339,7 @@ void Settings::assign(const std::string& keyEqualsValue) {
 std::string Settings::text(const std::string& key) const {
     const SettingSpec* spec = findSetting(key);
     if (spec == nullptr) {
-        throw SettingError("unknown setting '" + key + "'");
+        throw SettingError("unknown setting '" + printable(key) + "'");
     }
     double v = mValues[std::size_t(spec - settingSpecs().data())];
     switch (spec->type) {

@@ -5,6 +5,7 @@
 #include "render/path/default_drive.h"
 #include "render/path/path_events.h"
 #include "render/path/scene_camera_path.h"
+#include "render/printable.h"
 #include "render/settings.h"
 
 #include <nlohmann/json.hpp>
@@ -269,7 +270,9 @@ CameraPath parsePathJson(const std::string& text, const std::string& name) {
     try {
         return parsePath(root);
     } catch (const FieldError& e) {
-        throw BadInputError(name + ": " + (e.field.empty() ? "" : e.field + ": ") + e.problem);
+        // Fields are built from the file's own keys, which may hold any bytes.
+        throw BadInputError(name + ": " + (e.field.empty() ? "" : printable(e.field, 160) + ": ") +
+                            e.problem);
     }
 }
 

@@ -1,6 +1,7 @@
 #include "app/tracking/feed_line.h"
 
 #include "app/tracking/track_json.h"
+#include "render/printable.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,8 +27,8 @@ FeedLine parseFeedLine(std::string_view line) {
         std::string what = e.what();
         std::size_t close = what.find("] ");
         out.kind = FeedLine::Kind::Error;
-        out.error =
-            "not valid JSON: " + (close == std::string::npos ? what : what.substr(close + 2));
+        out.error = "not valid JSON: " +
+                    printable(close == std::string::npos ? what : what.substr(close + 2), 300);
         return out;
     }
     if (!doc.is_object()) {

@@ -1,6 +1,6 @@
 #include "app/tracking/scene_tracks.h"
 
-#include "app/tracking/printable.h"
+#include "render/printable.h"
 
 #include <map>
 

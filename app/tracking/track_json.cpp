@@ -1,6 +1,6 @@
 #include "app/tracking/track_json.h"
 
-#include "app/tracking/printable.h"
+#include "render/printable.h"
 
 #include <nlohmann/json.hpp>
 

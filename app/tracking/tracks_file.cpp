@@ -2,7 +2,7 @@
 
 #include "app/exit_codes.h"
 #include "app/io/file_bytes.h"
-#include "app/tracking/printable.h"
+#include "render/printable.h"
 #include "app/tracking/track_json.h"
 
 #include <nlohmann/json.hpp>

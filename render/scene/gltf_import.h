@@ -22,15 +22,19 @@
 #include "render/scene/scene.h"
 
 #include <functional>
+#include "render/printable.h"
+
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace cliphud {
 
+// A scene that cannot be loaded; one line naming the file (control bytes escaped here).
 class SceneError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit SceneError(const std::string& message)
+        : std::runtime_error(escapeControlBytes(message)) {}
 };
 
 // Reads the resource at `uri` (already resolved against the scene's folder) into `bytes`;

@@ -126,6 +126,11 @@ TEST(PathFile, BadFieldsAreNamedInOneLine) {
          "p.json: period: expected at least the keys' duration"},
         {R"({"keys": [)" + key0 + R"(], "speed": 0})", "p.json: speed: expected a playback speed"},
         {R"({"keys": [)" + key0 + R"(], "version": 2})", "p.json: version: expected 1"},
+        // Found by fuzz_path_file: a key holding a line break split the message in two.
+        {R"({"k\nx": [{"lye": [1, 2]}]})", "p.json: k\\x0ax: unknown field"},
+        {R"({"keys": [)" + key0 + R"(], "events": [{"t": 1, "set": {"ssr.method": "a\u001bb"}}]})",
+         "p.json: events[0].set.ssr.method: expected one of linear, refine, dda, hiz, planar, got "
+         "'a\\x1bb'"},
     };
     for (const Case& c : cases) {
         try {
@@ -134,7 +139,9 @@ TEST(PathFile, BadFieldsAreNamedInOneLine) {
         } catch (const BadInputError& e) {
             std::string what = e.what();
             EXPECT_EQ(what.rfind(c.message, 0), 0u) << what;
-            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+            for (char ch : what) {
+                EXPECT_GE(static_cast<unsigned char>(ch), 0x20) << "control byte in: " << what;
+            }
         }
     }
 }

@@ -46,6 +46,9 @@ TEST(Settings, RejectsWithAMessageNamingKeyAndAcceptedValues) {
         {"ssr.maxSteps=", "ssr.maxSteps"},
         {"=3", "KEY=VALUE"},
         {"ssr.maxSteps", "KEY=VALUE"},
+        // Text quoted back stays on one line, whatever bytes the user sent.
+        {"ssr.no\npe=1", "unknown setting 'ssr.no\\x0ape'"},
+        {"ssr.method=a\rb", "got 'a\\x0db'"},
     };
     for (const Case& c : cases) {
         try {
