@@ -28,6 +28,11 @@ if(CLIPHUD_SANITIZE)
     target_link_options(keep_libraries_loaded PRIVATE -fno-sanitize=all)
 endif()
 
+# Preloaded by tests/app/missing_pieces_test.cpp to make a shared library look uninstalled.
+add_library(hide_library SHARED support/hide_library.c)
+target_compile_options(hide_library PRIVATE -fno-sanitize=all)
+target_link_options(hide_library PRIVATE -fno-sanitize=all)
+
 # Tests mirror the rooms: overlay (no GL), render (headless EGL), app (CLI and viewer end to end).
 add_subdirectory(overlay)
 add_subdirectory(render)

@@ -141,7 +141,7 @@ int runBench(const std::vector<std::string>& args) {
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);
     if (ec) {
-        throw BadInputError(outDir + ": cannot create the output folder (" + ec.message() + ")");
+        throw OutputError(outDir + ": cannot create the output folder: " + ec.message());
     }
     Settings base;
     applySettingOverrides(base, cl.values("set"));
@@ -150,7 +150,7 @@ int runBench(const std::vector<std::string>& args) {
         const std::string images = outDir + "/images";
         std::filesystem::create_directories(images, ec);
         if (ec) {
-            throw BadInputError(images + ": cannot create the folder (" + ec.message() + ")");
+            throw OutputError(images + ": cannot create the output folder: " + ec.message());
         }
         bench.writeImagesTo(images);
     }

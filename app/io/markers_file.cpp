@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -39,11 +41,20 @@ std::string markersLine(int frame, double seconds, const std::vector<TrackedObje
     return line.dump();
 }
 
+namespace {
+
+// A stream does not keep errno; right after the failed write it still holds the system's reason.
+std::string failure() {
+    return std::strerror(errno != 0 ? errno : EIO);
+}
+
+} // namespace
+
 MarkersFile::MarkersFile(std::string path)
     : mPath(std::move(path)), mPartial(mPath + ".partial"),
       mOut(mPartial, std::ios::binary | std::ios::trunc) {
     if (!mOut) {
-        throw OutputError(mPath + ": cannot write the markers file");
+        throw OutputError(mPath + ": cannot write: " + failure());
     }
 }
 
@@ -58,21 +69,26 @@ void MarkersFile::write(int frame, double seconds, const std::vector<TrackedObje
                         const std::vector<PlacedMarker>& markers) {
     mOut << markersLine(frame, seconds, objects, markers) << '\n';
     if (!mOut) {
-        throw OutputError(mPath + ": write failed (disk full?)");
+        throw OutputError(mPath + ": cannot write: " + failure());
     }
 }
 
 void MarkersFile::finish() {
     mOut.flush();
-    const bool ok = bool(mOut);
+    bool ok = bool(mOut);
+    std::string why = ok ? "" : failure();
     mOut.close();
+    if (ok && !mOut) {
+        ok = false;
+        why = failure();
+    }
     std::error_code ec;
     if (ok) {
         std::filesystem::rename(mPartial, mPath, ec);
     }
     if (!ok || ec) {
         std::remove(mPartial.c_str());
-        throw OutputError(mPath + ": cannot write the markers file");
+        throw OutputError(mPath + ": cannot write: " + (ec ? ec.message() : why));
     }
     mFinished = true;
 }

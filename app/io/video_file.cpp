@@ -37,6 +37,9 @@ void encodeVideo(const std::string& ffmpeg, const std::filesystem::path& folder,
                                      "-nostdin",
                                      "-loglevel",
                                      "error",
+                                     // Without it ffmpeg exits 0 when the disk fills while it
+                                     // writes the trailer, leaving a cut file that looks done.
+                                     "-xerror",
                                      "-framerate",
                                      std::to_string(fps),
                                      "-i",

@@ -92,8 +92,9 @@ EglContext::EglContext(int width, int height, bool debug) : mNative(std::make_un
     // epoxy aborts the process when libEGL is missing; find out first and say so.
     void* lib = dlopen("libEGL.so.1", RTLD_LAZY | RTLD_LOCAL);
     if (lib == nullptr) {
+        const char* why = dlerror(); // may be null when a loader shim refused quietly
         throw PlatformError("cannot load libEGL.so.1 (install libegl1 and a GL driver): " +
-                            std::string(dlerror()));
+                            std::string(why ? why : "not found"));
     }
     dlclose(lib);
 
@@ -142,9 +143,13 @@ EglContext::EglContext(int width, int height, bool debug) : mNative(std::make_un
         }
     }
     if (mNative->context == EGL_NO_CONTEXT) {
-        if (failures.empty()) {
+        if (failures.empty() && (clientExts == nullptr || *clientExts == '\0')) {
+            // glvnd's libEGL is there but no vendor library answered.
+            failures = "libEGL found no GL driver (install one: libegl-mesa0 for Mesa, or the "
+                       "GPU vendor's)";
+        } else if (failures.empty()) {
             failures = "no EGL platform without a window system (client extensions: " +
-                       std::string(clientExts ? clientExts : "none") + ")";
+                       std::string(clientExts) + ")";
         }
         throw PlatformError("no headless OpenGL 4.5 context: " + failures);
     }

@@ -8,6 +8,7 @@
 #include "render/gl/debug_output.h"
 #include "render/log.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -17,7 +18,9 @@ namespace {
 std::string gLastGlfwError;
 
 void onGlfwError(int code, const char* text) {
-    gLastGlfwError = std::string(text ? text : "") + " (GLFW error 0x" + std::to_string(code) + ")";
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%05x", unsigned(code)); // as glfw3.h writes them
+    gLastGlfwError = std::string(text ? text : "") + " (GLFW error " + hex + ")";
     logMessage(LogLevel::Debug, "GLFW: " + gLastGlfwError);
 }
 

@@ -3,6 +3,7 @@ add_executable(test_app
     bench_metrics_test.cpp
     cli_test.cpp
     hud_render_test.cpp
+    missing_pieces_test.cpp
     command_line_test.cpp
     path_file_test.cpp
     path_render_test.cpp
@@ -11,7 +12,8 @@ add_executable(test_app
     viewer_smoke_test.cpp
 )
 target_link_libraries(test_app PRIVATE cliphud_test_support cliphud_viewer GTest::gtest_main)
-add_dependencies(test_app cliphud)
+add_dependencies(test_app cliphud hide_library)
+target_compile_definitions(test_app PRIVATE CLIPHUD_HIDE_LIBRARY_SO="$<TARGET_FILE:hide_library>")
 cliphud_warnings(test_app)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
 
