@@ -142,28 +142,39 @@ TEST(MissingPieces, OutputFolderThatCannotBeCreated) {
     expectOneLine(r);
 }
 
-// Runs `cliphud args` with `full` on a tmpfs of `kib` KiB in a private mount namespace, then
-// copies what it left there to `copy` (the tmpfs goes with the namespace).
-CommandResult runOnSmallDisk(const std::string& full, int kib, const std::string& args,
-                             const std::string& copy) {
-    std::string script = "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs " + full +
-                         " || exit 99; " + std::string(CLIPHUD_EXE) + " " + args +
-                         "; rc=$?; cp -a " + full + "/. " + copy + "/; exit $rc";
-    return runShell(kNoDisplay + " unshare --user --map-root-user --mount sh -c '" + script + "'");
+// A disk of a few KiB: a tmpfs mounted at `full` in a private mount namespace (user
+// namespaces let a test do that without root). What cliphud leaves on it is copied to `copy`,
+// since the tmpfs goes with the namespace.
+struct SmallDisk {
+    explicit SmallDisk(const std::string& name)
+        : dir(freshDir(name)), full(dir + "/disk"), copy(dir + "/left") {
+        fs::create_directories(full);
+        fs::create_directories(copy);
+    }
+    // Exit code 99: the namespace or the mount was refused.
+    CommandResult run(int kib, const std::string& args) const {
+        std::string script = "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs " + full +
+                             " || exit 99; " + std::string(CLIPHUD_EXE) + " " + args +
+                             "; rc=$?; cp -a " + full + "/. " + copy + "/; exit $rc";
+        return runShell(kNoDisplay + " unshare --user --map-root-user --mount sh -c '" + script +
+                        "'");
+    }
+    std::string dir, full, copy;
+};
+
+std::string frameName(int i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/frame_%05d.png", i);
+    return name;
 }
 
 TEST(MissingPieces, FullDiskWhileWritingFrames) {
-    std::string dir = freshDir("full_disk");
-    std::string full = dir + "/disk";
-    std::string copy = dir + "/left";
-    fs::create_directories(full);
-    fs::create_directories(copy);
+    SmallDisk disk("full_disk");
+    const std::string& full = disk.full;
     // 320x180 frames of the drive are about 48 KB each: the disk fills after a few.
-    CommandResult r = runOnSmallDisk(full, 200,
-                                     "render --size 320x180 --path default --frames 40 --out " +
-                                         full + "/frames --markers " + full +
-                                         "/markers.jsonl --stats " + full + "/stats.json",
-                                     copy);
+    CommandResult r = disk.run(200, "render --size 320x180 --path default --frames 40 --out " +
+                                        full + "/frames --markers " + full +
+                                        "/markers.jsonl --stats " + full + "/stats.json");
     if (r.exitCode == 99) {
         GTEST_SKIP() << "cannot mount a small tmpfs here (no user namespaces): " << r.err;
     }
@@ -174,10 +185,9 @@ TEST(MissingPieces, FullDiskWhileWritingFrames) {
 
     // What is left is only what was finished: whole frames 0..k-1, no partial file, and no
     // markers or stats file (they are complete only at the end).
-    std::set<std::string> left = filesIn(copy);
+    std::set<std::string> left = filesIn(disk.copy);
     int frames = 0;
-    while (left.count("frames/frame_" + std::string(5 - std::to_string(frames).size(), '0') +
-                      std::to_string(frames) + ".png")) {
+    while (left.count(frameName(frames))) {
         ++frames;
     }
     EXPECT_GT(frames, 0);
@@ -188,9 +198,7 @@ TEST(MissingPieces, FullDiskWhileWritingFrames) {
     }
     EXPECT_EQ(left.size(), std::size_t(frames) + 1) << "frames are numbered without gaps";
     for (int i = 0; i < frames; ++i) {
-        char name[64];
-        std::snprintf(name, sizeof name, "/frames/frame_%05d.png", i);
-        Image image = readPng(copy + name); // throws on a truncated file
+        Image image = readPng(disk.copy + "/" + frameName(i)); // throws on a truncated file
         EXPECT_EQ(image.width, 320);
         EXPECT_EQ(image.height, 180);
     }
@@ -200,23 +208,17 @@ TEST(MissingPieces, FullDiskWhileWritingAVideo) {
     if (runShell("command -v ffmpeg").exitCode != 0) {
         GTEST_SKIP() << "ffmpeg is not installed (cliphud says so; Cli tests cover that)";
     }
-    std::string dir = freshDir("full_disk_video");
-    std::string full = dir + "/disk";
-    std::string copy = dir + "/left";
-    fs::create_directories(full);
-    fs::create_directories(copy);
+    SmallDisk disk("full_disk_video");
     // The 90-frame video is about 50 KB.
-    CommandResult r = runOnSmallDisk(full, 24,
-                                     "render --size 320x180 --path default --frames 90 --out " +
-                                         dir + "/frames --video " + full + "/drive.mp4",
-                                     copy);
+    CommandResult r = disk.run(24, "render --size 320x180 --path default --frames 90 --out " +
+                                       disk.dir + "/frames --video " + disk.full + "/drive.mp4");
     if (r.exitCode == 99) {
         GTEST_SKIP() << "cannot mount a small tmpfs here (no user namespaces): " << r.err;
     }
     EXPECT_EQ(r.exitCode, 1) << r.err;
     std::string last = lastLine(r.err);
-    EXPECT_NE(last.find(full + "/drive.mp4"), std::string::npos) << last;
-    EXPECT_TRUE(filesIn(copy).empty()) << "no video, complete or partial, is left";
+    EXPECT_NE(last.find(disk.full + "/drive.mp4"), std::string::npos) << last;
+    EXPECT_TRUE(filesIn(disk.copy).empty()) << "no video, complete or partial, is left";
 }
 
 } // namespace

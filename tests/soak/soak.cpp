@@ -1,8 +1,10 @@
 // cliphud_soak: the built-in road scene rendered headless for N frames on the built-in drive
-// (looped), with SSR and the HUD overlay on, as `cliphud render` draws them. Checks that
-// OpenGL reports no error in any frame and that, after warm-up, neither resident memory (from
-// /proc/self/statm) nor live GL objects grow. Exit 0 when all held, 1 otherwise, with one line
-// saying what grew.
+// (looped), with SSR and the HUD overlay on, as `cliphud render` draws them, and a live feed
+// (the same UDP reader as `--feed udp:PORT`) receiving updates from a sender every frame:
+// vehicles moving, one id removed and re-created every 25 frames, a malformed line every 500.
+// Checks that OpenGL reports no error in any frame, that the feed's updates arrived, and that,
+// after warm-up, neither resident memory (from /proc/self/statm) nor live GL objects grow.
+// Exit 0 when all held, 1 otherwise, with one line saying what failed.
 //
 //   cliphud_soak [--frames N] [--warmup W] [--size WxH] [--rss-slack-mib M] [--inject-leak]
 //
@@ -16,7 +18,7 @@
 
 #include "app/commands/hud_hook.h"
 #include "app/platform/egl_context.h"
-#include "app/tracking/scene_tracks.h"
+#include "app/tracking/tracking_sources.h"
 #include "render/path/default_drive.h"
 #include "render/path/path_playback.h"
 #include "render/renderer.h"
@@ -24,11 +26,13 @@
 #include "render/scene/default_scene.h"
 #include "render/scene/gpu_scene.h"
 #include "render/settings.h"
+#include "tests/support/udp_sender.h"
 
 #include <epoxy/gl.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -70,6 +74,40 @@ std::array<int, 3> liveObjects() {
         live[2] += glIsFramebuffer(n) ? 1 : 0;
     }
     return live;
+}
+
+// What another program would send on the feed: kFeedObjects vehicles on circles around the
+// road, one of them removed and re-created every 25 frames, and now and then a broken line.
+// What another program would send on the feed: kFeedObjects vehicles on circles around the
+// road, one of them removed and re-created every 25 frames, and now and then a broken line.
+constexpr int kFeedObjects = 8;
+
+void sendFeedFrame(cliphud::test::UdpSender& udp, int frame) {
+    std::string datagram;
+    char line[256];
+    for (int k = 0; k < kFeedObjects; ++k) {
+        double a = 0.02 * frame + k;
+        std::snprintf(line, sizeof line,
+                      "{\"id\": \"feed-%d\", \"kind\": \"vehicle\", \"position\": "
+                      "[%.3f, 0.8, %.3f]}\n",
+                      k, 6.0 * std::cos(a), -20.0 - 15.0 * std::sin(a));
+        datagram += line;
+    }
+    if (frame % 25 == 0) {
+        std::snprintf(line, sizeof line, "{\"id\": \"feed-%d\", \"remove\": true}\n",
+                      (frame / 25) % kFeedObjects);
+        datagram += line;
+    }
+    if (frame % 500 == 0) {
+        datagram += "{\"id\": \"feed-0\", \"position\": [1, 2]}\n";
+    }
+    // Loopback UDP can drop under load; the check at the end only needs most to arrive.
+    udp.send(datagram);
+}
+
+int feedObjectsIn(const std::vector<TrackedObject>& objects) {
+    return int(std::count_if(objects.begin(), objects.end(),
+                             [](const TrackedObject& o) { return o.id.rfind("feed-", 0) == 0; }));
 }
 
 int parsePositive(const char* option, const char* text) {
@@ -134,6 +172,11 @@ int main(int argc, char** argv) {
     PathPlayback path(drive);
     Camera lens = defaultCamera(scene);
     const double fps = 30.0;
+    FeedSpec feedSpec;
+    feedSpec.source = FeedSpec::Source::Udp; // port 0: any free one
+    TrackingSources tracking(scene, std::nullopt, feedSpec);
+    cliphud::test::UdpSender sender(tracking.feed()->port());
+    int framesWithFeedObjects = 0;
 
     double baseRss = 0.0;
     std::array<int, 3> baseLive{};
@@ -146,7 +189,9 @@ int main(int argc, char** argv) {
         frame.settings = &settings;
         frame.sceneSeconds = double(i) / fps;
         animateScene(scene, float(frame.sceneSeconds));
-        std::vector<TrackedObject> tracked = sceneTrackedObjects(scene);
+        sendFeedFrame(sender, i);
+        const std::vector<TrackedObject>& tracked = tracking.update(scene);
+        framesWithFeedObjects += feedObjectsIn(tracked) > 0 ? 1 : 0;
         path.seek(path.evaluator().start() + double(i) / fps);
         path.applyEvents(settings);
         frame.camera = path.pose().camera(lens);
@@ -178,6 +223,15 @@ int main(int argc, char** argv) {
     std::printf("cliphud_soak: after %d frames: %.1f MiB resident (peak %.1f), live textures %d, "
                 "buffers %d, framebuffers %d\n",
                 frames, rss, peakRss, live[0], live[1], live[2]);
+    std::printf("cliphud_soak: feed: %zu lines read, %zu malformed, feed objects on %d of %d "
+                "frames\n",
+                tracking.feed()->lines(), tracking.feed()->malformed(), framesWithFeedObjects,
+                frames);
+    // The reader thread runs beside the frame loop, so the first frames may see nothing yet.
+    if (tracking.feed()->lines() < std::size_t(frames) || framesWithFeedObjects < frames / 2) {
+        std::fprintf(stderr, "cliphud_soak: the live feed's updates did not arrive\n");
+        return 1;
+    }
     const char* kinds[3] = {"textures", "buffers", "framebuffers"};
     for (int k = 0; k < 3; ++k) {
         if (live[k] > baseLive[k]) {

@@ -9,13 +9,11 @@
 #include "render/log.h"
 #include "render/scene/animation.h"
 #include "render/scene/default_scene.h"
+#include "tests/support/udp_sender.h"
 
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
 #include <fcntl.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -72,24 +70,7 @@ void writeAll(int fd, const std::string& text) {
     }
 }
 
-class UdpSender {
-public:
-    explicit UdpSender(int port) : mFd(socket(AF_INET, SOCK_DGRAM, 0)) {
-        mTo.sin_family = AF_INET;
-        mTo.sin_port = htons(std::uint16_t(port));
-        mTo.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    }
-    ~UdpSender() { close(mFd); }
-    void send(const std::string& datagram) {
-        ASSERT_EQ(sendto(mFd, datagram.data(), datagram.size(), 0,
-                         reinterpret_cast<const sockaddr*>(&mTo), sizeof mTo),
-                  ssize_t(datagram.size()));
-    }
-
-private:
-    int mFd;
-    sockaddr_in mTo{};
-};
+using test::UdpSender;
 
 TEST(FeedSpec, ParsesStdinAndUdpPorts) {
     EXPECT_EQ(parseFeedSpec("stdin").source, FeedSpec::Source::Stream);
@@ -226,24 +207,25 @@ TEST(FeedReader, UdpDatagramsChangeTheRegistry) {
         return sources.registry().find(id) != nullptr;
     };
 
-    sender.send(R"({"id": "truck", "kind": "vehicle", "position": [3, 0, -60]})");
+    ASSERT_TRUE(sender.send(R"({"id": "truck", "kind": "vehicle", "position": [3, 0, -60]})"));
     ASSERT_TRUE(waitFor([&] { return has("truck"); }));
     EXPECT_EQ(sources.registry().find("truck")->position, glm::vec3(3, 0, -60));
 
     // Several lines in one datagram, then a move and a removal.
-    sender.send("{\"id\": \"a\", \"position\": [0, 0, 0]}\n{\"id\": \"b\", \"position\": [1, 1, "
-                "1]}\n");
+    ASSERT_TRUE(sender.send(
+        "{\"id\": \"a\", \"position\": [0, 0, 0]}\n{\"id\": \"b\", \"position\": [1, 1, "
+        "1]}\n"));
     ASSERT_TRUE(waitFor([&] { return has("a") && has("b"); }));
-    sender.send("garbage");
-    sender.send(R"({"id": "truck", "position": [3, 0, -70]})");
+    ASSERT_TRUE(sender.send("garbage"));
+    ASSERT_TRUE(sender.send(R"({"id": "truck", "position": [3, 0, -70]})"));
     ASSERT_TRUE(waitFor([&] {
         sources.update(scene);
         return sources.registry().find("truck")->position.z == -70.0f;
     }));
-    sender.send(R"({"id": "truck", "remove": true})");
+    ASSERT_TRUE(sender.send(R"({"id": "truck", "remove": true})"));
     ASSERT_TRUE(waitFor([&] { return !has("truck"); }));
     // A new id without a position is found by the registry, not the parser; also reported.
-    sender.send(R"({"id": "nowhere", "label": "x"})");
+    ASSERT_TRUE(sender.send(R"({"id": "nowhere", "label": "x"})"));
     ASSERT_TRUE(waitFor([&] {
         sources.update(scene);
         return log.count("new object needs a position") == 1;

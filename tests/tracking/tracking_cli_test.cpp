@@ -3,6 +3,7 @@
 // error; a feed on standard input that ends at once does not end the render.
 
 #include "tests/support/run_command.h"
+#include "tests/support/udp_sender.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -109,15 +110,12 @@ TEST(TrackingCli, UdpFeedFromAnotherProcessMovesAMarkerInRender) {
 
     std::atomic<bool> done{false};
     std::thread sender([&] {
-        int fd = socket(AF_INET, SOCK_DGRAM, 0);
+        UdpSender udp(port);
         for (int k = 0; !done.load(); ++k) {
-            std::string line = "{\"id\": \"probe\", \"kind\": \"drone\", \"position\": [0, 2, " +
-                               std::to_string(-20.0 - 0.5 * (k % 200)) + "]}\n";
-            sendto(fd, line.data(), line.size(), 0, reinterpret_cast<const sockaddr*>(&addr),
-                   sizeof addr);
+            udp.send("{\"id\": \"probe\", \"kind\": \"drone\", \"position\": [0, 2, " +
+                     std::to_string(-20.0 - 0.5 * (k % 200)) + "]}\n");
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
-        close(fd);
     });
     std::string dir = freshDir("tracking_cli_udp");
     CommandResult r = runCliphud("render --out " + dir + " --size 32x18 --frames 300 --feed udp:" +
