@@ -110,7 +110,7 @@ int runBench(const std::vector<std::string>& args) {
         "and setting against the exact planar reference on the built-in road scene.",
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
-         {"only", "TEXT", "run only configurations whose name contains TEXT"},
+         {"only", "TEXT", "run only configurations whose name contains TEXT (repeatable: any)"},
          {"set", "KEY=VALUE", "start every row from this setting (repeatable)"},
          {"out", "DIR", "where ssr.csv, ssr.md, ssr.gp and ssr.png go (default out/bench-ssr)"},
          {"images", "", "also write each row's last frame, reference and error to DIR/images"},
@@ -127,16 +127,24 @@ int runBench(const std::vector<std::string>& args) {
     }
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);
-    std::string only = cl.valueOr("only", "");
+    const std::vector<std::string> only = cl.values("only");
     const std::string outDir = cl.valueOr("out", "out/bench-ssr");
     std::vector<SsrBenchConfig> configs;
     for (const SsrBenchConfig& c : ssrBenchGrid()) {
-        if (only.empty() || c.name.find(only) != std::string::npos) {
+        bool wanted = only.empty();
+        for (const std::string& text : only) {
+            wanted = wanted || c.name.find(text) != std::string::npos;
+        }
+        if (wanted) {
             configs.push_back(c);
         }
     }
     if (configs.empty()) {
-        throw UsageError("cliphud bench: --only '" + only + "' matches no configuration");
+        std::string texts;
+        for (const std::string& text : only) {
+            texts += (texts.empty() ? "'" : ", '") + text + "'";
+        }
+        throw UsageError("cliphud bench: --only " + texts + " matches no configuration");
     }
     std::error_code ec;
     std::filesystem::create_directories(outDir, ec);

@@ -262,6 +262,19 @@ TEST(Cli, BenchSsrPlanarAgainstItselfIsExact) {
         << r.out;
 }
 
+TEST(Cli, BenchSsrOnlyIsRepeatableAndKeepsRowsMatchingAny) {
+    std::string dir = freshDir("bench_only_two");
+    CommandResult r = runCliphud("bench ssr --size 96x54 --frames 4 --only planar --only "
+                                 "'hiz 64 thick 0.6, half' --out " +
+                                     dir,
+                                 kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
+    ASSERT_EQ(csv.size(), 3u) << readText(dir + "/ssr.csv");
+    EXPECT_EQ(csv[1].rfind("\"planar (reference)\",", 0), 0u) << csv[1];
+    EXPECT_EQ(csv[2].rfind("\"hiz 64 thick 0.6, half\",", 0), 0u) << csv[2];
+}
+
 TEST(Cli, BenchSsrRejectsAnOnlyThatMatchesNothing) {
     CommandResult r =
         runCliphud("bench ssr --only no-such-row --out " + freshDir("bench_none"), kNoDisplay);
