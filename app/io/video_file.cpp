@@ -32,13 +32,13 @@ void encodeVideo(const std::string& ffmpeg, const std::filesystem::path& folder,
     std::filesystem::path partial = video;
     partial.replace_extension(".partial" + video.extension().string());
     std::filesystem::path log = folder / "ffmpeg.log";
+    // -xerror: without it ffmpeg exits 0 when the disk fills while it writes the trailer,
+    // leaving a cut file that looks complete.
     std::vector<std::string> args = {ffmpeg,
                                      "-y",
                                      "-nostdin",
                                      "-loglevel",
                                      "error",
-                                     // Without it ffmpeg exits 0 when the disk fills while it
-                                     // writes the trailer, leaving a cut file that looks done.
                                      "-xerror",
                                      "-framerate",
                                      std::to_string(fps),
