@@ -39,16 +39,21 @@ double number(const Json& j, const std::string& field, const char* expected = "a
     return j.get<double>();
 }
 
+// Positions beyond this are no place a camera can be (a float HUD loses metres at 1e8 m; the
+// spline's squared distances would leave double at 1e154): refused instead of played.
+constexpr double kMaxCoordinate = 1e12;
+
 template <int N> glm::vec<N, double> vector(const Json& j, const std::string& field) {
-    static const char* what =
-        N == 3 ? "expected an array of 3 numbers" : "expected an array of 4 numbers [x, y, z, w]";
+    static const char* what = N == 3 ? "expected an array of 3 numbers, each within +-1e12 m"
+                                     : "expected an array of 4 numbers [x, y, z, w]";
     if (!j.is_array() || j.size() != std::size_t(N)) {
         fail(field, what);
     }
     glm::vec<N, double> v(0.0);
     for (int i = 0; i < N; ++i) {
         const Json& c = j[std::size_t(i)];
-        if (!c.is_number() || !std::isfinite(c.get<double>())) {
+        if (!c.is_number() || !std::isfinite(c.get<double>()) ||
+            (N == 3 && !(std::abs(c.get<double>()) <= kMaxCoordinate))) {
             fail(field, what);
         }
         v[i] = c.get<double>();

@@ -43,20 +43,24 @@ bool samePoint(const glm::dvec3& a, const glm::dvec3& b) {
 
 glm::dvec3 centripetalCatmullRom(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2,
                                  const glm::dvec3& p3, double u) {
-    // Relative to p1: the differences are exact in double even at 1e7 m.
+    // Relative to p1: the differences are exact in double even at 1e7 m. Each knot interval
+    // comes from its own pair of neighbours: p3 - p2 taken as (p3 - p1) - (p2 - p1) cancels to
+    // zero when one key is many orders of magnitude farther out than the others (then d2 = 0
+    // and the tangent is NaN; found by fuzz_path_file with a key at 1e33 m).
     glm::dvec3 d = p2 - p1;
     if (samePoint(p1, p2)) {
         return p1;
     }
-    glm::dvec3 a = samePoint(p0, p1) ? -d : p0 - p1;    // p0 - p1
-    glm::dvec3 c = samePoint(p3, p2) ? d + d : p3 - p1; // p3 - p1
+    glm::dvec3 a = samePoint(p0, p1) ? -d : p0 - p1; // p0 - p1
+    glm::dvec3 e = samePoint(p3, p2) ? d : p3 - p2;  // p3 - p2
+    glm::dvec3 c = d + e;                            // p3 - p1
     double d0 = std::sqrt(glm::length(a));
     double d1 = std::sqrt(glm::length(d));
-    double d2 = std::sqrt(glm::length(c - d));
+    double d2 = std::sqrt(glm::length(e));
     // Tangents of the non-uniform Catmull-Rom with knot intervals d0, d1, d2, scaled to the
     // segment's own parameter.
     glm::dvec3 m1 = (-a / d0 - (d - a) / (d0 + d1) + d / d1) * d1;
-    glm::dvec3 m2 = ((d) / d1 - c / (d1 + d2) + (c - d) / d2) * d1;
+    glm::dvec3 m2 = (d / d1 - c / (d1 + d2) + e / d2) * d1;
     u = std::clamp(u, 0.0, 1.0);
     double u2 = u * u;
     double u3 = u2 * u;

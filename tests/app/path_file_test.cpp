@@ -94,6 +94,10 @@ TEST(PathFile, BadFieldsAreNamedInOneLine) {
          "p.json: keys[2].eye: expected an array of 3 numbers"},
         {R"({"keys": [{"t": 0, "eye": [0, "a", 0]}]})",
          "p.json: keys[0].eye: expected an array of 3 numbers"},
+        {R"({"keys": [{"t": 0, "eye": [0, 0, 1.2e33]}]})",
+         "p.json: keys[0].eye: expected an array of 3 numbers, each within +-1e12 m"},
+        {R"({"keys": [{"t": 0, "eye": [0, 0, 0], "target": [-1e13, 0, 0]}]})",
+         "p.json: keys[0].target: expected an array of 3 numbers, each within +-1e12 m"},
         {R"({"keys": [{"t": 2, "eye": [0, 0, 0]}, {"t": 1, "eye": [0, 0, 0]}]})",
          "p.json: keys[1].t: goes back in time"},
         {R"({"keys": [{"t": 0, "eye": [0, 0, 0], "orientation": [0, 0, 0]}]})",
@@ -154,7 +158,8 @@ TEST(PathFile, BadFileExitsWithCode3AndNamesTheField) {
              file);
     CommandResult r = runCliphud("render --path " + file + " --out " + dir + "/frames");
     EXPECT_EQ(r.exitCode, kExitBadInput);
-    EXPECT_EQ(r.err, "cliphud: error: " + file + ": keys[2].eye: expected an array of 3 numbers\n");
+    EXPECT_EQ(r.err, "cliphud: error: " + file +
+                         ": keys[2].eye: expected an array of 3 numbers, each within +-1e12 m\n");
     r = runCliphud("render --path " + dir + "/missing.json --out " + dir + "/frames");
     EXPECT_EQ(r.exitCode, kExitBadInput);
     EXPECT_NE(r.err.find("missing.json: cannot open"), std::string::npos) << r.err;

@@ -269,6 +269,22 @@ TEST(CameraPath, HugeCoordinatesStayPreciseAndSmooth) {
     EXPECT_LT(angleBetween(dir, {0, 0, -1}), 0.2);
 }
 
+TEST(CameraPath, OneKeyFarBeyondTheOthersStaysFinite) {
+    // Found by fuzz_path_file: a looping drive with one key moved to 1e33 m. p3 - p2 formed as
+    // (p3 - p1) - (p2 - p1) with p1 that far out cancelled to zero and made the tangent NaN.
+    // Path files now refuse coordinates past 1e12 m; the evaluator must not need that.
+    for (double far : {1e12, 1e33}) {
+        CameraPath p = sPath();
+        p.loop = true;
+        p.keys.push_back(key(8, {1.9, 4, far}, {1.6, 0.5, -50}));
+        PathEvaluator e(p);
+        Smoothness s = sample(e, e.start(), e.end(), 4000);
+        EXPECT_TRUE(s.finite) << far;
+        // Away from the far key the path is still the S: its keys are hit exactly.
+        EXPECT_LT(glm::length(e.at(2.0).eye - glm::dvec3(3, 2, -20)), 1e-9) << far;
+    }
+}
+
 TEST(CameraPath, CentripetalSplineDoesNotOvershootCloseKeys) {
     // Two keys close together between two far ones: uniform Catmull-Rom would loop here.
     CameraPath p;
