@@ -1,5 +1,7 @@
 #include "render/printable.h"
 
+#include <algorithm>
+
 namespace cliphud {
 namespace {
 
@@ -17,31 +19,22 @@ void appendEscaped(std::string& out, unsigned char c) {
 } // namespace
 
 std::string escapeControlBytes(std::string_view text) {
+    return printable(text, std::string::npos);
+}
+
+std::string printable(std::string_view text, std::size_t maxBytes) {
     std::string out;
-    out.reserve(text.size());
+    out.reserve(std::min(text.size(), maxBytes));
     for (char ch : text) {
+        if (out.size() >= maxBytes) {
+            out += "...";
+            break;
+        }
         unsigned char c = static_cast<unsigned char>(ch);
         if (isControl(c)) {
             appendEscaped(out, c);
         } else {
             out += ch;
-        }
-    }
-    return out;
-}
-
-std::string printable(std::string_view text, std::size_t maxBytes) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        if (out.size() >= maxBytes) {
-            out += "...";
-            break;
-        }
-        unsigned char c = static_cast<unsigned char>(text[i]);
-        if (isControl(c)) {
-            appendEscaped(out, c);
-        } else {
-            out += char(c);
         }
     }
     return out;

@@ -1,6 +1,7 @@
 #pragma once
 // Sends datagrams to 127.0.0.1:PORT, as another program feeding `cliphud --feed udp:PORT`
-// would. Header-only so the soak (no GoogleTest) can use it as well as the tests.
+// would, and finds a free port for it. Header-only so the soak (no GoogleTest) can use it as
+// well as the tests.
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -11,6 +12,25 @@
 #include <string>
 
 namespace cliphud::test {
+
+// A UDP socket bound to a free port of 127.0.0.1 (the port in `port`), or -1. Close it to hand
+// the port to cliphud, or keep it open to make the port busy.
+inline int bindFreeLoopbackPort(int& port) {
+    int fd = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t len = sizeof addr;
+    if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&addr), len) != 0 ||
+        getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
+        if (fd >= 0) {
+            close(fd);
+        }
+        return -1;
+    }
+    port = ntohs(addr.sin_port);
+    return fd;
+}
 
 class UdpSender {
 public:

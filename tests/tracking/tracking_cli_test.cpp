@@ -8,8 +8,6 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/socket.h>
-#include <netinet/in.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -98,15 +96,10 @@ TEST(TrackingCli, ViewerRunsWithATracksFileAndAStdinFeed) {
 // The "a marker moved from another process": this test process sends a moving object
 // over UDP while `cliphud render` runs, and the markers file shows it at changing distances.
 TEST(TrackingCli, UdpFeedFromAnotherProcessMovesAMarkerInRender) {
-    int probe = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof addr;
-    ASSERT_EQ(bind(probe, reinterpret_cast<sockaddr*>(&addr), len), 0);
-    ASSERT_EQ(getsockname(probe, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+    int port = 0;
+    int probe = bindFreeLoopbackPort(port);
+    ASSERT_GE(probe, 0);
     close(probe); // free again for cliphud to bind
-    const int port = ntohs(addr.sin_port);
 
     std::atomic<bool> done{false};
     std::thread sender([&] {
@@ -139,14 +132,10 @@ TEST(TrackingCli, UdpFeedFromAnotherProcessMovesAMarkerInRender) {
 }
 
 TEST(TrackingCli, BusyUdpPortIsARuntimeFailure) {
-    int fd = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in addr{};
-    addr.sin_family = AF_INET;
-    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t len = sizeof addr;
-    ASSERT_EQ(bind(fd, reinterpret_cast<sockaddr*>(&addr), len), 0);
-    ASSERT_EQ(getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len), 0);
-    std::string port = std::to_string(ntohs(addr.sin_port));
+    int busy = 0;
+    int fd = bindFreeLoopbackPort(busy); // held open: the port is taken
+    ASSERT_GE(fd, 0);
+    std::string port = std::to_string(busy);
     CommandResult r = runCliphud("render --out " + freshDir("tracking_cli_busy") +
                                      " --size 32x18 --feed udp:" + port,
                                  kNoDisplay);
