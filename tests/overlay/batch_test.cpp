@@ -90,6 +90,53 @@ TEST(Batch, MillionPointsMatchScalarForEveryInstructionSet) {
     }
 }
 
+// The kernel aligns its vector stores to screenX's cache line, recomputing an overlapping head
+// and tail chunk: every offset within a line, arrays at different offsets, and lengths around
+// the 16-point chunks and 1024-point blocks must still give each point its scalar result.
+TEST(Batch, MatchesScalarAtEveryOutputAlignment) {
+    ClipOptions o;
+    o.safeArea = {30, 10, 50, 70};
+    constexpr std::size_t kMaxN = 2100;
+    const std::vector<glm::vec3> in = hardInputs(kMaxN);
+    std::vector<ClipResult> scalar(kMaxN);
+    for (std::size_t i = 0; i < kMaxN; ++i) {
+        scalar[i] = projectAndClip(in[i], glUnit(), kFullHd, o);
+    }
+    // Room for kMaxN elements at any offset of up to 31 floats; the guard values must survive.
+    constexpr std::size_t kPad = 32;
+    constexpr float kGuard = -12345.0f;
+    for (BatchIsa isa : {BatchIsa::Baseline, BatchIsa::Avx2, BatchIsa::Avx512}) {
+        for (std::size_t n : {16u, 17u, 31u, 33u, 1023u, 1040u, 1049u, 2100u}) {
+            for (std::size_t offset = 0; offset < 16; ++offset) {
+                // screenX at `offset`, the others shifted further so some share its line offset
+                // and some do not.
+                const std::size_t offsets[] = {offset, offset,      offset + 3,
+                                               offset, offset + 16, (offset * 7) % 16};
+                std::vector<std::vector<float>> arrays(5, std::vector<float>(kMaxN + kPad, kGuard));
+                std::vector<std::uint8_t> flags(kMaxN + kPad, 0xee);
+                const ClipBatchOutput out{
+                    arrays[0].data() + offsets[0], arrays[1].data() + offsets[1],
+                    arrays[2].data() + offsets[2], arrays[3].data() + offsets[3],
+                    arrays[4].data() + offsets[4], flags.data() + offsets[5]};
+                projectAndClipBatch(in.data(), n, glUnit(), kFullHd, o, out, isa);
+                std::size_t mismatches = 0;
+                for (std::size_t i = 0; i < n; ++i) {
+                    mismatches += !identical(clipResultAt(out, i), scalar[i]);
+                }
+                EXPECT_EQ(mismatches, 0u)
+                    << "isa " << int(isa) << " n " << n << " offset " << offset;
+                for (std::size_t a = 0; a < 5; ++a) {
+                    EXPECT_EQ(arrays[a][offsets[a] + n], kGuard) << "array " << a << " overrun";
+                    if (offsets[a] > 0) {
+                        EXPECT_EQ(arrays[a][offsets[a] - 1], kGuard) << "array " << a;
+                    }
+                }
+                EXPECT_EQ(flags[offsets[5] + n], 0xee);
+            }
+        }
+    }
+}
+
 TEST(Batch, InstructionSetIsCappedAtWhatTheCpuHas) {
     const BatchIsa widest = batchIsa();
     EXPECT_NE(widest, BatchIsa::Automatic);
