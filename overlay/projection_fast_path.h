@@ -106,25 +106,16 @@ inline FastConstants prepareFast(const glm::mat4& viewProj, const KernelConstant
     return f;
 }
 
-// c ? a : b as a bit blend: GCC turns 1 / (c ? a : b) into two masked divisions otherwise.
-inline float selectBits(bool c, float a, float b) {
-    std::int32_t ia, ib;
-    std::memcpy(&ia, &a, sizeof ia);
-    std::memcpy(&ib, &b, sizeof ib);
-    const std::int32_t mask = c ? -1 : 0;
-    const std::int32_t blended = (ia & mask) | (ib & ~mask);
-    float r;
-    std::memcpy(&r, &blended, sizeof r);
-    return r;
-}
-
 // One point; flags gets kFlagNeedsExact where the float result must be replaced.
 inline void fastPoint(float px, float py, float pz, const FastConstants& k, float& screenX,
                       float& screenY, float& dirX, float& dirY, float& depth, std::int32_t& flags) {
-    const float x = k.m[0][0] * px + k.m[1][0] * py + k.m[2][0] * pz + k.m[3][0];
-    const float y = k.m[0][1] * px + k.m[1][1] * py + k.m[2][1] * pz + k.m[3][1];
-    const float z = k.m[0][2] * px + k.m[1][2] * py + k.m[2][2] * pz + k.m[3][2];
-    const float w = k.m[0][3] * px + k.m[1][3] * py + k.m[2][3] * pz + k.m[3][3];
+    // Summed pairwise: two dependent additions instead of three. The batch loop is bound by the
+    // latency of each point's longest dependency chain (how many points the core keeps in
+    // flight), not by its instruction count; the error bound below holds for any order.
+    const float x = (k.m[0][0] * px + k.m[1][0] * py) + (k.m[2][0] * pz + k.m[3][0]);
+    const float y = (k.m[0][1] * px + k.m[1][1] * py) + (k.m[2][1] * pz + k.m[3][1]);
+    const float z = (k.m[0][2] * px + k.m[1][2] * py) + (k.m[2][2] * pz + k.m[3][2]);
+    const float w = (k.m[0][3] * px + k.m[1][3] * py) + (k.m[2][3] * pz + k.m[3][3]);
     const float ax = std::fabs(px);
     const float ay = std::fabs(py);
     const float az = std::fabs(pz);
@@ -164,23 +155,29 @@ inline void fastPoint(float px, float py, float pz, const FastConstants& k, floa
     dirX = dx * inverseLength;
     dirY = dy * inverseLength;
 
-    // One division per point: an inside point needs 1 / w, an outside one 1 / |d| along the axis
-    // whose edge the ray from the safe centre meets (as borderPoint, which divides instead).
+    // An inside point needs 1 / w, an outside one 1 / |d| along the axis whose edge the ray from
+    // the safe centre meets (as borderPoint, which divides instead). All three are computed, each
+    // as soon as its operand is known, rather than one division of a value selected by the inside
+    // test and the axis: that put a division at the end of the longest chain and cost ~10% here.
+    // Both border candidates likewise; the selects come last.
+    const float inverseW = 1.0f / w;
+    const float inverseX = 1.0f / maxOf(adx, 0x1p-126f);
+    const float inverseY = 1.0f / maxOf(ady, 0x1p-126f);
     const float hitsX = k.extentX * ady;
     const float hitsY = k.extentY * adx;
     const bool onX = hitsX <= hitsY;
     const bool onY = hitsY <= hitsX;
-    const float inverse = 1.0f / selectBits(inside, w, maxOf(onX ? adx : ady, 0x1p-126f));
 
     const float edgeX = dx > 0.0f ? k.right : k.left;
     const float edgeY = dy > 0.0f ? k.bottom : k.top;
-    const float offset = (onX ? dy * k.extentX : dx * k.extentY) * inverse;
-    const float borderX = onX ? edgeX : clampTo(k.centreX + offset, k.left, k.right);
-    const float borderY = onY ? edgeY : clampTo(k.centreY + offset, k.top, k.bottom);
+    const float xAtY = clampTo(k.centreX + (dx * k.extentY) * inverseY, k.left, k.right);
+    const float yAtX = clampTo(k.centreY + (dy * k.extentX) * inverseX, k.top, k.bottom);
+    const float borderX = onX ? edgeX : xAtY;
+    const float borderY = onY ? edgeY : yAtX;
 
-    const float ndcX = clampTo(x * inverse, -k.insideX, k.insideX);
-    const float ndcY = clampTo(y * inverse, -k.insideY, k.insideY);
-    const float ndcZ = z * inverse;
+    const float ndcX = clampTo(x * inverseW, -k.insideX, k.insideX);
+    const float ndcY = clampTo(y * inverseW, -k.insideY, k.insideY);
+    const float ndcZ = z * inverseW;
     const float insideX = k.vx + (ndcX + 1.0f) * k.halfWidth;
     const float insideY = k.vy + (1.0f - ndcY) * k.halfHeight;
 
