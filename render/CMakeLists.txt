@@ -20,6 +20,7 @@ add_library(cliphud_render STATIC
     graph/target_pool.cpp
     graph/texture_desc.cpp
     passes/forward_pass.cpp
+    passes/hiz_pyramid.cpp
     passes/occlusion_pass.cpp
     path/camera_path.cpp
     path/default_drive.cpp

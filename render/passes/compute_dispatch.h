@@ -6,12 +6,17 @@
 
 namespace cliphud {
 
-// Dispatches over width x height with 8x8 groups, then a barrier for later fetches, image
-// loads and blits of what this pass stored.
-inline void dispatchOver(int width, int height) {
-    glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
+// Dispatches groupsX x groupsY work groups, then a barrier for later fetches, image loads and
+// blits of what the pass stored.
+inline void dispatchGroups(int groupsX, int groupsY) {
+    glDispatchCompute(GLuint(groupsX), GLuint(groupsY), 1);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                     GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+}
+
+// Dispatches over width x height with 8x8 groups (and the same barrier).
+inline void dispatchOver(int width, int height) {
+    dispatchGroups((width + 7) / 8, (height + 7) / 8);
 }
 
 // Unbinds texture and image units 0..count-1, so no later pass samples a stale target.

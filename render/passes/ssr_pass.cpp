@@ -37,8 +37,7 @@ SsrMethod ssrMethodFromSettings(const Settings& settings) {
 }
 
 SsrPass::SsrPass()
-    : mHiZ(gl::Program::compute("hiz_build.comp")),
-      mComposite(gl::Program::compute("ssr_composite.comp")),
+    : mComposite(gl::Program::compute("ssr_composite.comp")),
       mCopyDepth(gl::Program::compute("copy_depth.comp")) {
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);
@@ -112,31 +111,17 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
 
     ResourceId hiz = -1;
     if (traceNeeded && method == SsrMethod::HiZ) {
-        int levels = 1 + int(std::floor(std::log2(double(std::max(f.width, f.height)))));
+        const int levels = HiZPyramid::levelCount(f.width, f.height);
         graph.addPass("hiz-build", "ssr.method=hiz: closest-depth pyramid", [&](PassBuilder& b) {
             b.read(f.depth);
             hiz = b.create("hi-z pyramid", {GL_R32F, f.width, f.height, 1, levels});
             ResourceId depth = f.depth;
             ResourceId out = hiz;
-            const gl::Program* program = &mHiZ;
+            const HiZPyramid* builder = &mHiZ;
             const gl::Texture* historyDepth = useHistory ? &mHistoryDepth : nullptr;
             return [=](PassContext& ctx) {
-                program->use();
-                GLuint pyramid = ctx.texture(out);
-                int w = f.width;
-                int h = f.height;
-                for (int level = 0; level < levels; ++level) {
-                    GLuint source = level == 0
-                                        ? (historyDepth ? historyDepth->name() : ctx.texture(depth))
-                                        : pyramid;
-                    program->set("uSourceLevel", level - 1);
-                    glBindTextureUnit(0, source);
-                    glBindImageTexture(0, pyramid, level, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-                    dispatchOver(w, h);
-                    w = std::max(1, w / 2);
-                    h = std::max(1, h / 2);
-                }
-                unbindUnits(1);
+                builder->build(historyDepth ? historyDepth->name() : ctx.texture(depth),
+                               ctx.texture(out), f.width, f.height);
             };
         });
     }
@@ -150,7 +135,7 @@ ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& se
         }
         const gl::Texture* hc = useHistory ? &mHistoryColour : nullptr;
         const gl::Texture* hd = useHistory ? &mHistoryDepth : nullptr;
-        const int levels = 1 + int(std::floor(std::log2(double(std::max(f.width, f.height)))));
+        const int levels = HiZPyramid::levelCount(f.width, f.height);
         struct Params {
             int maxSteps;
             float stepSize, stride, thickness, maxDistance, edgeFade, facingFade, cutoff, jitter;

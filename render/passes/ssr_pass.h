@@ -17,6 +17,7 @@
 #include "render/gl/texture.h"
 #include "render/graph/frame_graph.h"
 #include "render/passes/forward_pass.h"
+#include "render/passes/hiz_pyramid.h"
 #include "render/settings.h"
 
 #include <map>
@@ -60,7 +61,7 @@ private:
 
     std::map<std::string, gl::Program> mPrograms; // ssr_trace.glsl variants, by their defines
     gl::VertexArrayHandle mEmptyVao;
-    gl::Program mHiZ;
+    HiZPyramid mHiZ;
     gl::Program mComposite;
     gl::Program mCopyDepth;
     gl::Texture mHistoryColour;

@@ -1,0 +1,55 @@
+#include "render/passes/hiz_pyramid.h"
+
+#include "render/passes/compute_dispatch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cliphud {
+namespace {
+
+constexpr int kLevelsPerDispatch = 5; // kMaxLevels in hiz_build.comp
+
+int levelExtent(int size, int level) {
+    for (int i = 0; i < level; ++i) {
+        size = std::max(1, size / 2);
+    }
+    return size;
+}
+
+} // namespace
+
+HiZPyramid::HiZPyramid() : mProgram(gl::Program::compute("hiz_build.comp")) {}
+
+int HiZPyramid::levelCount(int width, int height) {
+    return 1 + int(std::floor(std::log2(double(std::max({width, height, 1})))));
+}
+
+void HiZPyramid::build(GLuint depth, GLuint pyramid, int width, int height) const {
+    const int levels = levelCount(width, height);
+    mProgram.use();
+    int source = 0;
+    do {
+        const int count = std::min(kLevelsPerDispatch, levels - 1 - source);
+        const bool first = source == 0;
+        mProgram.set("uSourceLevel", first ? 0 : source);
+        mProgram.set("uSourceSize",
+                     glm::ivec2(levelExtent(width, source), levelExtent(height, source)));
+        mProgram.set("uLevels", std::max(count, 0));
+        mProgram.set("uCopySource", first ? 1 : 0);
+        glBindTextureUnit(0, first ? depth : pyramid);
+        glBindImageTexture(0, pyramid, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+        // Units of levels this dispatch does not build still need a valid image: the top one.
+        for (int k = 1; k <= kLevelsPerDispatch; ++k) {
+            const int level = source + std::min(k, std::max(count, 1));
+            glBindImageTexture(GLuint(k), pyramid, std::min(level, levels - 1), GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_R32F);
+        }
+        const int top = source + std::max(count, 0);
+        dispatchGroups(levelExtent(width, top), levelExtent(height, top));
+        source = top;
+    } while (source < levels - 1);
+    unbindUnits(kLevelsPerDispatch + 1);
+}
+
+} // namespace cliphud

@@ -1,0 +1,131 @@
+// The Hi-Z pyramid the trace walks: every level of it, at sizes whose levels go odd, thin or
+// clamp at 1, equals the pyramid built one level at a time by the mip rule (each texel the
+// closest of its 2x2, the last of an odd row or column taking the third), and every texel is
+// the closest depth of exactly the full-resolution rectangle the trace takes its cell to be.
+// Several sizes need more than one dispatch (more than five levels above level 0), so the hand
+// over from one dispatch to the next is checked too.
+
+#include "render/gl/texture.h"
+#include "render/passes/hiz_pyramid.h"
+#include "tests/support/gl_test.h"
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+namespace cliphud::test {
+namespace {
+
+class HiZPyramidTest : public GlTest {};
+
+struct Level {
+    int width = 0;
+    int height = 0;
+    std::vector<float> texels; // row-major, row 0 first
+    float at(int x, int y) const { return texels[std::size_t(y) * std::size_t(width) + x]; }
+};
+
+// The mip rule, one level from the one below, as the old one-dispatch-per-level build did it.
+Level halve(const Level& below) {
+    Level out;
+    out.width = std::max(1, below.width / 2);
+    out.height = std::max(1, below.height / 2);
+    out.texels.resize(std::size_t(out.width) * std::size_t(out.height));
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            int ex = (below.width & 1) && x == out.width - 1 ? 3 : 2;
+            int ey = (below.height & 1) && y == out.height - 1 ? 3 : 2;
+            float m = 1.0f;
+            for (int j = 0; j < ey; ++j) {
+                for (int i = 0; i < ex; ++i) {
+                    m = std::min(m, below.at(std::min(2 * x + i, below.width - 1),
+                                             std::min(2 * y + j, below.height - 1)));
+                }
+            }
+            out.texels[std::size_t(y) * std::size_t(out.width) + x] = m;
+        }
+    }
+    return out;
+}
+
+// The full-resolution pixels a level-k texel covers, as the trace's cells assume: 2^k a side,
+// the last of a row or column up to the border.
+float footprintMin(const Level& full, int k, int x, int y, int levelWidth, int levelHeight) {
+    int x0 = x << k, y0 = y << k;
+    int x1 = x == levelWidth - 1 ? full.width : (x + 1) << k;
+    int y1 = y == levelHeight - 1 ? full.height : (y + 1) << k;
+    float m = 1.0f;
+    for (int j = y0; j < y1; ++j) {
+        for (int i = x0; i < x1; ++i) {
+            m = std::min(m, full.at(i, j));
+        }
+    }
+    return m;
+}
+
+void checkSize(int width, int height) {
+    SCOPED_TRACE(testing::Message() << width << "x" << height);
+    std::mt19937 rng(unsigned(width * 7919 + height));
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Level full{width, height, {}};
+    for (int i = 0; i < width * height; ++i) {
+        // Some far plane (1.0) texels, as the sky writes, and a spread of nearer ones.
+        float u = unit(rng);
+        full.texels.push_back(u < 0.2f ? 1.0f : unit(rng));
+    }
+    gl::Texture depth(GL_DEPTH_COMPONENT32F, width, height);
+    glTextureSubImage2D(depth.name(), 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
+                        full.texels.data());
+    const int levels = HiZPyramid::levelCount(width, height);
+    gl::Texture pyramid(GL_R32F, width, height, 1, levels);
+    HiZPyramid().build(depth.name(), pyramid.name(), width, height);
+
+    Level expected = full;
+    for (int k = 0; k < levels; ++k) {
+        if (k > 0) {
+            expected = halve(expected);
+        }
+        std::vector<float> got(std::size_t(expected.width) * std::size_t(expected.height));
+        glGetTextureImage(pyramid.name(), k, GL_RED, GL_FLOAT, GLsizei(got.size() * sizeof(float)),
+                          got.data());
+        int wrong = 0;
+        int notFootprint = 0;
+        for (int y = 0; y < expected.height; ++y) {
+            for (int x = 0; x < expected.width; ++x) {
+                float g = got[std::size_t(y) * std::size_t(expected.width) + x];
+                wrong += g != expected.at(x, y);
+                notFootprint += g != footprintMin(full, k, x, y, expected.width, expected.height);
+            }
+        }
+        EXPECT_EQ(wrong, 0) << "level " << k << " (" << expected.width << "x" << expected.height
+                            << ") differs from the mip rule";
+        EXPECT_EQ(notFootprint, 0) << "level " << k << " is not the minimum of its cells";
+    }
+    EXPECT_EQ(expected.width, 1);
+    EXPECT_EQ(expected.height, 1);
+}
+
+TEST_F(HiZPyramidTest, OnePixel) {
+    checkSize(1, 1);
+}
+TEST_F(HiZPyramidTest, OneRowAndOneColumn) {
+    checkSize(37, 1);
+    checkSize(1, 70);
+}
+TEST_F(HiZPyramidTest, OddLevelsEverywhere) {
+    checkSize(97, 55);
+}
+TEST_F(HiZPyramidTest, HalfOf1080p) {
+    checkSize(960, 540);
+}
+TEST_F(HiZPyramidTest, Full1080p) {
+    checkSize(1920, 1080);
+}
+// Twelve levels: three dispatches, the last building one level; and a thin one that clamps.
+TEST_F(HiZPyramidTest, ThreeDispatches) {
+    checkSize(2049, 67);
+    checkSize(4097, 3);
+}
+
+} // namespace
+} // namespace cliphud::test
