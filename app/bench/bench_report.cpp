@@ -26,12 +26,22 @@ std::string shellQuote(const std::string& s) {
     return q + "'";
 }
 
+// "hiz-build=0.050;ssr-trace=0.100": each pass's median ms.
+std::string passList(const SsrBenchRow& r, const char* equals, const char* separator) {
+    std::string s;
+    for (const auto& [name, ms] : r.passMs) {
+        s += (s.empty() ? "" : separator) + name + equals + format("%.3f", ms);
+    }
+    return s;
+}
+
 } // namespace
 
 std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
     std::ostringstream out;
     out << "name,method,variant,steps,step_size,stride,thickness,ssr_ms,psnr_db,"
-           "psnr_on_screen_db,psnr_hits_db,ssim,mean_error,coverage,fetches_per_pixel,pareto\n";
+           "psnr_on_screen_db,psnr_hits_db,ssim,mean_error,coverage,fetches_per_pixel,pareto,"
+           "pass_ms\n";
     for (const SsrBenchRow& r : rows) {
         const SsrBenchConfig& c = r.config;
         out << '"' << c.name << "\"," << c.method << ',' << c.variant << ',' << c.steps << ','
@@ -40,7 +50,7 @@ std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
             << format("%.2f", r.psnrOnScreen) << ',' << format("%.2f", r.psnrHits) << ','
             << format("%.4f", r.ssim) << ',' << format("%.3f", r.meanError) << ','
             << format("%.4f", r.coverage) << ',' << format("%.1f", r.fetches) << ','
-            << (r.pareto ? 1 : 0) << '\n';
+            << (r.pareto ? 1 : 0) << ",\"" << passList(r, "=", ";") << "\"\n";
     }
     return out.str();
 }
@@ -64,6 +74,12 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
             << format("%.1f", r.psnrOnScreen) << " | " << format("%.1f", r.psnrHits) << " | "
             << format("%.3f", r.ssim) << " | " << format("%.0f%%", r.coverage * 100.0) << " | "
             << format("%.1f", r.fetches) << " | " << (r.pareto ? "yes" : "") << " |\n";
+    }
+    out << "\nWhere the time goes (median ms of each pass):\n\n"
+        << "| configuration | SSR ms | passes |\n|---|---|---|\n";
+    for (const SsrBenchRow& r : rows) {
+        out << "| " << r.config.name << " | " << format("%.3f", r.medianMs) << " | "
+            << passList(r, " ", ", ") << " |\n";
     }
     return out.str();
 }

@@ -345,6 +345,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     Renderer counter;
     const bool planar = config.method == "planar";
     std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
+    std::vector<std::pair<std::string, std::vector<double>>> passTimes;
     for (int f = 0; f < st.frames; ++f) {
         Readback rb{{"ssr reflection", {}}};
         Image img = st.render(renderer, timed, f, &rb);
@@ -353,14 +354,25 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
             st.render(counter, counting, f, &steps); // keeps its own history in step
         }
         double ms = 0.0;
+        std::vector<std::pair<std::string, double>> framePasses;
         for (const PassRecord& p : renderer.stats().passes) {
             if (!p.culled && isSsrPass(p.name) && p.milliseconds > 0.0) {
                 ms += p.milliseconds;
+                framePasses.emplace_back(p.name, p.milliseconds);
             }
         }
         mClock = renderer.stats().clock;
         if (f < st.warmup()) {
             continue; // shader compilation and the first history frame
+        }
+        for (const auto& [name, passMs] : framePasses) {
+            auto it = std::find_if(passTimes.begin(), passTimes.end(),
+                                   [&](const auto& e) { return e.first == name; });
+            if (it == passTimes.end()) {
+                passTimes.push_back({name, {}});
+                it = passTimes.end() - 1;
+            }
+            it->second.push_back(passMs);
         }
         const FrameReference& ref = st.reference(f);
         if (!st.imagesDir.empty() && f == st.frames - 1) {
@@ -422,6 +434,9 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     row.meanError = median(errors);
     row.coverage = median(coverages);
     row.fetches = median(fetches);
+    for (auto& [name, values] : passTimes) {
+        row.passMs.emplace_back(name, median(values));
+    }
     return row;
 }
 

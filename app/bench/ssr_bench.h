@@ -17,6 +17,7 @@
 //    misses and fades (psnrOnScreen) can be told apart from wrong hits.
 //  * coverage: of the reflective pixels where the reference reflects an object (not sky), the
 //    share where the method's trace reports a hit (confidence > 0).
+//  * passMs: the median of each of those passes on its own.
 //  * fetches: depth-buffer reads per reflective pixel (the trace's step count: one read per
 //    step, plus the refinement's 8 and Hi-Z's extra read per finest-level candidate).
 // Reference images and masks are rendered once per path frame and shared by all rows.
@@ -29,6 +30,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cliphud {
@@ -58,6 +60,8 @@ struct SsrBenchRow {
     double coverage = 0.0;
     double fetches = 0.0;
     bool pareto = false; // on the time / psnrOnScreen front
+    // medianMs split by pass, in the order they ran: where the time goes.
+    std::vector<std::pair<std::string, double>> passMs;
 };
 
 // Where the bench camera is at frame `frame` of the drive (30 frames per second).

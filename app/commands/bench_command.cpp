@@ -214,6 +214,10 @@ int runBench(const std::vector<std::string>& args) {
         doc["clock"] = info.clock;
         doc["size"] = {size.width, size.height};
         for (const SsrBenchRow& r : rows) {
+            nlohmann::json passes = nlohmann::json::object();
+            for (const auto& [name, ms] : r.passMs) {
+                passes[name] = ms;
+            }
             doc["rows"].push_back({{"name", r.config.name},
                                    {"medianMs", r.medianMs},
                                    {"psnr", r.psnr},
@@ -222,7 +226,8 @@ int runBench(const std::vector<std::string>& args) {
                                    {"meanError", r.meanError},
                                    {"coverage", r.coverage},
                                    {"fetches", r.fetches},
-                                   {"pareto", r.pareto}});
+                                   {"pareto", r.pareto},
+                                   {"passMs", passes}});
         }
         writeTextFile(cl.value("json"), doc.dump(2) + "\n");
     }

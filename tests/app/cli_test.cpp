@@ -241,6 +241,13 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
                            0),
               0u);
     EXPECT_EQ(csv[1].rfind("\"hiz 64 thick 0.6\",hiz,,64,0.5,", 0), 0u) << csv[1];
+    // Where the time goes: each SSR pass of the row with its own median, in the order they ran.
+    EXPECT_NE(csv[1].find(",\"hiz-build="), std::string::npos) << csv[1];
+    EXPECT_NE(csv[1].find(";ssr-trace="), std::string::npos) << csv[1];
+    EXPECT_NE(csv[1].find(";ssr-composite="), std::string::npos) << csv[1];
+    EXPECT_NE(r.out.find("| hiz 64 thick 0.6, half | "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("ssr-trace "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(", ssr-resolve "), std::string::npos) << r.out;
     EXPECT_NE(readText(dir + "/ssr.gp").find("Pareto front"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/ssr.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {
