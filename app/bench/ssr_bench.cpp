@@ -3,6 +3,7 @@
 #include "app/io/png_file.h"
 #include "app/platform/egl_context.h"
 #include "render/gl/readback.h"
+#include "render/graph/pass_timer.h"
 #include "render/passes/forward_pass.h"
 #include "render/renderer.h"
 #include "render/scene/default_scene.h"
@@ -192,6 +193,12 @@ struct SsrBench::State {
           base(b) {}
 
     Image render(Renderer& renderer, const Settings& settings, int frame, Readback* readback) {
+        draw(renderer, settings, frame, readback);
+        RenderTarget t = context.target();
+        return gl::readPixels(t.framebuffer, t.width, t.height);
+    }
+
+    void draw(Renderer& renderer, const Settings& settings, int frame, Readback* readback) {
         FrameInput in;
         in.scene = &scene;
         in.gpu = &gpu;
@@ -200,8 +207,6 @@ struct SsrBench::State {
         in.settings = &settings;
         in.readback = readback;
         renderer.render(in);
-        RenderTarget t = context.target();
-        return gl::readPixels(t.framebuffer, t.width, t.height);
     }
 
     int warmup() const { return std::min(3, frames - 1); }
@@ -346,6 +351,41 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     const bool planar = config.method == "planar";
     std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
     std::vector<std::pair<std::string, std::vector<double>>> passTimes;
+    // The SSR passes' times of the frame `renderer` just drew, unless it is a warm-up frame
+    // (shader compilation and the first history frame).
+    auto recordTimes = [&](const Renderer& r, int f) {
+        mClock = r.stats().clock;
+        if (f < st.warmup()) {
+            return;
+        }
+        double ms = 0.0;
+        for (const PassRecord& p : r.stats().passes) {
+            if (p.culled || !isSsrPass(p.name) || p.milliseconds <= 0.0) {
+                continue;
+            }
+            ms += p.milliseconds;
+            auto it = std::find_if(passTimes.begin(), passTimes.end(),
+                                   [&](const auto& e) { return e.first == p.name; });
+            if (it == passTimes.end()) {
+                passTimes.push_back({p.name, {}});
+                it = passTimes.end() - 1;
+            }
+            it->second.push_back(p.milliseconds);
+        }
+        times.push_back(ms);
+    };
+    // On a GPU the timed frames are drawn back to back first, nothing read back and no metric
+    // computed between them, so the card runs at the clock a continuously drawing viewer keeps
+    // it at; between the accuracy frames below it idles while the CPU computes the metrics, and
+    // lowers its clock. llvmpipe's clock is the CPU's: its frames are timed as they come.
+    const bool timeBackToBack = chooseTimerClock() == TimerClock::GpuTimerQuery;
+    if (timeBackToBack) {
+        Renderer burst;
+        for (int f = 0; f < st.frames; ++f) {
+            st.draw(burst, timed, f, nullptr);
+            recordTimes(burst, f);
+        }
+    }
     for (int f = 0; f < st.frames; ++f) {
         Readback rb{{"ssr reflection", {}}};
         Image img = st.render(renderer, timed, f, &rb);
@@ -353,32 +393,16 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
         if (!planar) {
             st.render(counter, counting, f, &steps); // keeps its own history in step
         }
-        double ms = 0.0;
-        std::vector<std::pair<std::string, double>> framePasses;
-        for (const PassRecord& p : renderer.stats().passes) {
-            if (!p.culled && isSsrPass(p.name) && p.milliseconds > 0.0) {
-                ms += p.milliseconds;
-                framePasses.emplace_back(p.name, p.milliseconds);
-            }
+        if (!timeBackToBack) {
+            recordTimes(renderer, f);
         }
-        mClock = renderer.stats().clock;
         if (f < st.warmup()) {
-            continue; // shader compilation and the first history frame
-        }
-        for (const auto& [name, passMs] : framePasses) {
-            auto it = std::find_if(passTimes.begin(), passTimes.end(),
-                                   [&](const auto& e) { return e.first == name; });
-            if (it == passTimes.end()) {
-                passTimes.push_back({name, {}});
-                it = passTimes.end() - 1;
-            }
-            it->second.push_back(passMs);
+            continue;
         }
         const FrameReference& ref = st.reference(f);
         if (!st.imagesDir.empty() && f == st.frames - 1) {
             writeRowImages(st.imagesDir, config.name, img, ref);
         }
-        times.push_back(ms);
         if (ref.reflective.count() == 0) {
             continue;
         }
