@@ -62,8 +62,6 @@ void writeLevel(int k, int index, float v) {
 void main() {
     const ivec2 group = ivec2(gl_WorkGroupID.xy);
     const ivec2 topSize = levelSize(uLevels);
-    const int threads = int(gl_WorkGroupSize.x * gl_WorkGroupSize.y);
-    const int thread = int(gl_LocalInvocationIndex);
 
     // This group's rectangle at each level k: its first texel and how many a side.
     ivec2 first[kMaxLevels + 1];
@@ -76,12 +74,17 @@ void main() {
         count[k] = max(end - start, ivec2(0));
     }
 
-    for (int i = thread; i < count[0].x * count[0].y; i += threads) {
-        ivec2 p = first[0] + ivec2(i % count[0].x, i / count[0].x);
-        float d = texelFetch(uSource, p, uSourceLevel).r;
-        sEven[i] = d;
-        if (uCopySource) {
-            imageStore(oCopy, p, vec4(d));
+    // Threads stride over each rectangle in 2D: no integer division per texel.
+    const ivec2 lane = ivec2(gl_LocalInvocationID.xy);
+    const ivec2 lanes = ivec2(gl_WorkGroupSize.xy);
+    for (int y = lane.y; y < count[0].y; y += lanes.y) {
+        for (int x = lane.x; x < count[0].x; x += lanes.x) {
+            ivec2 p = first[0] + ivec2(x, y);
+            float d = texelFetch(uSource, p, uSourceLevel).r;
+            sEven[y * count[0].x + x] = d;
+            if (uCopySource) {
+                imageStore(oCopy, p, vec4(d));
+            }
         }
     }
     barrier();
@@ -89,25 +92,27 @@ void main() {
     for (int k = 1; k <= uLevels; ++k) {
         ivec2 below = levelSize(k - 1);
         ivec2 size = levelSize(k);
-        for (int i = thread; i < count[k].x * count[k].y; i += threads) {
-            ivec2 p = first[k] + ivec2(i % count[k].x, i / count[k].x);
-            ivec2 base = p * 2;
-            // Cover 3 texels on an axis when the level below is odd and this is the last texel.
-            ivec2 extent = ivec2(2);
-            for (int axis = 0; axis < 2; ++axis) {
-                if ((below[axis] & 1) == 1 && p[axis] == size[axis] - 1) {
-                    extent[axis] = 3;
+        for (int y = lane.y; y < count[k].y; y += lanes.y) {
+            for (int x = lane.x; x < count[k].x; x += lanes.x) {
+                ivec2 p = first[k] + ivec2(x, y);
+                ivec2 base = p * 2;
+                // Cover 3 texels on an axis when the level below is odd and this is its last.
+                ivec2 extent = ivec2(2);
+                for (int axis = 0; axis < 2; ++axis) {
+                    if ((below[axis] & 1) == 1 && p[axis] == size[axis] - 1) {
+                        extent[axis] = 3;
+                    }
                 }
-            }
-            float m = 1.0;
-            for (int y = 0; y < extent.y; ++y) {
-                for (int x = 0; x < extent.x; ++x) {
-                    ivec2 q = min(base + ivec2(x, y), below - 1) - first[k - 1];
-                    m = min(m, readLevel(k - 1, q.y * count[k - 1].x + q.x));
+                float m = 1.0;
+                for (int j = 0; j < extent.y; ++j) {
+                    for (int i = 0; i < extent.x; ++i) {
+                        ivec2 q = min(base + ivec2(i, j), below - 1) - first[k - 1];
+                        m = min(m, readLevel(k - 1, q.y * count[k - 1].x + q.x));
+                    }
                 }
+                writeLevel(k, y * count[k].x + x, m);
+                store(k, p, m);
             }
-            writeLevel(k, i, m);
-            store(k, p, m);
         }
         barrier();
     }
