@@ -132,7 +132,7 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
         gp << "set arrow from " << format("%.5f", std::max(planar->medianMs, 1e-4))
            << ", graph 0 to " << format("%.5f", std::max(planar->medianMs, 1e-4))
            << ", graph 1 nohead dt 2 lw 2 lc rgb 'grey40'\n"
-           << "set label 'planar reference (exact)' at "
+           << "set label 1 'planar reference (exact)' at "
            << format("%.5f", std::max(planar->medianMs, 1e-4))
            << ", graph 0.97 offset 0.5,0 left tc rgb 'grey30'\n";
     }
@@ -162,7 +162,7 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
                     "notitle");
     for (const SsrBenchRow& r : rows) {
         if (r.config.name == info.defaultName) {
-            gp << "set label 1 'default' at " << format("%.5f", std::max(r.medianMs, 1e-4)) << ','
+            gp << "set label 2 'default' at " << format("%.5f", std::max(r.medianMs, 1e-4)) << ','
                << format("%.3f", r.psnrOnScreen) << " offset 0,-1.2 center tc rgb 'red'\n";
         }
     }
