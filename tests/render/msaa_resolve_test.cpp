@@ -3,7 +3,8 @@
 // background sample. An averaged depth is a surface hanging in the air along every silhouette;
 // rays hit it and the reflection grows a halo there. Checked against the single-sample render
 // of the same view, looking up at a lamp against the sky: along its silhouette every resolved
-// depth is the sky or within 2% of the distance of a real surface at that pixel or a neighbour.
+// depth is the sky or within 2% of the distance of a real surface at that pixel or a neighbour;
+// and the reflections traced against it hit where the single-sample render's do.
 
 #include "render/renderer.h"
 #include "render/scene/default_scene.h"
@@ -12,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <string>
 #include <cmath>
 #include <vector>
 
@@ -125,6 +127,96 @@ TEST_F(MsaaResolve, AveragedDepthInventsSurfacesAlongSilhouettes) {
     const int phantoms = phantomDepths("average", &silhouettes);
     EXPECT_GT(phantoms, silhouettes / 4) << "of " << silhouettes << " silhouette pixels";
     EXPECT_GT(silhouettes, 100);
+}
+
+// The reflections themselves, on the road from the default camera: with MSAA 4x and the closest
+// sample's depth, the rays hit where the single-sample render's rays hit, give or take a pixel
+// of antialiased edge. A phantom hit is a pixel whose ray reports a hit where no pixel within
+// one of it does in the single-sample render (a reflection of a surface hanging in the air: the
+// halo); a lost hit the other way round.
+struct HitChanges {
+    int phantom = 0;
+    int lost = 0;
+    int hits = 0; // single-sample pixels with a hit
+};
+
+std::vector<float> reflectionConfidence(Scene& scene, GpuScene& gpu, const Settings& s) {
+    Renderer renderer;
+    std::map<std::string, std::vector<float>> readback{{"ssr reflection", {}}};
+    FrameInput in;
+    in.scene = &scene;
+    in.gpu = &gpu;
+    in.camera = defaultCamera(scene);
+    in.target = sharedContext().target();
+    in.settings = &s;
+    in.readback = &readback;
+    renderer.render(in);
+    std::vector<float> confidence;
+    const std::vector<float>& rgba = readback["ssr reflection"];
+    for (std::size_t i = 3; i < rgba.size(); i += 4) {
+        confidence.push_back(rgba[i]);
+    }
+    return confidence;
+}
+
+HitChanges reflectionHitChanges(const std::string& depthMode) {
+    // At 960x540: at smaller sizes more of the road reflects objects thinner than a pixel, whose
+    // hits a pixel's samples see and its centre does not.
+    constexpr int w = 960;
+    constexpr int h = 540;
+    sharedContext().resize(w, h);
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    Settings single;
+    single.set("ssr.resolution", "full"); // one ray per pixel: no resolve between them
+    Settings msaa = single;
+    msaa.set("render.msaa", "4");
+    msaa.set("render.msaaDepth", depthMode);
+    const std::vector<float> truth = reflectionConfidence(scene, gpu, single);
+    const std::vector<float> test = reflectionConfidence(scene, gpu, msaa);
+    HitChanges c;
+    EXPECT_EQ(truth.size(), std::size_t(w * h));
+    EXPECT_EQ(test.size(), truth.size());
+    if (test.size() != truth.size() || truth.size() != std::size_t(w * h)) {
+        return c;
+    }
+    auto hitNear = [&](const std::vector<float>& img, int x, int y) {
+        for (int dy = -1; dy <= 1; ++dy) {
+            for (int dx = -1; dx <= 1; ++dx) {
+                if (img[std::size_t(y + dy) * w + std::size_t(x + dx)] > 0.0f) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    };
+    for (int y = 1; y + 1 < h; ++y) {
+        for (int x = 1; x + 1 < w; ++x) {
+            const std::size_t i = std::size_t(y) * w + std::size_t(x);
+            c.hits += truth[i] > 0.0f;
+            c.phantom += test[i] > 0.0f && !hitNear(truth, x, y);
+            c.lost += truth[i] > 0.0f && !hitNear(test, x, y);
+        }
+    }
+    return c;
+}
+
+TEST_F(MsaaResolve, ClosestSampleReflectionsHaveNoHalos) {
+    const HitChanges c = reflectionHitChanges("closest");
+    // Measured: 26 phantom and 5 lost of 33,394 hits, at the sub-pixel poles and far cars.
+    EXPECT_GT(c.hits, 20000);
+    EXPECT_LE(c.phantom, c.hits / 500) << "of " << c.hits << " hits";
+    EXPECT_LE(c.lost, c.hits / 500) << "of " << c.hits << " hits";
+}
+
+// The check above can fail: averaged depths along silhouettes are surfaces the rays hit.
+TEST_F(MsaaResolve, AveragedDepthReflectionsGrowHalos) {
+    const HitChanges closest = reflectionHitChanges("closest");
+    const HitChanges averaged = reflectionHitChanges("average");
+    // Measured: 159 phantom hits, rings around the lamp heads' reflections, against 26.
+    EXPECT_GT(averaged.phantom, 3 * std::max(closest.phantom, 1))
+        << "closest " << closest.phantom << ", average " << averaged.phantom << " of "
+        << averaged.hits << " hits";
 }
 
 } // namespace
