@@ -52,10 +52,13 @@ void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
         ImGui::TextDisabled("drop a .gltf/.glb on the window to open it");
     }
     if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) {
-        const char* current =
-            s.sceneCamera < 0 ? "orbit" : scene.cameras[std::size_t(s.sceneCamera)].name.c_str();
+        // The viewer's own camera, moved by the mode in the Path section (orbit, fly, path), or
+        // one of the scene's cameras.
+        const char* current = s.sceneCamera < 0
+                                  ? "free camera"
+                                  : scene.cameras[std::size_t(s.sceneCamera)].name.c_str();
         if (ImGui::BeginCombo("view", current)) {
-            if (ImGui::Selectable("orbit", s.sceneCamera < 0)) {
+            if (ImGui::Selectable("free camera", s.sceneCamera < 0)) {
                 s.sceneCamera = -1;
             }
             for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
@@ -70,7 +73,7 @@ void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
         }
         ImGui::SliderFloat("fov", &s.fovDegrees, 10.0f, 120.0f, "%.0f deg");
         if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("Vertical field of view of the orbit camera");
+            ImGui::SetTooltip("Vertical field of view of the free camera (orbit, fly, path)");
         }
         if (ImGui::Button("reset camera (R)")) {
             s.resetCamera = true;
