@@ -18,7 +18,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <emmintrin.h>
+#include <immintrin.h>
 
 #include <glm/ext/matrix_projection.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -177,9 +177,9 @@ void BM_BatchSoA(benchmark::State& state) {
 // Memory bandwidth of this run, in the batch kernel's own mix: per point 12 bytes read (packed
 // vec3) and 21 written (five floats and a flag byte), block by block, with next to no arithmetic
 // (integer sums and plain stores, which vectorise even for baseline x86-64). At 16M points the
-// faster of this and MemoryStreamsNonTemporal is the floor for the batch kernel: bytes_per_second
-// counts the same 33 logical bytes per point. MemoryRead is the read half alone (12 bytes per
-// point).
+// fastest of this, MemoryStreamsNonTemporal and MemoryStreamsFullLines is the floor for the batch
+// kernel: bytes_per_second counts the same 33 logical bytes per point. MemoryRead is the read
+// half alone (12 bytes per point).
 std::uint32_t sumWords(const std::uint32_t* __restrict words, std::size_t n) {
     std::uint32_t sum = 0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -235,8 +235,9 @@ void BM_MemoryStreams(benchmark::State& state) {
 
 // The same mix with non-temporal (streaming) stores, which skip reading each output line before
 // writing it: 33 bytes of memory traffic per point instead of 54 with write-allocate. The kernel
-// itself does not stream (staging blocks in L1 and streaming them out measured 20-40% slower at
-// 16M points here), but the floor must not depend on that choice.
+// itself does not stream (streaming its outputs measured slower at 16M points here, from an L1
+// staging block or 16 points at a time, 16- or 64-byte stores), but the floor must not depend on
+// that choice.
 void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const std::vector<glm::vec3> in = scenePoints(n);
@@ -276,6 +277,83 @@ void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
     state.SetBytesProcessed(
         std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
 }
+
+// The same mix with full-line streaming stores: 64-byte non-temporal stores (AVX-512), each
+// writing one whole cache line, after plain stores up to each array's first line boundary
+// (std::vector's arrays start 16 bytes into a line here). The 16-byte streaming stores above
+// leave every line to be assembled in a write-combining buffer, and measured ~1.6x slower here:
+// this is the fastest this core moves the kernel's 33 bytes per point, so it is the floor where
+// the CPU has AVX-512.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx512f"))) void streamLines(float* a, std::size_t m, float v) {
+    const __m512 vv = _mm512_set1_ps(v);
+    for (std::size_t i = 0; i < m; i += 16) {
+        _mm512_stream_ps(a + i, vv);
+    }
+}
+
+__attribute__((target("avx512f"))) void streamLines(std::uint8_t* a, std::size_t m, char v) {
+    const __m512i vv = _mm512_set1_epi32(int(0x01010101u * std::uint8_t(v)));
+    for (std::size_t i = 0; i < m; i += 64) {
+        _mm512_stream_si512(reinterpret_cast<__m512i*>(a + i), vv);
+    }
+}
+
+// Elements before p's first 64-byte line boundary.
+template <typename T> std::size_t toLine(const T* p) {
+    return ((64 - reinterpret_cast<std::uintptr_t>(p) % 64) % 64) / sizeof(T);
+}
+
+void BM_MemoryStreamsFullLines(benchmark::State& state) {
+    if (batchIsa() != BatchIsa::Avx512) {
+        state.SkipWithError("64-byte streaming stores need AVX-512");
+        return;
+    }
+    const auto n = std::size_t(state.range(0));
+    const std::vector<glm::vec3> in = scenePoints(n);
+    const auto* words = reinterpret_cast<const std::uint32_t*>(in.data());
+    BatchStorage s(n);
+    float* const arrays[] = {s.sx.data(), s.sy.data(), s.dx.data(), s.dy.data(), s.depth.data()};
+    std::uint8_t* const flags = s.flags.data();
+    constexpr std::size_t kBlock = 256; // a multiple of 64, so blocks stay line-aligned
+    for (auto _ : state) {
+        for (float* a : arrays) {
+            std::fill_n(a, std::min(n, toLine(a)), 0.0f);
+        }
+        std::fill_n(flags, std::min(n, toLine(flags)), std::uint8_t{0});
+        float v = 0.0f;
+        for (std::size_t base = 0; base < n; base += kBlock) {
+            const std::size_t m = std::min(kBlock, n - base);
+            const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
+            v = float(sum & 0xffu);
+            for (float* a : arrays) {
+                const std::size_t start = toLine(a) + base;
+                if (start < n) {
+                    streamLines(a + start, std::min(m, n - start) / 16 * 16, v);
+                }
+            }
+            const std::size_t start = toLine(flags) + base;
+            if (start < n) {
+                streamLines(flags + start, std::min(m, n - start) / 64 * 64, char(sum));
+            }
+        }
+        // The last partial line of each array, with plain stores.
+        for (float* a : arrays) {
+            const std::size_t head = std::min(n, toLine(a));
+            const std::size_t end = head + (n - head) / 16 * 16;
+            std::fill(a + end, a + n, v);
+        }
+        const std::size_t head = std::min(n, toLine(flags));
+        std::fill(flags + head + (n - head) / 64 * 64, flags + n, std::uint8_t(v));
+        _mm_sfence();
+        benchmark::DoNotOptimize(s.sx.data());
+        benchmark::ClobberMemory();
+    }
+    setRates(state, state.range(0));
+    state.SetBytesProcessed(
+        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+}
+#endif
 
 // Large worlds: a camera 1e7 m from the origin, targets 1 m to 1 km away inside the view. The
 // counter max_err_px is the worst distance to the long double reference over all points.
@@ -457,6 +535,9 @@ BENCHMARK(BM_BatchSoA)->Apply(sizes);
 BENCHMARK(BM_MemoryRead)->Apply(sizes);
 BENCHMARK(BM_MemoryStreams)->Apply(sizes);
 BENCHMARK(BM_MemoryStreamsNonTemporal)->Apply(sizes);
+#if defined(__x86_64__) && defined(__GNUC__)
+BENCHMARK(BM_MemoryStreamsFullLines)->Apply(sizes);
+#endif
 BENCHMARK(BM_LargeWorldSeed)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloat)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloatBatch)->Arg(kInCache);
