@@ -176,7 +176,7 @@ void BM_BatchSoA(benchmark::State& state) {
 
 // Memory bandwidth of this run, in the batch kernel's own mix: per point 12 bytes read (packed
 // vec3) and 21 written (five floats and a flag byte), block by block, with next to no arithmetic
-// (integer sums and plain stores, which vectorise even for baseline x86-64). At 16M points the
+// (integer sums and plain vector stores, even for baseline x86-64). At 16M points the
 // fastest of this, MemoryStreamsNonTemporal and MemoryStreamsFullLines is the floor for the batch
 // kernel: bytes_per_second counts the same 33 logical bytes per point. MemoryRead is the read
 // half alone (12 bytes per point).
@@ -210,20 +210,13 @@ void BM_MemoryStreams(benchmark::State& state) {
             const std::size_t m = std::min(kBlock, n - base);
             const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
             const float v = float(sum & 0xffu);
-            float* __restrict sx = s.sx.data() + base;
-            float* __restrict sy = s.sy.data() + base;
-            float* __restrict dx = s.dx.data() + base;
-            float* __restrict dy = s.dy.data() + base;
-            float* __restrict depth = s.depth.data() + base;
-            std::uint8_t* __restrict flags = s.flags.data() + base;
-            for (std::size_t i = 0; i < m; ++i) {
-                sx[i] = v;
-                sy[i] = v;
-                dx[i] = v;
-                dy[i] = v;
-                depth[i] = v;
-                flags[i] = std::uint8_t(sum);
+            // One fill per array: a single loop storing five floats and a byte per point does not
+            // vectorise (GCC 12 keeps it scalar, ~1.5 ns/point even in cache), which would make
+            // this a measure of store instructions rather than of memory.
+            for (std::vector<float>* a : {&s.sx, &s.sy, &s.dx, &s.dy, &s.depth}) {
+                std::fill_n(a->data() + base, m, v);
             }
+            std::fill_n(s.flags.data() + base, m, std::uint8_t(sum));
         }
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
