@@ -10,8 +10,8 @@
 // every store is contiguous. The per-call set-up (matrix and viewport checks, constants) is paid
 // once; an unusable matrix or viewport fills every element with the invalid result. Output arrays
 // must hold count elements and must not overlap the input or each other.
-// Throughput: about 1.5 ns per point with AVX-512 on the machine in the README, so 10^5 markers
-// cost 0.15 ms per frame. Keep world coordinates near the camera (camera_relative.h) in large
+// Throughput: about 1.2 ns per point with AVX-512 on the machine in the README, so 10^5 markers
+// cost 0.12 ms per frame. Keep world coordinates near the camera (camera_relative.h) in large
 // worlds: the float filter sends points whose coordinates dwarf their distance to the camera to
 // the slow exact path.
 
