@@ -143,12 +143,7 @@ struct HitChanges {
 std::vector<float> reflectionConfidence(Scene& scene, GpuScene& gpu, const Settings& s) {
     Renderer renderer;
     std::map<std::string, std::vector<float>> readback{{"ssr reflection", {}}};
-    FrameInput in;
-    in.scene = &scene;
-    in.gpu = &gpu;
-    in.camera = defaultCamera(scene);
-    in.target = sharedContext().target();
-    in.settings = &s;
+    FrameInput in = defaultFrameInput(scene, gpu, s);
     in.readback = &readback;
     renderer.render(in);
     std::vector<float> confidence;

@@ -36,12 +36,7 @@ OcclusionRun render(Scene& scene, GpuScene& gpu, const Settings& s,
                     const std::vector<OcclusionProbe>& p) {
     Renderer renderer;
     OcclusionRun run;
-    FrameInput in;
-    in.scene = &scene;
-    in.gpu = &gpu;
-    in.camera = defaultCamera(scene);
-    in.target = sharedContext().target();
-    in.settings = &s;
+    FrameInput in = defaultFrameInput(scene, gpu, s);
     in.trackedObjects = p.size();
     in.overlay = [](const RenderTarget&) {};
     in.occlusionProbes = &p;

@@ -19,12 +19,7 @@ protected:
         sharedContext().resize(96, 54);
     }
     const FrameStats& frame(Renderer& r, Scene& scene, GpuScene& gpu, const Settings& s) {
-        FrameInput in;
-        in.scene = &scene;
-        in.gpu = &gpu;
-        in.camera = defaultCamera(scene);
-        in.target = sharedContext().target();
-        in.settings = &s;
+        FrameInput in = defaultFrameInput(scene, gpu, s);
         r.render(in);
         return r.stats();
     }

@@ -33,12 +33,7 @@ Readback renderDefault(const Settings& settings) {
     GpuScene gpu(scene);
     Renderer renderer;
     Readback rb{{"hdr colour", {}}, {"ssr reflection", {}}};
-    FrameInput in;
-    in.scene = &scene;
-    in.gpu = &gpu;
-    in.camera = defaultCamera(scene);
-    in.target = sharedContext().target();
-    in.settings = &settings;
+    FrameInput in = defaultFrameInput(scene, gpu, settings);
     in.readback = &rb;
     renderer.render(in);
     return rb;

@@ -1,6 +1,7 @@
 #include "tests/support/gl_test.h"
 
 #include "render/gl/debug_output.h"
+#include "render/camera.h"
 
 namespace cliphud::test {
 
@@ -8,6 +9,16 @@ EglContext& sharedContext() {
     // Leaked on purpose: destroying it in a static destructor races Mesa's own teardown.
     static EglContext* context = new EglContext(64, 64, true);
     return *context;
+}
+
+FrameInput defaultFrameInput(Scene& scene, GpuScene& gpu, const Settings& settings) {
+    FrameInput in;
+    in.scene = &scene;
+    in.gpu = &gpu;
+    in.camera = defaultCamera(scene);
+    in.target = sharedContext().target();
+    in.settings = &settings;
+    return in;
 }
 
 void GlTest::SetUp() {

@@ -3,6 +3,7 @@
 // check after every test that OpenGL reported no error (debug callback or glGetError).
 
 #include "app/platform/egl_context.h"
+#include "render/renderer.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,10 @@ namespace cliphud::test {
 
 // The shared context; created on first use and kept until the process exits.
 EglContext& sharedContext();
+
+// The frame most GL tests draw: `scene` from its default camera into the shared context, with
+// `settings` (kept by pointer: it must outlive the render) and nothing else set.
+FrameInput defaultFrameInput(Scene& scene, GpuScene& gpu, const Settings& settings);
 
 class GlTest : public ::testing::Test {
 protected:
