@@ -35,7 +35,9 @@ int runRender(const std::vector<std::string>& args) {
         "Without SCENE, renders the built-in road scene from its default camera.\n"
         "With --path, the camera follows a camera path (its events change settings on the\n"
         "way) on a fixed time step of 1/fps; --frames defaults to the whole path.",
-        {{"out", "DIR", "folder for the PNG files (created if missing)"},
+        {{"out", "DIR",
+          "folder for the PNG files (created if missing); without it, with --stats or --markers, "
+          "no images are written"},
          {"size", "WxH", "image size in pixels (default 1280x720)"},
          {"frames", "N", "number of frames to render (default 1, or the whole --path)"},
          {"path", "PATH",
@@ -56,8 +58,15 @@ int runRender(const std::vector<std::string>& args) {
         std::fputs(cl.help().c_str(), stdout);
         return kExitOk;
     }
-    if (!cl.has("out")) {
-        throw UsageError("cliphud render: --out DIR is required");
+    // Without --out nothing is read back or written: a run for its --stats or --markers alone
+    // (per-pass times along a path without a PNG encoder between frames keeping the GPU idle).
+    const bool writeImages = cl.has("out");
+    if (!writeImages && !cl.has("stats") && !cl.has("markers")) {
+        throw UsageError("cliphud render: --out DIR is required (or --stats/--markers alone, to "
+                         "render without writing images)");
+    }
+    if (!writeImages && cl.has("video")) {
+        throw UsageError("cliphud render: --video needs --out DIR for its frames");
     }
     Size size = parseSize("size", cl.valueOr("size", "1280x720"));
     int fps = parseInt("fps", cl.valueOr("fps", "30"), 1, 1000);
@@ -120,12 +129,14 @@ int runRender(const std::vector<std::string>& args) {
         }
     }
 
-    std::filesystem::path out = cl.value("out");
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec || !std::filesystem::is_directory(out)) {
-        throw OutputError(out.string() + ": cannot create the output folder" +
-                          (ec ? ": " + ec.message() : ""));
+    std::filesystem::path out = writeImages ? cl.value("out") : std::string();
+    if (writeImages) {
+        std::error_code ec;
+        std::filesystem::create_directories(out, ec);
+        if (ec || !std::filesystem::is_directory(out)) {
+            throw OutputError(out.string() + ": cannot create the output folder" +
+                              (ec ? ": " + ec.message() : ""));
+        }
     }
 
     EglContext context(size.width, size.height);
@@ -178,12 +189,15 @@ int runRender(const std::vector<std::string>& args) {
             throw std::runtime_error("OpenGL reported errors while rendering frame " +
                                      std::to_string(i));
         }
-        Image image = gl::readPixels(target.framebuffer, target.width, target.height);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05d.png", i);
-        writePng(out / name, image);
+        if (writeImages) {
+            writePng(out / name, gl::readPixels(target.framebuffer, target.width, target.height));
+        } else {
+            glFinish(); // the frame is done before the next is recorded, as a readback ensures
+        }
         if (progress) {
-            progress->step(name);
+            progress->step(writeImages ? std::string(name) : "frame " + std::to_string(i));
         }
     }
     progress.reset();
@@ -193,8 +207,15 @@ int runRender(const std::vector<std::string>& args) {
     if (markers) {
         markers->finish();
     }
-    std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames, frames == 1 ? "" : "s",
-                size.width, size.height, out.string().c_str(), context.description().c_str());
+    if (writeImages) {
+        std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames,
+                    frames == 1 ? "" : "s", size.width, size.height, out.string().c_str(),
+                    context.description().c_str());
+    } else {
+        std::printf("rendered %d frame%s (%dx%d), no images written (no --out)\nrenderer: %s\n",
+                    frames, frames == 1 ? "" : "s", size.width, size.height,
+                    context.description().c_str());
+    }
     if (cl.has("video")) {
         encodeVideo(ffmpeg, out, fps, cl.value("video"));
         std::printf("wrote %s\n", cl.value("video").c_str());

@@ -189,6 +189,37 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/stats.json.partial"));
 }
 
+// Without --out, a run for its stats alone: every frame drawn and timed, nothing read back or
+// written (no PNG in the working folder); without --out, --stats and --markers it is a usage
+// error, and --video needs the frames --out would hold.
+TEST(Cli, RenderWithoutOutWritesStatsAndNoImages) {
+    std::string dir = freshDir("stats_only");
+    CommandResult r = runCliphud("render --size 64x36 --frames 3 --stats stats.json",
+                                 "cd " + dir + " && " + kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("rendered 3 frames (64x36), no images written"), std::string::npos)
+        << r.out;
+    std::ifstream in(dir + "/stats.json");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    ASSERT_EQ(doc["frames"].size(), 3u);
+    EXPECT_EQ(doc["frames"][2]["passes"][0]["name"], "forward");
+    int files = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+        files += e.path().filename() != "stats.json";
+    }
+    EXPECT_EQ(files, 0) << "only stats.json belongs in " << dir;
+
+    CommandResult none = runCliphud("render --frames 2", kNoDisplay);
+    EXPECT_EQ(none.exitCode, 2);
+    EXPECT_NE(none.err.find("--out DIR is required (or --stats/--markers alone"), std::string::npos)
+        << none.err;
+    CommandResult video =
+        runCliphud("render --stats " + dir + "/s.json --video " + dir + "/v.mp4", kNoDisplay);
+    EXPECT_EQ(video.exitCode, 2);
+    EXPECT_NE(video.err.find("--video needs --out DIR"), std::string::npos) << video.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/s.json"));
+}
+
 TEST(Cli, UnwritableOutputIsARuntimeFailure) {
     std::string dir = freshDir("unwritable");
     writeText(dir + "/file", "x");
