@@ -30,22 +30,22 @@ void HiZPyramid::build(GLuint depth, GLuint pyramid, int width, int height) cons
     mProgram.use();
     int source = 0;
     do {
+        // Levels this dispatch builds above `source` (none only for a 1x1 pyramid).
         const int count = std::min(kLevelsPerDispatch, levels - 1 - source);
         const bool first = source == 0;
-        mProgram.set("uSourceLevel", first ? 0 : source);
+        mProgram.set("uSourceLevel", source);
         mProgram.set("uSourceSize",
                      glm::ivec2(levelExtent(width, source), levelExtent(height, source)));
-        mProgram.set("uLevels", std::max(count, 0));
+        mProgram.set("uLevels", count);
         mProgram.set("uCopySource", first ? 1 : 0);
         glBindTextureUnit(0, first ? depth : pyramid);
         glBindImageTexture(0, pyramid, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-        // Units of levels this dispatch does not build still need a valid image: the top one.
+        // Units of levels this dispatch does not build still need a valid level; never written.
         for (int k = 1; k <= kLevelsPerDispatch; ++k) {
-            const int level = source + std::min(k, std::max(count, 1));
-            glBindImageTexture(GLuint(k), pyramid, std::min(level, levels - 1), GL_FALSE, 0,
+            glBindImageTexture(GLuint(k), pyramid, std::min(source + k, levels - 1), GL_FALSE, 0,
                                GL_WRITE_ONLY, GL_R32F);
         }
-        const int top = source + std::max(count, 0);
+        const int top = source + count;
         dispatchGroups(levelExtent(width, top), levelExtent(height, top));
         source = top;
     } while (source < levels - 1);

@@ -80,6 +80,14 @@ void setRates(benchmark::State& state, std::int64_t points) {
                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// setRates, plus the bytes a batch moves per point (what the memory mixes move too), so the
+// console shows the kernel's and the mixes' bandwidth side by side.
+void setBatchRates(benchmark::State& state) {
+    setRates(state, state.range(0));
+    state.SetBytesProcessed(
+        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+}
+
 void BM_Seed(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const std::vector<glm::vec3> in = scenePoints(n);
@@ -151,9 +159,7 @@ void BM_Batch(benchmark::State& state) {
         benchmark::DoNotOptimize(out.screenX);
         benchmark::ClobberMemory();
     }
-    setRates(state, state.range(0));
-    state.SetBytesProcessed(
-        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+    setBatchRates(state);
 }
 
 void BM_BatchSoA(benchmark::State& state) {
@@ -221,9 +227,7 @@ void BM_MemoryStreams(benchmark::State& state) {
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
     }
-    setRates(state, state.range(0));
-    state.SetBytesProcessed(
-        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+    setBatchRates(state);
 }
 
 // The same mix with non-temporal (streaming) stores, which skip reading each output line before
@@ -266,9 +270,7 @@ void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
     }
-    setRates(state, state.range(0));
-    state.SetBytesProcessed(
-        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+    setBatchRates(state);
 }
 
 // The same mix with full-line streaming stores: 64-byte non-temporal stores (AVX-512), each
@@ -342,9 +344,7 @@ void BM_MemoryStreamsFullLines(benchmark::State& state) {
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
     }
-    setRates(state, state.range(0));
-    state.SetBytesProcessed(
-        std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
+    setBatchRates(state);
 }
 #endif
 

@@ -13,8 +13,8 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
-#include <string>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace cliphud::test {

@@ -1,7 +1,7 @@
 #include "tests/support/gl_test.h"
 
-#include "render/gl/debug_output.h"
 #include "render/camera.h"
+#include "render/gl/debug_output.h"
 
 namespace cliphud::test {
 
