@@ -59,7 +59,6 @@ add_executable(cliphud
     bench/bench_report.cpp
     bench/ssr_bench.cpp
     commands/bench_command.cpp
-    commands/hud_hook.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp
@@ -72,6 +71,6 @@ add_executable(cliphud
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_viewer cliphud_appcore cliphud_platform
-                      cliphud_overlay cliphud_hud
+                      cliphud_overlay cliphud_hud cliphud_hud_hook
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

@@ -31,6 +31,7 @@
 //    left is dropped (visible = false, crowded = true). O(n log n) in the number of arrows.
 
 #include "overlay/hysteresis.h"
+#include "overlay/overlay_options.h"
 #include "overlay/projection.h"
 #include "overlay/tracked_object.h"
 
@@ -46,7 +47,6 @@
 namespace cliphud {
 
 enum class MarkerState : std::uint8_t { Inside, Outside, Behind, Occluded };
-enum class OcclusionMode : std::uint8_t { Hide, Dim, Show };
 enum class BorderEdge : std::uint8_t { None, Left, Top, Right, Bottom };
 
 const char* markerStateName(MarkerState state); // "inside", "outside", "behind", "occluded"
@@ -60,22 +60,24 @@ struct HudCamera {
     bool infiniteFarPlane = false;
 };
 
-// The app fills these from the overlay.* settings (app/hud/hud_settings.h).
+// The layout's inputs. The user-facing ones default to the overlay settings' defaults
+// (overlay_options.h); the app fills them from OverlayOptions (app/hud/hud_settings.h) and adds
+// what only it knows: the label height of its font and the insets of its own panels.
 struct MarkerLayoutOptions {
-    bool arrows = true; // off: outside and behind markers are hidden
-    bool labels = true;
-    bool stacking = true; // spread arrows apart along the border
-    OcclusionMode occlusion = OcclusionMode::Dim;
-    float occludedAlpha = 0.35f; // alpha multiplier of occluded markers in Dim mode
-    Insets safeArea{};           // px inward from each viewport edge
-    int maxMarkers = 256;        // visible markers at most (<= 0: none)
-    float fadeStart = 150.0f;    // m: full alpha up to here
-    float fadeEnd = 600.0f;      // m: fadeMinAlpha from here on
-    float fadeMinAlpha = 0.25f;  // 0 hides markers beyond fadeEnd
-    float arrowSize = 16.0f;     // px: arrow length and the least spacing between arrows
-    float labelHeight = 0.0f;    // px: label box height, the spacing stacked labels need
-    float markerSize = 10.0f;    // px: radius of a point marker, used to place its label
-    float labelGap = 4.0f;       // px between a marker or arrow and its label
+    bool arrows = kOverlayDefaults.arrows; // off: outside and behind markers are hidden
+    bool labels = kOverlayDefaults.labels;
+    bool stacking = kOverlayDefaults.stacking; // spread arrows apart along the border
+    OcclusionMode occlusion = kOverlayDefaults.occlusion;
+    float occludedAlpha = kOverlayDefaults.occludedAlpha; // alpha of occluded markers in Dim mode
+    Insets safeArea{};                                    // px inward from each viewport edge
+    int maxMarkers = kOverlayDefaults.maxMarkers;         // visible markers at most (<= 0: none)
+    float fadeStart = kOverlayDefaults.fadeStart;         // m: full alpha up to here
+    float fadeEnd = kOverlayDefaults.fadeEnd;             // m: fadeMinAlpha from here on
+    float fadeMinAlpha = kOverlayDefaults.fadeMinAlpha;   // 0 hides markers beyond fadeEnd
+    float arrowSize = kOverlayDefaults.arrowSize; // px: arrow length, least spacing of arrows
+    float labelHeight = 0.0f; // px: label box height, the spacing stacked labels need
+    float markerSize = kOverlayDefaults.markerSize; // px: radius of a point marker, places labels
+    float labelGap = 4.0f;                          // px between a marker or arrow and its label
     HysteresisOptions hysteresis{};
 };
 

@@ -9,6 +9,7 @@ add_library(cliphud_render STATIC
     frustum.cpp
     renderer.cpp
     settings.cpp
+    settings_table.cpp
     gl/buffer.cpp
     gl/debug_output.cpp
     gl/framebuffer.cpp

@@ -1,16 +1,115 @@
 #include "render/frame_plan.h"
 
+#include "render/settings.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <set>
 
 namespace cliphud {
+namespace {
+
+// The visible (or used) reflective materials, named for the reason line: "'road' (roughness
+// 0.05), ..." with at most three names.
+struct Reflective {
+    int count = 0;
+    std::string names;
+};
+
+Reflective reflectiveMaterials(const Scene& scene, const std::vector<int>* visible, float cutoff) {
+    std::set<int> used;
+    if (visible) {
+        used.insert(visible->begin(), visible->end());
+    } else {
+        for (const Node& n : scene.nodes) {
+            if (n.mesh >= 0) {
+                for (const Primitive& p : scene.meshes[std::size_t(n.mesh)].primitives) {
+                    used.insert(p.material);
+                }
+            }
+        }
+    }
+    Reflective r;
+    for (int index : used) {
+        if (index < 0 || std::size_t(index) >= scene.materials.size()) {
+            continue; // the default material is fully rough
+        }
+        const Material& m = scene.materials[std::size_t(index)];
+        if (!materialReflects(m, cutoff)) {
+            continue;
+        }
+        if (++r.count <= 3) {
+            char buf[160];
+            std::snprintf(
+                buf, sizeof buf, "%s'%s' (%s)", r.names.empty() ? "" : ", ", m.name.c_str(),
+                m.reflective ? "marked reflective in extras"
+                             : ("roughness " + std::to_string(m.roughness).substr(0, 4)).c_str());
+            r.names += buf;
+        }
+    }
+    return r;
+}
+
+class PlanBuilder {
+public:
+    explicit PlanBuilder(FramePlan& plan) : mPlan(plan) {}
+    bool add(const char* pass, bool runs, std::string why) {
+        mPlan.decisions.push_back({pass, runs, std::move(why)});
+        return runs;
+    }
+
+private:
+    FramePlan& mPlan;
+};
+
+const char* methodWord(SsrMethod m) {
+    switch (m) {
+    case SsrMethod::Linear:
+        return "linear";
+    case SsrMethod::Refine:
+        return "refine";
+    case SsrMethod::Dda:
+        return "dda";
+    case SsrMethod::HiZ:
+        return "hiz";
+    case SsrMethod::Planar:
+        break;
+    }
+    return "planar";
+}
+
+const char* debugWord(SsrDebug d) {
+    switch (d) {
+    case SsrDebug::Reflection:
+        return "reflection";
+    case SsrDebug::Confidence:
+        return "confidence";
+    case SsrDebug::Steps:
+        return "steps";
+    case SsrDebug::Difference:
+        return "difference";
+    case SsrDebug::None:
+        break;
+    }
+    return "none";
+}
+
+} // namespace
 
 bool materialReflects(const Material& m, float roughnessCutoff) {
     if (m.reflective) {
         return *m.reflective;
     }
     return m.alphaMode != AlphaMode::Blend && m.roughness < roughnessCutoff;
+}
+
+bool FramePlan::runs(const std::string& pass) const {
+    for (const PassDecision& d : decisions) {
+        if (d.pass == pass) {
+            return d.runs;
+        }
+    }
+    return false;
 }
 
 std::string FramePlan::reason(const std::string& pass) const {
@@ -22,97 +121,116 @@ std::string FramePlan::reason(const std::string& pass) const {
     return {};
 }
 
-FramePlan planFrame(const Scene& scene, const Settings& settings,
-                    const std::vector<int>* visibleMaterials, std::size_t trackedObjects,
-                    int deviceMaxSamples) {
+FramePlan planFrame(const Scene& scene, const Options& options, const std::vector<int>* visible,
+                    std::size_t trackedObjects) {
+    PlanView view;
+    view.visibleMaterials = visible;
+    view.trackedObjects = trackedObjects;
+    return planFrame(scene, options, view);
+}
+
+FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& view) {
     FramePlan plan;
-    const int asked = settings.getInt("render.msaa");
-    plan.samples = std::max(1, std::min(asked, deviceMaxSamples));
-    plan.decisions.push_back({"forward", true, "draws the scene into HDR colour and depth"});
+    PlanBuilder add(plan);
+    const int asked = options.render.msaa;
+    plan.samples = std::max(1, std::min(asked, view.deviceMaxSamples));
+    add.add("forward", true, "draws the scene into HDR colour and depth");
     if (plan.samples > 1) {
         std::string lowered = plan.samples < asked ? " (render.msaa=" + std::to_string(asked) +
                                                          " asked; this GPU allows " +
                                                          std::to_string(plan.samples) + ")"
                                                    : "";
-        plan.decisions.push_back({"msaa-resolve", true,
-                                  std::to_string(plan.samples) + "x MSAA" + lowered +
-                                      ": colour averaged, depth and normals from the closest "
-                                      "sample"});
+        add.add("msaa-resolve", true,
+                std::to_string(plan.samples) + "x MSAA" + lowered +
+                    ": colour averaged, depth and normals from the closest sample");
     } else {
-        plan.decisions.push_back({"msaa-resolve", false, "render.msaa=1"});
+        add.add("msaa-resolve", false, "render.msaa=1");
     }
 
-    std::set<int> used;
-    if (visibleMaterials) {
-        used.insert(visibleMaterials->begin(), visibleMaterials->end());
-    } else {
-        for (const Node& n : scene.nodes) {
-            if (n.mesh >= 0) {
-                for (const Primitive& p : scene.meshes[std::size_t(n.mesh)].primitives) {
-                    used.insert(p.material);
-                }
-            }
-        }
+    // SSR: the composite runs when the scene calls for reflections; the method, resolution,
+    // source and debug view choose what feeds it.
+    const SsrOptions& ssr = options.ssr;
+    const Reflective reflective =
+        reflectiveMaterials(scene, view.visibleMaterials, ssr.roughnessCutoff);
+    const char* where = view.visibleMaterials ? "visible" : "used";
+    std::string noSsr;
+    if (!ssr.enabled) {
+        noSsr = "ssr.enabled=false";
+    } else if (reflective.count == 0) {
+        noSsr = std::string("no ") + where +
+                " material is reflective (roughness under ssr.roughnessCutoff=" +
+                formatSettingNumber(double(ssr.roughnessCutoff)) + " or marked in extras)";
     }
-    const float cutoff = settings.getFloat("ssr.roughnessCutoff");
-    std::string reflective;
-    int reflectiveCount = 0;
-    for (int index : used) {
-        if (index < 0 || std::size_t(index) >= scene.materials.size()) {
-            continue; // the default material is fully rough
-        }
-        const Material& m = scene.materials[std::size_t(index)];
-        if (materialReflects(m, cutoff)) {
-            ++reflectiveCount;
-            if (reflectiveCount <= 3) {
-                char buf[160];
-                std::snprintf(
-                    buf, sizeof buf, "%s'%s' (%s)", reflective.empty() ? "" : ", ", m.name.c_str(),
-                    m.reflective
-                        ? "marked reflective in extras"
-                        : ("roughness " + std::to_string(m.roughness).substr(0, 4)).c_str());
-                reflective += buf;
-            }
-        }
-    }
-    const char* where = visibleMaterials ? "visible" : "used";
-    if (!settings.getBool("ssr.enabled")) {
-        plan.decisions.push_back({"ssr", false, "ssr.enabled=false"});
-    } else if (reflectiveCount == 0) {
-        plan.decisions.push_back({"ssr", false,
-                                  std::string("no ") + where +
-                                      " material is reflective (roughness under "
-                                      "ssr.roughnessCutoff=" +
-                                      settings.text("ssr.roughnessCutoff") +
-                                      " or marked in extras)"});
+    plan.ssr = noSsr.empty();
+    const bool marching = ssr.method != SsrMethod::Planar;
+    const bool difference = ssr.debug == SsrDebug::Difference;
+    const std::string method = std::string("ssr.method=") + methodWord(ssr.method);
+    if (!plan.ssr) {
+        add.add("forward-planar", false, noSsr);
+    } else if (!marching) {
+        add.add("forward-planar", true,
+                method + ": the scene mirrored about the road plane, the "
+                         "exact reflection");
     } else {
-        plan.ssr = true;
-        plan.decisions.push_back({"ssr", true,
-                                  std::to_string(reflectiveCount) + " " + where +
-                                      " reflective material" + (reflectiveCount > 1 ? "s" : "") +
-                                      ": " + reflective + (reflectiveCount > 3 ? ", ..." : "")});
+        add.add("forward-planar", difference,
+                difference ? "ssr.debug=difference: the exact reference "
+                             "beside the trace"
+                           : method + " marches the depth buffer");
     }
-    plan.decisions.push_back({"tonemap", true, "HDR to display colours (ACES fit, sRGB)"});
-    plan.decisions.push_back({"present", true, "copies the frame into the output"});
-    if (!settings.getBool("overlay.enabled")) {
-        plan.decisions.push_back({"overlay-occlusion", false, "overlay.enabled=false"});
-        plan.decisions.push_back({"overlay", false, "overlay.enabled=false"});
-    } else if (trackedObjects == 0) {
-        plan.decisions.push_back({"overlay-occlusion", false, "no tracked objects"});
-        plan.decisions.push_back({"overlay", false, "no tracked objects"});
+    const std::string marchReason = !plan.ssr ? noSsr : !marching ? method + " traces no rays" : "";
+    add.add("hiz-build", marchReason.empty() && ssr.method == SsrMethod::HiZ,
+            !marchReason.empty()           ? marchReason
+            : ssr.method == SsrMethod::HiZ ? method + ": closest-depth pyramid"
+                                           : method + " needs no depth pyramid");
+    add.add("ssr-trace", marchReason.empty(),
+            !marchReason.empty()
+                ? marchReason
+                : method + (ssr.resolution == SsrResolution::Half ? ": one ray per 2x2 pixels"
+                                                                  : ": one ray per pixel"));
+    const bool half = ssr.resolution == SsrResolution::Half;
+    add.add("ssr-resolve", marchReason.empty() && half,
+            !marchReason.empty() ? marchReason
+            : half               ? "ssr.resolution=half: each pixel's hit from its neighbours'"
+                                 : "ssr.resolution=full");
+    add.add("ssr-composite", plan.ssr,
+            plan.ssr ? std::to_string(reflective.count) + " " + where + " reflective material" +
+                           (reflective.count > 1 ? "s" : "") + ": " + reflective.names +
+                           (reflective.count > 3 ? ", ..." : "") +
+                           (ssr.debug != SsrDebug::None
+                                ? std::string("; shows ssr.debug=") + debugWord(ssr.debug)
+                                : std::string())
+                     : noSsr);
+    const bool previous = ssr.source == SsrSource::Previous;
+    add.add("ssr-history", plan.ssr && previous,
+            !plan.ssr  ? noSsr
+            : previous ? "ssr.source=previous: keeps this frame for the next"
+                       : "ssr.source=current");
+
+    add.add("tonemap", true, "HDR to display colours (ACES fit, sRGB)");
+    add.add("present", true, "copies the frame into the output");
+
+    const OverlayOptions& hud = options.overlay;
+    if (!hud.enabled) {
+        add.add("overlay-occlusion", false, "overlay.enabled=false");
+        add.add("overlay", false, "overlay.enabled=false");
+    } else if (view.trackedObjects == 0) {
+        add.add("overlay-occlusion", false, "no tracked objects");
+        add.add("overlay", false, "no tracked objects");
     } else {
-        plan.overlayOcclusion = settings.getChoice("overlay.occlusion") != "show";
-        plan.decisions.push_back(
-            {"overlay-occlusion", plan.overlayOcclusion,
-             plan.overlayOcclusion
-                 ? "overlay.occlusion=" + settings.getChoice("overlay.occlusion") +
-                       ": markers hidden by scene geometry are " +
-                       (settings.getChoice("overlay.occlusion") == "hide" ? "hidden" : "dimmed")
-                 : std::string("overlay.occlusion=show")});
-        plan.overlay = true;
-        plan.decisions.push_back(
-            {"overlay", true,
-             std::to_string(trackedObjects) + " tracked object" + (trackedObjects > 1 ? "s" : "")});
+        if (hud.occlusion == OcclusionMode::Show) {
+            add.add("overlay-occlusion", false, "overlay.occlusion=show");
+        } else if (view.occlusionProbes == 0) {
+            add.add("overlay-occlusion", false, "no marker is on screen");
+        } else {
+            const bool hide = hud.occlusion == OcclusionMode::Hide;
+            plan.overlayOcclusion = add.add(
+                "overlay-occlusion", true,
+                std::string("overlay.occlusion=") + (hide ? "hide" : "dim") +
+                    ": markers hidden by scene geometry are " + (hide ? "hidden" : "dimmed"));
+        }
+        plan.overlay = add.add("overlay", true,
+                               std::to_string(view.trackedObjects) + " tracked object" +
+                                   (view.trackedObjects > 1 ? "s" : ""));
     }
     return plan;
 }

@@ -1,16 +1,22 @@
 #pragma once
-// Which passes a frame calls for, and why, from the scene's content and the settings alone (no
-// GL): the renderer builds its frame graph from this, and `cliphud info` prints it.
-//   forward        always: draws the scene
-//   msaa-resolve   only with render.msaa > 1
-//   ssr            only with ssr.enabled and at least one visible reflective material
-//   tonemap        always: HDR to display
-//   present        always: copy into the output
-//   overlay-occlusion  with the overlay, unless overlay.occlusion=show: markers' depth test
-//   overlay        only with overlay.enabled and at least one tracked object
+// Which passes a frame runs, and why, from the scene's content, the options and the view alone
+// (no GL). It names every pass the renderer can build; the renderer builds exactly the passes it
+// marks as running (renderer.cpp walks it), and `cliphud info` and the stats file print it.
+//   forward            always: draws the scene
+//   msaa-resolve       render.msaa > 1
+//   forward-planar     SSR runs with ssr.method=planar or ssr.debug=difference: the scene mirrored
+//   hiz-build          SSR runs with ssr.method=hiz: the closest-depth pyramid
+//   ssr-trace          SSR runs with a marching method
+//   ssr-resolve        ssr-trace at ssr.resolution=half
+//   ssr-composite      ssr.enabled and a visible reflective material: reflections added
+//   ssr-history        SSR runs with ssr.source=previous: this frame kept for the next
+//   tonemap, present   always: HDR to display, into the output
+//   overlay-occlusion  the overlay runs, overlay.occlusion is not show, and some marker is on
+//                      screen: the markers' depth test
+//   overlay            overlay.enabled and at least one tracked object
 
+#include "render/options.h"
 #include "render/scene/scene.h"
-#include "render/settings.h"
 
 #include <string>
 #include <vector>
@@ -25,21 +31,31 @@ struct PassDecision {
 
 struct FramePlan {
     int samples = 1;
-    bool ssr = false;
+    bool ssr = false; // the SSR passes run (ssr-composite and what feeds it)
     bool overlay = false;
     bool overlayOcclusion = false;
     std::vector<PassDecision> decisions; // every pass the renderer knows, in order
+    bool runs(const std::string& pass) const;
     std::string reason(const std::string& pass) const;
 };
 
 // A material reflects when extras force it, else when its roughness factor is under the cut-off.
 bool materialReflects(const Material& material, float roughnessCutoff);
 
-// visibleMaterials: material indices drawn this frame; null means every material some node
-// uses (what `cliphud info` reports without a camera). trackedObjects: how many the HUD has.
-// deviceMaxSamples: the most MSAA samples the GPU takes; render.msaa above it is lowered to it.
-FramePlan planFrame(const Scene& scene, const Settings& settings,
-                    const std::vector<int>* visibleMaterials, std::size_t trackedObjects,
-                    int deviceMaxSamples = 8);
+// What the plan knows of the view; without one (`cliphud info`) every used material counts.
+struct PlanView {
+    // Material indices drawn this frame; null means every material some node uses.
+    const std::vector<int>* visibleMaterials = nullptr;
+    std::size_t trackedObjects = 0; // how many the HUD has
+    // On-screen markers the depth test would probe; negative when unknown (no camera).
+    long occlusionProbes = -1;
+    int deviceMaxSamples = 8; // render.msaa above it is lowered to it
+};
+
+FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& view);
+
+// Shorthand for planFrame with only those parts of the view.
+FramePlan planFrame(const Scene& scene, const Options& options,
+                    const std::vector<int>* visibleMaterials, std::size_t trackedObjects);
 
 } // namespace cliphud

@@ -4,9 +4,8 @@
 
 namespace cliphud {
 
-float reflectionPlaneHeight(const Scene& scene, const Settings& settings) {
+float reflectionPlaneHeight(const Scene& scene, float roughnessCutoff) {
     // The widest flat, horizontal, reflective primitive is the road: its height is the plane.
-    const float cutoff = settings.getFloat("ssr.roughnessCutoff");
     float bestArea = -1.0f;
     float height = 0.0f;
     for (const Node& node : scene.nodes) {
@@ -15,7 +14,7 @@ float reflectionPlaneHeight(const Scene& scene, const Settings& settings) {
         }
         for (const Primitive& p : scene.meshes[std::size_t(node.mesh)].primitives) {
             if (p.material < 0 ||
-                !materialReflects(scene.materials[std::size_t(p.material)], cutoff)) {
+                !materialReflects(scene.materials[std::size_t(p.material)], roughnessCutoff)) {
                 continue;
             }
             Bounds b = p.bounds.transformed(node.world);
@@ -39,19 +38,87 @@ Renderer::Renderer() {
     mMaxSamples = std::max(1, std::min(colour, depth));
 }
 
+Renderer::Lit Renderer::addScene(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
+                                 const CullResult& cull) {
+    ForwardOutputs fwd = mForward.add(graph, ff, cull, mPlan.reason("forward"));
+    Lit lit{fwd.colour, fwd.depth, fwd.normalRoughness};
+    if (mPlan.runs("msaa-resolve")) {
+        ResolvedTargets r =
+            mResolve.add(graph, fwd.colour, fwd.depth, fwd.normalRoughness, mPlan.samples,
+                         in.options->render.msaaDepth, mPlan.reason("msaa-resolve"));
+        lit = {r.colour, r.depth, r.normalRoughness};
+    }
+    return lit;
+}
+
+ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
+                                    const Lit& lit) {
+    SsrFrame sf;
+    sf.options = in.options->ssr;
+    sf.colour = lit.colour;
+    sf.depth = lit.depth;
+    sf.normalRoughness = lit.normals;
+    sf.camera = in.camera;
+    sf.aspect = ff.aspect;
+    sf.width = ff.width;
+    sf.height = ff.height;
+    sf.frameIndex = mFrame;
+    sf.planeHeight = reflectionPlaneHeight(*in.scene, sf.options.roughnessCutoff);
+    sf.scene = in.scene;
+    mSsr.beginFrame(sf);
+
+    SsrTargets t;
+    if (mPlan.runs("forward-planar")) {
+        ForwardFrame mf = ff;
+        mf.mirrored = true;
+        mf.mirrorHeight = sf.planeHeight;
+        mf.writeNormals = false;
+        mf.samples = 1;
+        const glm::mat4 viewProj = in.camera.projection(ff.aspect) * in.camera.view();
+        // Kept as a member: the pass reads it when the graph runs.
+        mMirroredCull = cullDraws(*in.scene, *in.gpu, viewProj * mirrorAboutHeight(sf.planeHeight),
+                                  in.camera.zFar <= 0.0f, ff.culling);
+        t.planar = mForward
+                       .add(graph, mf, mMirroredCull,
+                            mPlan.reason("forward-planar") +
+                                " (y = " + std::to_string(sf.planeHeight).substr(0, 5) + ")",
+                            "forward-planar")
+                       .colour;
+    }
+    if (mPlan.runs("hiz-build")) {
+        mSsr.addHiZBuild(graph, sf, t, mPlan.reason("hiz-build"));
+    }
+    if (mPlan.runs("ssr-trace")) {
+        mSsr.addTrace(graph, sf, t, mPlan.reason("ssr-trace"));
+    }
+    if (mPlan.runs("ssr-resolve")) {
+        mSsr.addResolve(graph, sf, t, mPlan.reason("ssr-resolve"));
+    }
+    mSsr.addComposite(graph, sf, t, mPlan.reason("ssr-composite"));
+    if (mPlan.runs("ssr-history")) {
+        mSsr.addHistory(graph, sf, t, mPlan.reason("ssr-history"));
+    }
+    return t.result;
+}
+
 void Renderer::render(const FrameInput& in) {
-    const Settings& settings = *in.settings;
+    const Options& options = *in.options;
     const RenderTarget& target = in.target;
     if (target.width <= 0 || target.height <= 0) {
         return; // a minimised window: nothing to draw into
     }
     const float aspect = float(target.width) / float(target.height);
-    const bool culling = settings.getBool("render.culling");
     const glm::mat4 proj = in.camera.projection(aspect);
-    const bool infiniteFar = in.camera.zFar <= 0.0f;
-    CullResult cull = cullDraws(*in.scene, *in.gpu, proj * in.camera.view(), infiniteFar, culling);
-    mPlan = planFrame(*in.scene, settings, &cull.visibleMaterials,
-                      in.overlay ? in.trackedObjects : 0, mMaxSamples);
+    const bool culling = options.render.culling;
+    CullResult cull =
+        cullDraws(*in.scene, *in.gpu, proj * in.camera.view(), in.camera.zFar <= 0.0f, culling);
+    PlanView view;
+    view.visibleMaterials = &cull.visibleMaterials;
+    view.trackedObjects = in.overlay ? in.trackedObjects : 0;
+    view.occlusionProbes =
+        in.occlusionProbes && in.occlusionResults ? long(in.occlusionProbes->size()) : 0;
+    view.deviceMaxSamples = mMaxSamples;
+    mPlan = planFrame(*in.scene, options, view);
 
     FrameGraph graph;
     ResourceId output = graph.importTarget("output", {GL_RGBA8, target.width, target.height, 1, 1},
@@ -64,52 +131,25 @@ void Renderer::render(const FrameInput& in) {
     ff.width = target.width;
     ff.height = target.height;
     ff.samples = mPlan.samples;
-    ff.culling = settings.getBool("render.culling");
+    ff.culling = culling;
     ff.writeNormals = mPlan.ssr;
-    ff.roughnessCutoff = settings.getFloat("ssr.roughnessCutoff");
-    ForwardOutputs fwd = mForward.add(graph, ff, cull, mPlan.reason("forward"));
+    ff.roughnessCutoff = options.ssr.roughnessCutoff;
+    const Lit lit = addScene(graph, in, ff, cull);
 
-    ResourceId colour = fwd.colour;
-    ResourceId depth = fwd.depth;
-    ResourceId normals = fwd.normalRoughness;
-    if (mPlan.samples > 1) {
-        ResolvedTargets r = mResolve.add(
-            graph, fwd.colour, fwd.depth, fwd.normalRoughness, mPlan.samples,
-            msaaDepthMode(settings.getChoice("render.msaaDepth")), mPlan.reason("msaa-resolve"));
-        colour = r.colour;
-        depth = r.depth;
-        normals = r.normalRoughness;
-    }
-    CullResult mirroredCull;
-    if (mPlan.ssr) {
-        SsrFrame sf;
-        sf.colour = colour;
-        sf.depth = depth;
-        sf.normalRoughness = normals;
-        sf.camera = in.camera;
-        sf.aspect = aspect;
-        sf.width = target.width;
-        sf.height = target.height;
-        sf.frameIndex = mFrame;
-        sf.planeHeight = reflectionPlaneHeight(*in.scene, settings);
-        sf.forward = ff;
-        mirroredCull = cullDraws(*in.scene, *in.gpu,
-                                 proj * in.camera.view() * mirrorAboutHeight(sf.planeHeight),
-                                 infiniteFar, culling);
-        sf.mirroredCull = &mirroredCull;
-        colour = mSsr.add(graph, sf, settings, mForward, mPlan.reason("ssr"));
+    ResourceId colour = lit.colour;
+    if (mPlan.runs("ssr-composite")) {
+        colour = addReflections(graph, in, ff, lit);
     } else {
         mSsr.releaseHistory();
     }
     ResourceId display =
-        mTonemap.add(graph, colour, settings.getFloat("render.exposure"), mPlan.reason("tonemap"));
+        mTonemap.add(graph, colour, options.render.exposure, mPlan.reason("tonemap"));
     mPresent.add(graph, display, output, mPlan.reason("present"));
-    if (mPlan.overlayOcclusion && in.occlusionProbes && in.occlusionResults &&
-        !in.occlusionProbes->empty()) {
-        mOcclusion.add(graph, depth, proj, *in.occlusionProbes, *in.occlusionResults,
+    if (mPlan.runs("overlay-occlusion")) {
+        mOcclusion.add(graph, lit.depth, proj, *in.occlusionProbes, *in.occlusionResults,
                        mPlan.reason("overlay-occlusion"));
     }
-    if (mPlan.overlay) {
+    if (mPlan.runs("overlay")) {
         graph.addPass("overlay", mPlan.reason("overlay"), [&](PassBuilder& b) {
             b.write(output);
             b.markOutput();
@@ -118,60 +158,69 @@ void Renderer::render(const FrameInput& in) {
             return [draw, t](PassContext&) { draw(t); };
         });
     }
-    if (in.readback) {
-        std::vector<std::pair<ResourceId, std::vector<float>*>> wanted;
-        for (auto& [name, data] : *in.readback) {
-            data.clear();
-            ResourceId id = graph.find(name);
-            if (id >= 0) {
-                wanted.emplace_back(id, &data);
-            }
-        }
-        graph.addPass("readback", "requested by the caller", [&](PassBuilder& b) {
-            for (auto& w : wanted) {
-                b.read(w.first);
-            }
-            b.markOutput();
-            return [wanted](PassContext& ctx) {
-                for (const auto& [id, data] : wanted) {
-                    const TextureDesc& d = ctx.desc(id);
-                    if (d.samples > 1) {
-                        continue; // multisampled: no image to read; the caller sees it empty
-                    }
-                    const std::size_t texels = std::size_t(d.width) * std::size_t(d.height);
-                    data->resize(texels * 4);
-                    if (d.format == GL_DEPTH_COMPONENT32F) {
-                        // Depth reads as one float per texel; spread to RGBA so every readback
-                        // has the same layout (depth in r).
-                        std::vector<float> values(texels);
-                        glGetTextureImage(ctx.texture(id), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
-                                          GLsizei(values.size() * sizeof(float)), values.data());
-                        for (std::size_t i = 0; i < texels; ++i) {
-                            (*data)[i * 4] = values[i];
-                        }
-                        continue;
-                    }
-                    glGetTextureImage(ctx.texture(id), 0, GL_RGBA, GL_FLOAT,
-                                      GLsizei(data->size() * sizeof(float)), data->data());
-                }
-            };
-        });
-    }
+    addReadback(graph, in);
     graph.compile();
 
-    bool timing = settings.getBool("stats.timing");
+    const bool timing = options.stats.timing;
     if (timing && !mTimer) {
         mTimer = std::make_unique<PassTimer>(chooseTimerClock());
     }
     graph.execute(mPool, timing ? mTimer.get() : nullptr);
     glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
     glUseProgram(0);
+    recordStats(graph, in, cull, timing);
+}
 
+void Renderer::addReadback(FrameGraph& graph, const FrameInput& in) {
+    if (!in.readback) {
+        return;
+    }
+    std::vector<std::pair<ResourceId, std::vector<float>*>> wanted;
+    for (auto& [name, data] : *in.readback) {
+        data.clear();
+        ResourceId id = graph.find(name);
+        if (id >= 0) {
+            wanted.emplace_back(id, &data);
+        }
+    }
+    graph.addPass("readback", "requested by the caller", [&](PassBuilder& b) {
+        for (auto& w : wanted) {
+            b.read(w.first);
+        }
+        b.markOutput();
+        return [wanted](PassContext& ctx) {
+            for (const auto& [id, data] : wanted) {
+                const TextureDesc& d = ctx.desc(id);
+                if (d.samples > 1) {
+                    continue; // multisampled: no image to read; the caller sees it empty
+                }
+                const std::size_t texels = std::size_t(d.width) * std::size_t(d.height);
+                data->resize(texels * 4);
+                if (d.format == GL_DEPTH_COMPONENT32F) {
+                    // Depth reads as one float per texel; spread to RGBA so every readback has
+                    // the same layout (depth in r).
+                    std::vector<float> values(texels);
+                    glGetTextureImage(ctx.texture(id), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                                      GLsizei(values.size() * sizeof(float)), values.data());
+                    for (std::size_t i = 0; i < texels; ++i) {
+                        (*data)[i * 4] = values[i];
+                    }
+                    continue;
+                }
+                glGetTextureImage(ctx.texture(id), 0, GL_RGBA, GL_FLOAT,
+                                  GLsizei(data->size() * sizeof(float)), data->data());
+            }
+        };
+    });
+}
+
+void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const CullResult& cull,
+                           bool timing) {
     mStats = FrameStats();
     mStats.frame = mFrame++;
     mStats.sceneSeconds = in.sceneSeconds;
-    mStats.width = target.width;
-    mStats.height = target.height;
+    mStats.width = in.target.width;
+    mStats.height = in.target.height;
     mStats.clock = timing ? timerClockName(mTimer->clock()) : "";
     mStats.passes = graph.passes();
     for (const TargetRecord& t : graph.targets()) {

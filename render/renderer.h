@@ -1,8 +1,9 @@
 #pragma once
 // Renders one frame of a scene into a RenderTarget of the current GL context. Each frame it
-// plans which passes the scene and settings call for (frame_plan.h), builds a frame graph of
-// them, culls what nothing consumes, and runs it with targets from a pool that frees what a
-// frame no longer uses. Needs an OpenGL 4.5 core context current for its whole life.
+// plans which passes the scene and options call for (frame_plan.h), adds exactly those to a
+// frame graph (one function per pass), culls what nothing consumes, and runs it with targets
+// from a pool that frees what a frame no longer uses. Needs an OpenGL 4.5 core context current
+// for its whole life.
 
 #include "render/camera.h"
 #include "render/frame_plan.h"
@@ -15,7 +16,7 @@
 #include "render/passes/ssr_pass.h"
 #include "render/render_target.h"
 #include "render/scene/gpu_scene.h"
-#include "render/settings.h"
+#include "render/options.h"
 
 #include <functional>
 #include <map>
@@ -33,7 +34,7 @@ struct FrameInput {
     GpuScene* gpu = nullptr;
     Camera camera;
     RenderTarget target;
-    const Settings* settings = nullptr;
+    const Options* options = nullptr;
     double sceneSeconds = 0.0;
     std::size_t trackedObjects = 0; // the overlay pass runs only when there are some
     OverlayDraw overlay;
@@ -50,7 +51,7 @@ struct FrameInput {
 
 // Height of the horizontal plane that planar reflections mirror about: the largest flat
 // reflective surface (the road), 0 when there is none.
-float reflectionPlaneHeight(const Scene& scene, const Settings& settings);
+float reflectionPlaneHeight(const Scene& scene, float roughnessCutoff);
 
 class Renderer {
 public:
@@ -61,6 +62,20 @@ public:
     const FramePlan& plan() const { return mPlan; }
 
 private:
+    // The lit frame's single-sample targets, as the passes after the forward pass read them.
+    struct Lit {
+        ResourceId colour = -1;
+        ResourceId depth = -1;
+        ResourceId normals = -1;
+    };
+    Lit addScene(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
+                 const CullResult& cull);
+    ResourceId addReflections(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
+                              const Lit& lit);
+    void addReadback(FrameGraph& graph, const FrameInput& in);
+    void recordStats(const FrameGraph& graph, const FrameInput& in, const CullResult& cull,
+                     bool timing);
+
     ForwardPass mForward;
     MsaaResolvePass mResolve;
     OcclusionPass mOcclusion;
@@ -70,6 +85,7 @@ private:
     TargetPool mPool;
     std::unique_ptr<PassTimer> mTimer;
     FramePlan mPlan;
+    CullResult mMirroredCull; // forward-planar's draws
     FrameStats mStats;
     int mFrame = 0;
     int mMaxSamples = 1;

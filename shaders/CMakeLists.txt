@@ -1,7 +1,10 @@
 # Every GLSL file here is embedded into the binary at build time, so cliphud runs from any directory.
+# *_interface.h: constants shared by the C++ and the GLSL (bindings, define values), included by
+# both; the shader loader expands `#include "NAME"` from this table.
 file(GLOB CLIPHUD_SHADER_FILES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.vert ${CMAKE_CURRENT_SOURCE_DIR}/*.frag
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl
+     ${CMAKE_CURRENT_SOURCE_DIR}/*_interface.h)
 # A list cannot pass through COMMAND intact (";" splits arguments): join it with "|".
 string(REPLACE ";" "|" CLIPHUD_SHADER_LIST "${CLIPHUD_SHADER_FILES}")
 set(CLIPHUD_SHADERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)

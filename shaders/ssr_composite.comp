@@ -4,19 +4,20 @@
 // the planar method the mirrored render on pixels of the mirror plane. Weighted by the
 // environment-specular weight the forward pass wrote (Fresnel, roughness, occlusion); or shows
 // a debug view.
+#include "ssr_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2D uColour;
-layout(binding = 1) uniform sampler2D uReflection;      // rgb colour, a confidence
-layout(binding = 2) uniform sampler2D uNormalRoughness; // oct normal, roughness, weight
-layout(binding = 3) uniform sampler2D uDepth;
-layout(binding = 4) uniform sampler2D uPlanar;          // planar: mirrored scene colour
-layout(binding = 5) uniform sampler2D uSteps;           // debug: steps / maxSteps
-layout(binding = 0, rgba16f) uniform writeonly image2D oColour;
+layout(binding = SSR_COMPOSITE_COLOUR) uniform sampler2D uColour;
+layout(binding = SSR_COMPOSITE_REFLECTION) uniform sampler2D uReflection;    // rgb colour, a confidence
+layout(binding = SSR_COMPOSITE_NORMAL_ROUGHNESS) uniform sampler2D uNormalRoughness; // oct normal, roughness, weight
+layout(binding = SSR_COMPOSITE_DEPTH) uniform sampler2D uDepth;
+layout(binding = SSR_COMPOSITE_PLANAR) uniform sampler2D uPlanar;        // planar: mirrored scene colour
+layout(binding = SSR_COMPOSITE_STEPS) uniform sampler2D uSteps;        // debug: steps / maxSteps
+layout(binding = SSR_COMPOSITE_OUT_COLOUR, rgba16f) uniform writeonly image2D oColour;
 
 uniform float uIntensity;
 uniform float uRoughnessCutoff;
-uniform int uView;       // 0 composite, 1 reflection, 2 confidence, 3 steps, 4 difference
+uniform int uView;       // SSR_VIEW_*
 uniform bool uUsePlanar; // reflections from uPlanar on pixels of the mirror plane
 uniform bool uHavePlanar;
 uniform mat4 uInvProj;
@@ -86,14 +87,14 @@ void main() {
     vec3 composite = base.rgb + reflection * weight;
 
     vec3 outColour = composite;
-    if (uView == 1) {
+    if (uView == SSR_VIEW_REFLECTION) {
         outColour = reflective ? reflection : vec3(0.0);
-    } else if (uView == 2) {
+    } else if (uView == SSR_VIEW_CONFIDENCE) {
         outColour = reflective ? mix(vec3(0.6, 0.05, 0.05), vec3(0.05, 0.7, 0.1), confidence)
                                : base.rgb * 0.15;
-    } else if (uView == 3) {
+    } else if (uView == SSR_VIEW_STEPS) {
         outColour = reflective ? heat(texelFetch(uSteps, p, 0).r) : base.rgb * 0.15;
-    } else if (uView == 4) {
+    } else if (uView == SSR_VIEW_DIFFERENCE) {
         vec3 reference = base.rgb + (uHavePlanar && onPlane ? texelFetch(uPlanar, p, 0).rgb
                                                             : environment) * weight;
         // Scaled up 4x so small errors show; only where the reference is exact.

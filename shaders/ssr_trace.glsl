@@ -1,12 +1,13 @@
 #version 450 core
 // Screen-space reflection rays, one per pixel of the reflection target (full or half
-// resolution). METHOD picks the march:
-//   1 linear  the seed's RLR: fixed view-space steps along the reflected ray, first hit wins
-//   2 refine  linear, then a binary search between the last miss and the first hit
-//   3 dda     perspective-correct screen-space DDA with pixel stride, jitter and thickness
-//             (McGuire & Mara, JCGT 3(4) 2014)
-//   4 hiz     traversal of a closest-depth mip pyramid: skip whole cells the ray passes in front
-//             of, descend where it might hit (Uludag, GPU Pro 5)
+// resolution). METHOD picks the march (values in ssr_interface.h):
+//   linear  the fixed-step march (RLR): fixed view-space steps along the reflected ray, first
+//           hit wins
+//   refine  linear, then a binary search between the last miss and the first hit
+//   dda     perspective-correct screen-space DDA with pixel stride, jitter and thickness
+//           (McGuire & Mara, JCGT 3(4) 2014)
+//   hiz     traversal of a closest-depth mip pyramid: skip whole cells the ray passes in front
+//           of, descend where it might hit (Uludag, GPU Pro 5)
 // Writes the reflected colour and a confidence (hit x screen-edge fade x facing fade) in alpha;
 // with DEBUG_STEPS also the steps taken. A miss is confidence 0.
 // HITS (half resolution): writes the hit's uv and confidence instead, for RESOLVE.
@@ -15,6 +16,7 @@
 // and kept only if the depth buffer has a surface there, then the colour is that texel's.
 // Reflections keep full-resolution edges, and a neighbour's hit on another object is never
 // smeared across a silhouette the way a bilinear upsample of colours would.
+#include "ssr_interface.h"
 #ifdef FRAGMENT
 // The same march as a fragment shader, kept to measure against the compute version.
 layout(location = 0) out vec4 oReflectionFragment;
@@ -23,24 +25,24 @@ uniform ivec2 uOutSize;
 layout(local_size_x = 8, local_size_y = 8) in;
 #endif
 
-layout(binding = 0) uniform sampler2D uColour;          // what reflections show
-layout(binding = 1) uniform sampler2D uDepth;           // window depth the rays march against
-layout(binding = 2) uniform sampler2D uNormalRoughness; // oct normal, roughness (2: none), weight
-layout(binding = 3) uniform sampler2D uOriginDepth;     // this frame's depth (ray origins)
-layout(binding = 4) uniform sampler2D uHiZ;             // closest depth, all mips (hiz only)
+layout(binding = SSR_TRACE_COLOUR) uniform sampler2D uColour;          // what reflections show
+layout(binding = SSR_TRACE_DEPTH) uniform sampler2D uDepth;           // window depth the rays march against
+layout(binding = SSR_TRACE_NORMAL_ROUGHNESS) uniform sampler2D uNormalRoughness; // oct normal, roughness (2: none), weight
+layout(binding = SSR_TRACE_ORIGIN_DEPTH) uniform sampler2D uOriginDepth;     // this frame's depth (ray origins)
+layout(binding = SSR_TRACE_HIZ) uniform sampler2D uHiZ;             // closest depth, all mips (hiz only)
 #ifdef RESOLVE
-layout(binding = 5) uniform sampler2D uHits; // half resolution: hit uv, confidence, found
+layout(binding = SSR_TRACE_HITS) uniform sampler2D uHits; // half resolution: hit uv, confidence, found
 #ifdef DEBUG_STEPS
-layout(binding = 6) uniform sampler2D uTraceSteps; // half resolution: the trace's steps
+layout(binding = SSR_TRACE_TRACE_STEPS) uniform sampler2D uTraceSteps; // half resolution: the trace's steps
 #endif
 #endif
 #if defined(HITS) && !defined(FRAGMENT)
-layout(binding = 0, rgba32f) uniform writeonly image2D oReflection;
+layout(binding = SSR_TRACE_OUT_REFLECTION, rgba32f) uniform writeonly image2D oReflection;
 #elif !defined(FRAGMENT)
-layout(binding = 0, rgba16f) uniform writeonly image2D oReflection;
+layout(binding = SSR_TRACE_OUT_REFLECTION, rgba16f) uniform writeonly image2D oReflection;
 #endif
 #ifdef DEBUG_STEPS
-layout(binding = 1, r32f) uniform writeonly image2D oSteps;
+layout(binding = SSR_TRACE_OUT_STEPS, r32f) uniform writeonly image2D oSteps;
 #endif
 
 uniform mat4 uProj;
@@ -140,7 +142,7 @@ Hit marchLinear(vec3 origin, vec3 dir, float jitter) {
         }
         float behind = behindSurface(q, uv);
         if (behind > 0.0 && behind < uThickness) {
-#if METHOD == 2
+#if METHOD == SSR_METHOD_REFINE
             float lo = prevT;
             float hi = t;
             for (int b = 0; b < 8; ++b) {
@@ -447,9 +449,9 @@ void main() {
         if (best.x < 0.0 && neighbourHit) {
             // A neighbour hit something this ray does not pass: an edge of the reflected image
             // or an object thinner than two pixels. March this pixel's own ray.
-#if METHOD == 1 || METHOD == 2
+#if METHOD == SSR_METHOD_LINEAR || METHOD == SSR_METHOD_REFINE
             Hit own = marchLinear(origin, r, uJitter * interleavedGradientNoise(vec2(q)));
-#elif METHOD == 3
+#elif METHOD == SSR_METHOD_DDA
             Hit own = marchDda(origin, r, uJitter * interleavedGradientNoise(vec2(q)));
 #else
             Hit own = marchHiZ(origin, r);
@@ -499,9 +501,9 @@ void main() {
     if (reflectedRay(fp, origin, r, facing)) {
         if (facing > 0.0) {
             float jitter = uJitter * interleavedGradientNoise(vec2(p));
-#if METHOD == 1 || METHOD == 2
+#if METHOD == SSR_METHOD_LINEAR || METHOD == SSR_METHOD_REFINE
             Hit hit = marchLinear(origin, r, jitter);
-#elif METHOD == 3
+#elif METHOD == SSR_METHOD_DDA
             Hit hit = marchDda(origin, r, jitter);
 #else
             Hit hit = marchHiZ(origin, r);

@@ -22,6 +22,24 @@ check_room(overlay "epoxy|GL/|GLFW|imgui|tiny_gltf|stb_|\"render/|\"app/|<render
 check_room(render "GLFW|backends/imgui_impl|\"app/|<app/" "render never knows the window")
 check_room(shaders "GLFW|imgui|\"app/|\"render/" "shaders only embed GLSL")
 
+# Settings are read as typed members (render/options.h), never by key: outside the settings room
+# (render/settings*) no code reads or writes a setting by a literal dotted key.
+foreach(room app render overlay)
+    file(GLOB_RECURSE files ${ROOT}/${room}/*.h ${ROOT}/${room}/*.cpp)
+    foreach(f IN LISTS files)
+        if(f MATCHES "/render/settings[^/]*$")
+            continue()
+        endif()
+        file(STRINGS ${f} lines REGEX
+             "(get(Bool|Int|Float|Choice)|[.>](number|text|setNumber))[ \t]*\\([ \t]*\"[A-Za-z]+\\.")
+        foreach(line IN LISTS lines)
+            file(RELATIVE_PATH rel ${ROOT} ${f})
+            string(STRIP "${line}" line)
+            list(APPEND violations "${rel}: '${line}' (read the typed option, not the key)")
+        endforeach()
+    endforeach()
+endforeach()
+
 if(violations)
     list(JOIN violations "\n  " text)
     message(FATAL_ERROR "layering violations:\n  ${text}")

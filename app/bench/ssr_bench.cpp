@@ -205,7 +205,7 @@ struct SsrBench::State {
         in.gpu = &gpu;
         in.camera = ssrBenchCamera(scene, frame);
         in.target = context.target();
-        in.settings = &settings;
+        in.options = &settings.options();
         in.readback = readback;
         renderer.render(in);
     }
@@ -240,9 +240,9 @@ struct SsrBench::State {
         const glm::mat4 proj = cam.projection(aspect);
         const glm::mat4 viewProj = proj * cam.view();
         const glm::mat4 invViewProj = glm::inverse(viewProj);
-        const float planeHeight = reflectionPlaneHeight(scene, s);
+        const float planeHeight = reflectionPlaneHeight(scene, s.options().ssr.roughnessCutoff);
         const glm::mat4 invMirrored = glm::inverse(viewProj * mirrorAboutHeight(planeHeight));
-        const float cutoff = s.getFloat("ssr.roughnessCutoff");
+        const float cutoff = s.options().ssr.roughnessCutoff;
         auto unproject = [&](const glm::mat4& inv, int x, int y, float d) {
             glm::vec4 ndc{(float(x) + 0.5f) / float(width) * 2.0f - 1.0f,
                           1.0f - (float(y) + 0.5f) / float(height) * 2.0f, d * 2.0f - 1.0f, 1.0f};

@@ -1,5 +1,5 @@
 // `cliphud bench ssr`: what each reflection method's accuracy costs in time (app/bench/ has the
-// measuring and the report); this file is the command line and the summary of the goals.
+// measuring and the report); this file is the command line and the summary of the targets.
 
 #include "app/bench/bench_report.h"
 #include "app/bench/pareto.h"
@@ -21,18 +21,20 @@
 namespace cliphud {
 namespace {
 
-// The grid row that uses the default settings.
-std::string defaultRowName(const std::vector<SsrBenchRow>& rows, const Settings& d) {
+// The grid row whose SSR options are the defaults (base: the run's --set applied).
+std::string defaultRowName(const std::vector<SsrBenchRow>& rows, const Settings& base) {
+    const SsrOptions& d = base.options().ssr;
     for (const SsrBenchRow& r : rows) {
-        const SsrBenchConfig& c = r.config;
-        // The row the defaults run: half resolution is the "half" variant, the rest default.
-        const std::string variant = d.getChoice("ssr.resolution") == "half" ? "half" : "";
-        if (c.variant == variant && c.method == d.getChoice("ssr.method") &&
-            c.steps == d.getInt("ssr.maxSteps") &&
-            (c.method == "dda" ? c.stride == d.getFloat("ssr.stride")
-                               : c.stepSize == d.getFloat("ssr.stepSize")) &&
-            c.thickness == d.getFloat("ssr.thickness")) {
-            return c.name;
+        Settings s = base;
+        for (const std::string& assignment : r.config.settings()) {
+            s.assign(assignment);
+        }
+        const SsrOptions& o = s.options().ssr;
+        if (o.method == d.method && o.resolution == d.resolution && o.stage == d.stage &&
+            o.source == d.source && o.maxSteps == d.maxSteps &&
+            (d.method == SsrMethod::Dda ? o.stride == d.stride : o.stepSize == d.stepSize) &&
+            o.thickness == d.thickness) {
+            return r.config.name;
         }
     }
     return "";
@@ -55,25 +57,26 @@ const SsrBenchRow* fastestReaching(const std::vector<SsrBenchRow>& rows,
     return best;
 }
 
-// The issue's goals, each as one line with the numbers behind it.
-std::string goals(const std::vector<SsrBenchRow>& rows, const BenchInfo& info) {
+// The SSR time and accuracy targets, each as one line with the numbers behind it.
+std::string targets(const std::vector<SsrBenchRow>& rows, const BenchInfo& info) {
     const SsrBenchRow* def = nullptr;
     const SsrBenchRow* planar = nullptr;
     for (const SsrBenchRow& r : rows) {
         def = r.config.name == info.defaultName ? &r : def;
         planar = r.config.method == "planar" ? &r : planar;
     }
-    std::string out = "\nGoals (issue 5; times are only meaningful with clock gl-timer-query):\n";
+    std::string out = "\nTargets (times are only meaningful with clock gl-timer-query):\n";
     char line[256];
     if (def) {
-        std::snprintf(line, sizeof line, "- default %s: %.3f ms (goal <= 0.25)\n",
+        std::snprintf(line, sizeof line, "- default %s: %.3f ms (target <= 0.25)\n",
                       def->config.name.c_str(), def->medianMs);
         out += line;
-        std::snprintf(line, sizeof line, "- default PSNR, object on screen: %.1f dB (goal >= 30)\n",
+        std::snprintf(line, sizeof line,
+                      "- default PSNR, object on screen: %.1f dB (target >= 30)\n",
                       def->psnrOnScreen);
         out += line;
         if (planar && planar->medianMs > 0.0) {
-            std::snprintf(line, sizeof line, "- default / planar time: %.2f (goal <= 0.25)\n",
+            std::snprintf(line, sizeof line, "- default / planar time: %.2f (target <= 0.25)\n",
                           def->medianMs / planar->medianMs);
             out += line;
         }
@@ -94,7 +97,7 @@ std::string goals(const std::vector<SsrBenchRow>& rows, const BenchInfo& info) {
     }
     if (!bestPair.empty()) {
         std::snprintf(line, sizeof line,
-                      "- at equal PSNR, dda/hiz over linear time: %.2f (%s; goal <= 0.5)\n",
+                      "- at equal PSNR, dda/hiz over linear time: %.2f (%s; target <= 0.5)\n",
                       bestRatio, bestPair.c_str());
         out += line;
     }
@@ -192,7 +195,7 @@ int runBench(const std::vector<std::string>& args) {
     info.reflectivePixels = bench.reflectivePixelsPerFrame();
     info.onScreenPixels = bench.onScreenPixelsPerFrame();
     info.defaultName = defaultRowName(rows, base);
-    const std::string markdown = ssrMarkdown(rows, info) + goals(rows, info);
+    const std::string markdown = ssrMarkdown(rows, info) + targets(rows, info);
     std::fputs(markdown.c_str(), stdout);
     const std::filesystem::path dir(outDir);
     writeTextFile((dir / "ssr.csv").string(), ssrCsv(rows));

@@ -43,8 +43,11 @@ int runInfo(const std::vector<std::string>& args) {
                 std::snprintf(buf, sizeof buf, "%g..%g", spec.minimum, spec.maximum);
                 range = buf;
             }
-            std::printf("%-22s %-8s %-20s %s\n", spec.key.c_str(), defaults.text(spec.key).c_str(),
-                        range.c_str(), spec.help.c_str());
+            std::printf("%-22s %-8s %-20s %s%s\n", spec.key.c_str(),
+                        defaults.text(spec.key).c_str(), range.c_str(),
+                        spec.comparisonOnly ? "(comparison only: --set and bench, not the panel) "
+                                            : "",
+                        spec.help.c_str());
         }
         return kExitOk;
     }
@@ -100,10 +103,10 @@ int runInfo(const std::vector<std::string>& args) {
                 scene.lights.empty() ? " (the built-in sun lights the scene)" : "");
     std::printf("animations: %zu (%.2f s)\n", scene.animations.size(),
                 double(scene.animationDuration()));
-    FramePlan plan = planFrame(scene, settings, nullptr, tracked);
+    FramePlan plan = planFrame(scene, settings.options(), nullptr, tracked);
     std::printf("passes:\n");
     for (const PassDecision& d : plan.decisions) {
-        std::printf("  %-3s %-13s %s\n", d.runs ? "yes" : "no", d.pass.c_str(), d.why.c_str());
+        std::printf("  %-3s %-17s %s\n", d.runs ? "yes" : "no", d.pass.c_str(), d.why.c_str());
     }
     return kExitOk;
 }

@@ -11,7 +11,7 @@
 #include "app/io/scene_file.h"
 #include "app/io/video_file.h"
 #include "app/platform/egl_context.h"
-#include "app/commands/hud_hook.h"
+#include "app/hud/hud_hook.h"
 #include "app/io/markers_file.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
@@ -162,7 +162,7 @@ int runRender(const std::vector<std::string>& args) {
         frame.gpu = &gpu;
         frame.camera = camera;
         frame.target = target;
-        frame.settings = &settings;
+        frame.options = &settings.options();
         frame.sceneSeconds = double(i) / double(fps);
         animateScene(scene, float(frame.sceneSeconds));
         const std::vector<TrackedObject>& tracked = tracking.update(scene);
@@ -175,11 +175,11 @@ int runRender(const std::vector<std::string>& args) {
             path->applyEvents(settings);
             frame.camera = path->pose().camera(camera);
         }
-        hud.attach(frame, tracked, settings);
+        hud.attach(frame, tracked, settings.options().overlay);
         renderer.render(frame);
         if (markers) {
             markers->write(i, frame.sceneSeconds, tracked,
-                           hud.markers(tracked, frame.camera, target, settings));
+                           hud.markers(tracked, frame.camera, target, settings.options().overlay));
         }
         if (stats) {
             stats->add(renderer.stats());

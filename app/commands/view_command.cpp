@@ -11,7 +11,7 @@
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/glfw_window.h"
-#include "app/commands/hud_hook.h"
+#include "app/hud/hud_hook.h"
 #include "app/tracking/tracking_sources.h"
 #include "app/viewer/camera_controls.h"
 #include "app/viewer/view_options.h"
@@ -219,15 +219,15 @@ int runView(const std::vector<std::string>& args) {
                 paused = !paused;
             }
             if (ImGui::IsKeyPressed(GLFW_KEY_F2)) {
-                settings.setNumber("ssr.enabled", settings.getBool("ssr.enabled") ? 0.0 : 1.0);
+                settings.change([](Options& o) { o.ssr.enabled = !o.ssr.enabled; });
             }
             if (ImGui::IsKeyPressed(GLFW_KEY_F3)) {
-                settings.setNumber("overlay.enabled",
-                                   settings.getBool("overlay.enabled") ? 0.0 : 1.0);
+                settings.change([](Options& o) { o.overlay.enabled = !o.overlay.enabled; });
             }
             if (ImGui::IsKeyPressed(GLFW_KEY_F4)) {
-                int next = settings.getInt("render.msaa") * 2;
-                settings.setNumber("render.msaa", next > 8 ? 1 : next);
+                settings.change([](Options& o) {
+                    o.render.msaa = o.render.msaa * 2 > 8 ? 1 : o.render.msaa * 2;
+                });
             }
         }
         double step = fixedStep ? *fixedStep : double(io.DeltaTime);
@@ -279,7 +279,7 @@ int runView(const std::vector<std::string>& args) {
         input.gpu = gpu.get();
         input.camera = camera;
         input.target = target;
-        input.settings = &settings;
+        input.options = &settings.options();
         input.sceneSeconds = sceneClock;
         // Markers, arrows and labels into ImGui's background; arrows keep clear of a panel
         // docked at the left edge, which would hide them.
@@ -287,10 +287,10 @@ int runView(const std::vector<std::string>& args) {
         if (panel.panelRight > 0.0f && panel.panelLeft < 0.25f * float(target.width)) {
             clearOfPanel.left = panel.panelRight;
         }
-        hud.attach(input, tracked, settings, clearOfPanel);
+        hud.attach(input, tracked, settings.options().overlay, clearOfPanel);
         renderer.render(input);
         panel.tracked = &tracked;
-        panel.markers = &hud.markers(tracked, camera, target, settings);
+        panel.markers = &hud.markers(tracked, camera, target, settings.options().overlay);
         ImGui::Render();
         glViewport(0, 0, target.width, target.height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

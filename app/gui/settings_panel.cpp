@@ -28,7 +28,8 @@ bool choiceCombo(Settings& settings, const SettingSpec& spec, const std::string&
 bool drawSettingsSection(Settings& settings, const std::string& prefix) {
     bool changed = false;
     for (const SettingSpec& spec : settingSpecs()) {
-        if (spec.key.compare(0, prefix.size() + 1, prefix + ".") != 0) {
+        // Comparison variants stay reachable from --set and `cliphud bench`, not offered here.
+        if (spec.key.compare(0, prefix.size() + 1, prefix + ".") != 0 || spec.comparisonOnly) {
             continue;
         }
         const std::string label = spec.key.substr(prefix.size() + 1) + "##" + spec.key;

@@ -15,7 +15,7 @@
 #include "app/hud/hud_draw.h"
 #include "overlay/marker_layout.h"
 #include "render/camera.h"
-#include "render/passes/occlusion_pass.h"
+#include "overlay/occlusion_probe.h"
 
 #include <cstdint>
 #include <vector>

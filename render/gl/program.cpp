@@ -71,8 +71,31 @@ ShaderHandle compileShader(GLenum stage, std::string_view source, const std::str
     return shader;
 }
 
+// GLSL has no #include: a line `#include "NAME"` is replaced by the embedded file NAME (the
+// *_interface.h headers that C++ and GLSL share). One level deep, which is all they need.
+std::string expandIncludes(std::string_view source) {
+    std::string text;
+    std::size_t pos = 0;
+    while (pos < source.size()) {
+        std::size_t eol = source.find('\n', pos);
+        std::size_t end = eol == std::string_view::npos ? source.size() : eol + 1;
+        std::string_view line = source.substr(pos, end - pos);
+        constexpr std::string_view kInclude = "#include \"";
+        if (line.substr(0, kInclude.size()) == kInclude) {
+            std::size_t close = line.find('"', kInclude.size());
+            std::string_view name = line.substr(kInclude.size(), close - kInclude.size());
+            text += requireShader(name);
+            text += '\n';
+        } else {
+            text += line;
+        }
+        pos = end;
+    }
+    return text;
+}
+
 std::string withDefines(std::string_view source, const std::string& defines) {
-    std::string text(source);
+    std::string text = expandIncludes(source);
     if (!defines.empty()) {
         std::size_t eol = text.find('\n');
         text.insert(eol == std::string::npos ? text.size() : eol + 1, defines);

@@ -4,6 +4,7 @@
 // once, so the layout drawn this frame uses this frame's answer. Costs one small dispatch and a
 // read of 4 bytes per probe (a GPU stall; the overlay pass follows it anyway).
 
+#include "overlay/occlusion_probe.h"
 #include "render/gl/handle.h"
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
@@ -15,14 +16,6 @@
 #include <vector>
 
 namespace cliphud {
-
-// Laid out as the shader's std430 Probe.
-struct OcclusionProbe {
-    glm::vec2 pixel{0.0f};  // HUD pixels, origin top-left of the output
-    float depth = 1.0f;     // window depth of the marker's point, [0, 1]
-    float tolerance = 0.0f; // metres nearer than the point before it counts as hidden
-};
-static_assert(sizeof(OcclusionProbe) == 16, "must match the shader's std430 layout");
 
 class OcclusionPass {
 public:

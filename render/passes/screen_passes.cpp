@@ -13,13 +13,6 @@ TextureDesc singleSample(TextureDesc d, GLenum format) {
 
 } // namespace
 
-MsaaDepth msaaDepthMode(const std::string& choice) {
-    if (choice == "sample0") {
-        return MsaaDepth::FirstSample;
-    }
-    return choice == "average" ? MsaaDepth::Average : MsaaDepth::Closest;
-}
-
 ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, ResourceId depth,
                                      ResourceId normalRoughness, int samples, MsaaDepth depthMode,
                                      const std::string& reason) {

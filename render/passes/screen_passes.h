@@ -7,6 +7,7 @@
 
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
+#include "render/options.h"
 
 #include <glm/glm.hpp>
 
@@ -17,10 +18,6 @@ struct ResolvedTargets {
     ResourceId depth = -1; // R32F window depth
     ResourceId normalRoughness = -1;
 };
-
-// How the resolve turns a pixel's depth samples into one depth (setting render.msaaDepth).
-enum class MsaaDepth { Closest, FirstSample, Average };
-MsaaDepth msaaDepthMode(const std::string& choice);
 
 class MsaaResolvePass {
 public:

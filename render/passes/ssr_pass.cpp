@@ -1,6 +1,7 @@
 #include "render/passes/ssr_pass.h"
 
 #include "render/passes/compute_dispatch.h"
+#include "render/passes/forward_pass.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,33 +9,72 @@
 namespace cliphud {
 namespace {
 
-int debugView(const Settings& s) {
-    const std::string& v = s.getChoice("ssr.debug");
-    return v == "reflection"   ? 1
-           : v == "confidence" ? 2
-           : v == "steps"      ? 3
-           : v == "difference" ? 4
-                               : 0;
+// The rays' parameters and the buffers they march, fixed when a pass is added: the history
+// copies are this frame's to read until ssr-history overwrites them at the end of the frame.
+struct Rays {
+    glm::mat4 proj{1.0f};
+    glm::mat4 reproject{1.0f}; // this frame's view space -> the marched buffers' clip space
+    SsrOptions options;
+    int frameIndex = 0;
+    int levels = 1;
+    GLuint historyColour = 0; // 0: march this frame's colour and depth
+    GLuint historyDepth = 0;
+    ResourceId colour = -1;
+    ResourceId depth = -1;
+    ResourceId normalRoughness = -1;
+};
+
+void bind(const gl::Program& program, const Rays& r, PassContext& ctx) {
+    program.use();
+    program.set("uProj", r.proj);
+    program.set("uInvProj", glm::inverse(r.proj));
+    program.set("uReproject", r.reproject);
+    program.set("uInvReproject", glm::inverse(r.reproject));
+    program.set("uMaxSteps", r.options.maxSteps);
+    program.set("uStepSize", r.options.stepSize);
+    program.set("uStride", r.options.stride);
+    program.set("uThickness", r.options.thickness);
+    program.set("uMaxDistance", r.options.maxDistance);
+    program.set("uEdgeFade", r.options.edgeFade);
+    program.set("uFacingFade", r.options.facingFade);
+    program.set("uRoughnessCutoff", r.options.roughnessCutoff);
+    program.set("uJitter", r.options.jitter);
+    program.set("uFrame", r.frameIndex);
+    program.set("uHiZLevels", r.levels);
+    glBindTextureUnit(SSR_TRACE_COLOUR, r.historyColour ? r.historyColour : ctx.texture(r.colour));
+    glBindTextureUnit(SSR_TRACE_DEPTH, r.historyDepth ? r.historyDepth : ctx.texture(r.depth));
+    glBindTextureUnit(SSR_TRACE_NORMAL_ROUGHNESS, ctx.texture(r.normalRoughness));
+    glBindTextureUnit(SSR_TRACE_ORIGIN_DEPTH, ctx.texture(r.depth));
+}
+
+Rays raysOf(const SsrFrame& f, bool history, GLuint historyColour, GLuint historyDepth,
+            const glm::mat4& historyViewProj) {
+    Rays rays;
+    rays.proj = f.camera.projection(f.aspect);
+    rays.reproject = rays.proj;
+    if (history && f.options.reprojection) {
+        rays.reproject = historyViewProj * glm::inverse(f.camera.view());
+    }
+    rays.options = f.options;
+    rays.frameIndex = f.frameIndex;
+    rays.levels = HiZPyramid::levelCount(f.width, f.height);
+    rays.historyColour = history ? historyColour : 0;
+    rays.historyDepth = history ? historyDepth : 0;
+    rays.colour = f.colour;
+    rays.depth = f.depth;
+    rays.normalRoughness = f.normalRoughness;
+    return rays;
+}
+
+bool halfResolution(const SsrFrame& f) {
+    return f.options.resolution == SsrResolution::Half;
+}
+
+bool stepsView(const SsrFrame& f) {
+    return f.options.debug == SsrDebug::Steps;
 }
 
 } // namespace
-
-SsrMethod ssrMethodFromSettings(const Settings& settings) {
-    const std::string& m = settings.getChoice("ssr.method");
-    if (m == "linear") {
-        return SsrMethod::Linear;
-    }
-    if (m == "refine") {
-        return SsrMethod::Refine;
-    }
-    if (m == "dda") {
-        return SsrMethod::Dda;
-    }
-    if (m == "hiz") {
-        return SsrMethod::HiZ;
-    }
-    return SsrMethod::Planar;
-}
 
 SsrPass::SsrPass()
     : mComposite(gl::Program::compute("ssr_composite.comp")),
@@ -44,7 +84,17 @@ SsrPass::SsrPass()
     mEmptyVao = gl::VertexArrayHandle(vao);
 }
 
-const gl::Program& SsrPass::program(const std::string& defines, bool fragment) {
+const gl::Program& SsrPass::traceProgram(const SsrOptions& o, bool fragment, bool resolve) {
+    // The define values are the enum's own (options.h takes them from ssr_interface.h).
+    std::string defines = "#define METHOD " + std::to_string(int(o.method)) + "\n";
+    if (o.debug == SsrDebug::Steps && !fragment) {
+        defines += "#define DEBUG_STEPS 1\n";
+    }
+    if (resolve) {
+        defines = "#define RESOLVE 1\n" + defines;
+    } else if (o.resolution == SsrResolution::Half) {
+        defines += "#define HITS 1\n";
+    }
     gl::Program& p = mPrograms[defines + (fragment ? "fragment" : "")];
     if (!p.name()) {
         // Variants compile on first use: most runs need one method only.
@@ -55,301 +105,220 @@ const gl::Program& SsrPass::program(const std::string& defines, bool fragment) {
     return p;
 }
 
-const gl::Program& SsrPass::traceProgram(SsrMethod method, bool steps, bool fragment, bool hits) {
-    std::string defines = "#define METHOD " + std::to_string(int(method) + 1) + "\n";
-    if (steps && !fragment) {
-        defines += "#define DEBUG_STEPS 1\n";
-    }
-    if (hits) {
-        defines += "#define HITS 1\n";
-    }
-    return program(defines, fragment);
-}
-
 void SsrPass::releaseHistory() {
     mHistoryColour = gl::Texture();
     mHistoryDepth = gl::Texture();
     mHistoryValid = false;
 }
 
-ResourceId SsrPass::add(FrameGraph& graph, const SsrFrame& f, const Settings& settings,
-                        ForwardPass& forward, const std::string& reason) {
-    const SsrMethod method = ssrMethodFromSettings(settings);
-    const int view = debugView(settings);
-    const bool planarNeeded = method == SsrMethod::Planar || view == 4;
-    const bool traceNeeded = method != SsrMethod::Planar;
-    const bool previous = settings.getChoice("ssr.source") == "previous";
-    const bool half = settings.getChoice("ssr.resolution") == "half";
-    const glm::mat4 proj = f.camera.projection(f.aspect);
-    const glm::mat4 viewMatrix = f.camera.view();
-
-    if (!previous) {
+void SsrPass::beginFrame(const SsrFrame& f) {
+    if (f.options.source != SsrSource::Previous) {
         releaseHistory();
     } else if (!mHistoryColour || mHistoryColour.width() != f.width ||
                mHistoryColour.height() != f.height) {
+        // The first frame with the previous-frame source has no history yet: it marches this
+        // frame's buffers.
         mHistoryColour = gl::Texture(GL_RGBA16F, f.width, f.height);
         mHistoryDepth = gl::Texture(GL_R32F, f.width, f.height);
         mHistoryValid = false;
     }
-    // The first frame with `previous` has no history yet: it marches this frame's buffers.
-    const bool useHistory = previous && mHistoryValid;
+}
 
-    ResourceId planar = -1;
-    if (planarNeeded) {
-        ForwardFrame mf = f.forward;
-        mf.mirrored = true;
-        mf.mirrorHeight = f.planeHeight;
-        mf.writeNormals = false;
-        mf.samples = 1;
-        planar = forward
-                     .add(graph, mf, *f.mirroredCull,
-                          "planar reference: the scene mirrored about y = " +
-                              std::to_string(f.planeHeight).substr(0, 5),
-                          "forward-planar")
-                     .colour;
-    }
-
-    ResourceId hiz = -1;
-    if (traceNeeded && method == SsrMethod::HiZ) {
-        const int levels = HiZPyramid::levelCount(f.width, f.height);
-        graph.addPass("hiz-build", "ssr.method=hiz: closest-depth pyramid", [&](PassBuilder& b) {
-            b.read(f.depth);
-            hiz = b.create("hi-z pyramid", {GL_R32F, f.width, f.height, 1, levels});
-            ResourceId depth = f.depth;
-            ResourceId out = hiz;
-            const HiZPyramid* builder = &mHiZ;
-            const gl::Texture* historyDepth = useHistory ? &mHistoryDepth : nullptr;
-            return [=](PassContext& ctx) {
-                builder->build(historyDepth ? historyDepth->name() : ctx.texture(depth),
-                               ctx.texture(out), f.width, f.height);
-            };
-        });
-    }
-
-    ResourceId reflection = -1;
-    ResourceId steps = -1;
-    if (traceNeeded) {
-        glm::mat4 reproject = proj;
-        if (useHistory && settings.getBool("ssr.reprojection")) {
-            reproject = mHistoryViewProj * glm::inverse(viewMatrix);
-        }
-        const gl::Texture* hc = useHistory ? &mHistoryColour : nullptr;
-        const gl::Texture* hd = useHistory ? &mHistoryDepth : nullptr;
-        const int levels = HiZPyramid::levelCount(f.width, f.height);
-        struct Params {
-            int maxSteps;
-            float stepSize, stride, thickness, maxDistance, edgeFade, facingFade, cutoff, jitter;
-        } pr{settings.getInt("ssr.maxSteps"),      settings.getFloat("ssr.stepSize"),
-             settings.getFloat("ssr.stride"),      settings.getFloat("ssr.thickness"),
-             settings.getFloat("ssr.maxDistance"), settings.getFloat("ssr.edgeFade"),
-             settings.getFloat("ssr.facingFade"),  settings.getFloat("ssr.roughnessCutoff"),
-             settings.getFloat("ssr.jitter")};
-        const SsrFrame fr = f;
-        // What the trace and the resolve share: the rays' parameters and the marched buffers.
-        auto bindCommon = [=](const gl::Program* program, PassContext& ctx) {
-            program->use();
-            program->set("uProj", proj);
-            program->set("uInvProj", glm::inverse(proj));
-            program->set("uReproject", reproject);
-            program->set("uInvReproject", glm::inverse(reproject));
-            program->set("uMaxSteps", pr.maxSteps);
-            program->set("uStepSize", pr.stepSize);
-            program->set("uStride", pr.stride);
-            program->set("uThickness", pr.thickness);
-            program->set("uMaxDistance", pr.maxDistance);
-            program->set("uEdgeFade", pr.edgeFade);
-            program->set("uFacingFade", pr.facingFade);
-            program->set("uRoughnessCutoff", pr.cutoff);
-            program->set("uJitter", pr.jitter);
-            program->set("uFrame", fr.frameIndex);
-            program->set("uHiZLevels", levels);
-            glBindTextureUnit(0, hc ? hc->name() : ctx.texture(fr.colour));
-            glBindTextureUnit(1, hd ? hd->name() : ctx.texture(fr.depth));
-            glBindTextureUnit(2, ctx.texture(fr.normalRoughness));
-            glBindTextureUnit(3, ctx.texture(fr.depth));
+void SsrPass::addHiZBuild(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
+                          const std::string& reason) {
+    const int levels = HiZPyramid::levelCount(f.width, f.height);
+    graph.addPass("hiz-build", reason, [&](PassBuilder& b) {
+        b.read(f.depth);
+        t.hiz = b.create("hi-z pyramid", {GL_R32F, f.width, f.height, 1, levels});
+        ResourceId depth = f.depth;
+        ResourceId out = t.hiz;
+        const HiZPyramid* builder = &mHiZ;
+        const GLuint history = useHistory(f) ? mHistoryDepth.name() : 0;
+        const int w = f.width;
+        const int h = f.height;
+        return [=](PassContext& ctx) {
+            builder->build(history ? history : ctx.texture(depth), ctx.texture(out), w, h);
         };
-        ResourceId traced = -1;
-        graph.addPass("ssr-trace", reason, [&](PassBuilder& b) {
-            b.read(f.colour);
-            b.read(f.depth);
-            b.read(f.normalRoughness);
-            if (hiz >= 0) {
-                b.read(hiz);
-            }
-            int w = half ? std::max(1, f.width / 2) : f.width;
-            int h = half ? std::max(1, f.height / 2) : f.height;
-            // Half resolution keeps hit positions (32-bit: a 16-bit uv is a pixel off at 1080p)
-            // for ssr-resolve; full resolution the colours themselves.
-            traced = half ? b.create("ssr hits", {GL_RGBA32F, w, h, 1, 1})
-                          : b.create("ssr reflection", {GL_RGBA16F, w, h, 1, 1});
-            if (view == 3) {
-                steps = b.create(half ? "ssr trace steps" : "ssr steps", {GL_R32F, w, h, 1, 1});
-            }
-            // The steps view needs image stores: it always runs as compute.
-            const bool fragment = settings.getChoice("ssr.stage") == "fragment" && view != 3;
-            const gl::Program* program = &traceProgram(method, view == 3, fragment, half);
-            GLuint vao = mEmptyVao.get();
-            ResourceId out = traced;
-            ResourceId stepsOut = steps;
-            ResourceId pyramid = hiz;
-            const GLenum format = half ? GL_RGBA32F : GL_RGBA16F;
-            return [=](PassContext& ctx) {
-                bindCommon(program, ctx);
-                glBindTextureUnit(4, pyramid >= 0 ? ctx.texture(pyramid) : 0);
-                const TextureDesc& d = ctx.desc(out);
-                if (fragment) {
-                    program->set("uOutSize", glm::ivec2(d.width, d.height));
-                    glBindFramebuffer(GL_FRAMEBUFFER, ctx.framebuffer({out}, -1));
-                    glViewport(0, 0, d.width, d.height);
-                    glDisable(GL_DEPTH_TEST);
-                    glDisable(GL_BLEND);
-                    glDisable(GL_CULL_FACE);
-                    glBindVertexArray(vao);
-                    glDrawArrays(GL_TRIANGLES, 0, 3);
-                    glBindVertexArray(0);
-                    glEnable(GL_DEPTH_TEST);
-                    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
-                } else {
-                    glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY, format);
-                    if (stepsOut >= 0) {
-                        glBindImageTexture(1, ctx.texture(stepsOut), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                           GL_R32F);
-                    }
-                    dispatchOver(d.width, d.height);
-                }
-                unbindUnits(5);
-            };
-        });
-        reflection = traced;
-        if (half) {
-            graph.addPass(
-                "ssr-resolve", "ssr.resolution=half: each pixel's hit from its neighbours'",
-                [&](PassBuilder& b) {
-                    b.read(f.colour);
-                    b.read(f.depth);
-                    b.read(f.normalRoughness);
-                    b.read(traced);
-                    if (hiz >= 0) {
-                        b.read(hiz);
-                    }
-                    ResourceId traceSteps = steps;
-                    if (traceSteps >= 0) {
-                        b.read(traceSteps);
-                        steps = b.create("ssr steps", {GL_R32F, f.width, f.height, 1, 1});
-                    }
-                    reflection = b.create("ssr reflection", {GL_RGBA16F, f.width, f.height, 1, 1});
-                    std::string defines = "#define RESOLVE 1\n#define METHOD " +
-                                          std::to_string(int(method) + 1) + "\n";
-                    if (traceSteps >= 0) {
-                        defines += "#define DEBUG_STEPS 1\n";
-                    }
-                    const gl::Program* program = &this->program(defines, false);
-                    ResourceId stepsOut = steps;
-                    ResourceId hits = traced;
-                    ResourceId out = reflection;
-                    ResourceId pyramid = hiz;
-                    return [=](PassContext& ctx) {
-                        bindCommon(program, ctx);
-                        glBindTextureUnit(4, pyramid >= 0 ? ctx.texture(pyramid) : 0);
-                        glBindTextureUnit(5, ctx.texture(hits));
-                        glBindTextureUnit(6, traceSteps >= 0 ? ctx.texture(traceSteps) : 0);
-                        glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                           GL_RGBA16F);
-                        if (stepsOut >= 0) {
-                            glBindImageTexture(1, ctx.texture(stepsOut), 0, GL_FALSE, 0,
-                                               GL_WRITE_ONLY, GL_R32F);
-                        }
-                        dispatchOver(fr.width, fr.height);
-                        unbindUnits(7);
-                    };
-                });
+    });
+}
+
+void SsrPass::addTrace(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
+                       const std::string& reason) {
+    const Rays rays =
+        raysOf(f, useHistory(f), mHistoryColour.name(), mHistoryDepth.name(), mHistoryViewProj);
+    const bool half = halfResolution(f);
+    graph.addPass("ssr-trace", reason, [&](PassBuilder& b) {
+        b.read(f.colour);
+        b.read(f.depth);
+        b.read(f.normalRoughness);
+        if (t.hiz >= 0) {
+            b.read(t.hiz);
         }
-    }
+        const int w = half ? std::max(1, f.width / 2) : f.width;
+        const int h = half ? std::max(1, f.height / 2) : f.height;
+        // Half resolution keeps hit positions (32-bit: a 16-bit uv is a pixel off at 1080p)
+        // for ssr-resolve; full resolution the colours themselves.
+        t.traced = half ? b.create("ssr hits", {GL_RGBA32F, w, h, 1, 1})
+                        : b.create("ssr reflection", {GL_RGBA16F, w, h, 1, 1});
+        t.reflection = t.traced;
+        if (stepsView(f)) {
+            t.steps = b.create(half ? "ssr trace steps" : "ssr steps", {GL_R32F, w, h, 1, 1});
+        }
+        // The steps view needs image stores: it always runs as compute.
+        const bool fragment = f.options.stage == SsrStage::Fragment && !stepsView(f);
+        const gl::Program* program = &traceProgram(f.options, fragment, false);
+        const GLuint vao = mEmptyVao.get();
+        const ResourceId out = t.traced;
+        const ResourceId stepsOut = t.steps;
+        const ResourceId pyramid = t.hiz;
+        const GLenum format = half ? GL_RGBA32F : GL_RGBA16F;
+        return [=](PassContext& ctx) {
+            bind(*program, rays, ctx);
+            glBindTextureUnit(SSR_TRACE_HIZ, pyramid >= 0 ? ctx.texture(pyramid) : 0);
+            const TextureDesc& d = ctx.desc(out);
+            if (fragment) {
+                program->set("uOutSize", glm::ivec2(d.width, d.height));
+                glBindFramebuffer(GL_FRAMEBUFFER, ctx.framebuffer({out}, -1));
+                glViewport(0, 0, d.width, d.height);
+                glDisable(GL_DEPTH_TEST);
+                glDisable(GL_BLEND);
+                glDisable(GL_CULL_FACE);
+                glBindVertexArray(vao);
+                glDrawArrays(GL_TRIANGLES, 0, 3);
+                glBindVertexArray(0);
+                glEnable(GL_DEPTH_TEST);
+                glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+            } else {
+                glBindImageTexture(SSR_TRACE_OUT_REFLECTION, ctx.texture(out), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, format);
+                if (stepsOut >= 0) {
+                    glBindImageTexture(SSR_TRACE_OUT_STEPS, ctx.texture(stepsOut), 0, GL_FALSE, 0,
+                                       GL_WRITE_ONLY, GL_R32F);
+                }
+                dispatchOver(d.width, d.height);
+            }
+            unbindUnits(SSR_TRACE_HITS);
+        };
+    });
+}
 
-    ResourceId result = -1;
-    graph.addPass("ssr-composite",
-                  view != 0 ? "ssr.debug=" + settings.getChoice("ssr.debug")
-                            : "adds reflections weighted by Fresnel and roughness",
-                  [&](PassBuilder& b) {
-                      b.read(f.colour);
-                      b.read(f.depth);
-                      b.read(f.normalRoughness);
-                      if (reflection >= 0) {
-                          b.read(reflection);
-                      }
-                      if (planar >= 0) {
-                          b.read(planar);
-                      }
-                      if (steps >= 0) {
-                          b.read(steps);
-                      }
-                      result = b.create("hdr + reflections", b.desc(f.colour));
-                      ResourceId out = result;
-                      ResourceId refl = reflection;
-                      ResourceId pl = planar;
-                      ResourceId st = steps;
-                      SsrFrame fr = f;
-                      const gl::Program* program = &mComposite;
-                      float intensity = settings.getFloat("ssr.intensity");
-                      float cutoff = settings.getFloat("ssr.roughnessCutoff");
-                      bool usePlanar = method == SsrMethod::Planar;
-                      SkyParameters sky = skyParameters(*f.forward.scene);
-                      return [=](PassContext& ctx) {
-                          program->use();
-                          program->set("uIntensity", intensity);
-                          program->set("uRoughnessCutoff", cutoff);
-                          program->set("uView", view);
-                          program->set("uUsePlanar", usePlanar ? 1 : 0);
-                          program->set("uHavePlanar", pl >= 0 ? 1 : 0);
-                          program->set("uInvProj", glm::inverse(proj));
-                          program->set("uInvView", glm::inverse(viewMatrix));
-                          program->set("uPlaneHeight", fr.planeHeight);
-                          program->set("uSkyZenith", sky.zenith);
-                          program->set("uSkyHorizon", sky.horizon);
-                          program->set("uSunDirection", sky.sunDirection);
-                          program->set("uSunRadiance", sky.sunRadiance);
-                          glBindTextureUnit(0, ctx.texture(fr.colour));
-                          glBindTextureUnit(1, refl >= 0 ? ctx.texture(refl) : 0);
-                          glBindTextureUnit(2, ctx.texture(fr.normalRoughness));
-                          glBindTextureUnit(3, ctx.texture(fr.depth));
-                          glBindTextureUnit(4, pl >= 0 ? ctx.texture(pl) : 0);
-                          glBindTextureUnit(5, st >= 0 ? ctx.texture(st) : 0);
-                          glBindImageTexture(0, ctx.texture(out), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                             GL_RGBA16F);
-                          dispatchOver(fr.width, fr.height);
-                          unbindUnits(6);
-                      };
-                  });
+void SsrPass::addResolve(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
+                         const std::string& reason) {
+    const Rays rays =
+        raysOf(f, useHistory(f), mHistoryColour.name(), mHistoryDepth.name(), mHistoryViewProj);
+    graph.addPass("ssr-resolve", reason, [&](PassBuilder& b) {
+        b.read(f.colour);
+        b.read(f.depth);
+        b.read(f.normalRoughness);
+        b.read(t.traced);
+        if (t.hiz >= 0) {
+            b.read(t.hiz);
+        }
+        const ResourceId traceSteps = t.steps;
+        if (traceSteps >= 0) {
+            b.read(traceSteps);
+            t.steps = b.create("ssr steps", {GL_R32F, f.width, f.height, 1, 1});
+        }
+        t.reflection = b.create("ssr reflection", {GL_RGBA16F, f.width, f.height, 1, 1});
+        const gl::Program* program = &traceProgram(f.options, false, true);
+        const ResourceId stepsOut = t.steps;
+        const ResourceId hits = t.traced;
+        const ResourceId out = t.reflection;
+        const ResourceId pyramid = t.hiz;
+        const int w = f.width;
+        const int h = f.height;
+        return [=](PassContext& ctx) {
+            bind(*program, rays, ctx);
+            glBindTextureUnit(SSR_TRACE_HIZ, pyramid >= 0 ? ctx.texture(pyramid) : 0);
+            glBindTextureUnit(SSR_TRACE_HITS, ctx.texture(hits));
+            glBindTextureUnit(SSR_TRACE_TRACE_STEPS, traceSteps >= 0 ? ctx.texture(traceSteps) : 0);
+            glBindImageTexture(SSR_TRACE_OUT_REFLECTION, ctx.texture(out), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA16F);
+            if (stepsOut >= 0) {
+                glBindImageTexture(SSR_TRACE_OUT_STEPS, ctx.texture(stepsOut), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, GL_R32F);
+            }
+            dispatchOver(w, h);
+            unbindUnits(SSR_TRACE_UNITS);
+        };
+    });
+}
 
-    if (previous) {
-        graph.addPass("ssr-history", "ssr.source=previous: keeps this frame for the next",
-                      [&](PassBuilder& b) {
-                          b.read(result);
-                          b.read(f.depth);
-                          b.markOutput();
-                          ResourceId colour = result;
-                          ResourceId depth = f.depth;
-                          const gl::Program* copy = &mCopyDepth;
-                          gl::Texture* hc = &mHistoryColour;
-                          gl::Texture* hd = &mHistoryDepth;
-                          glm::mat4 viewProj = proj * viewMatrix;
-                          int w = f.width;
-                          int h = f.height;
-                          return [=](PassContext& ctx) {
-                              glCopyImageSubData(ctx.texture(colour), GL_TEXTURE_2D, 0, 0, 0, 0,
-                                                 hc->name(), GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
-                              copy->use();
-                              glBindTextureUnit(0, ctx.texture(depth));
-                              glBindImageTexture(0, hd->name(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                                 GL_R32F);
-                              dispatchOver(w, h);
-                              unbindUnits(1);
-                              mHistoryViewProj = viewProj;
-                              mHistoryValid = true;
-                          };
-                      });
-    }
-    return result;
+void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
+                           const std::string& reason) {
+    graph.addPass("ssr-composite", reason, [&](PassBuilder& b) {
+        b.read(f.colour);
+        b.read(f.depth);
+        b.read(f.normalRoughness);
+        for (ResourceId r : {t.reflection, t.planar, t.steps}) {
+            if (r >= 0) {
+                b.read(r);
+            }
+        }
+        t.result = b.create("hdr + reflections", b.desc(f.colour));
+        const ResourceId out = t.result;
+        const ResourceId refl = t.reflection;
+        const ResourceId pl = t.planar;
+        const ResourceId st = t.steps;
+        const SsrFrame fr = f;
+        const gl::Program* program = &mComposite;
+        const glm::mat4 proj = f.camera.projection(f.aspect);
+        const glm::mat4 view = f.camera.view();
+        const SkyParameters sky = skyParameters(*f.scene);
+        return [=](PassContext& ctx) {
+            program->use();
+            program->set("uIntensity", fr.options.intensity);
+            program->set("uRoughnessCutoff", fr.options.roughnessCutoff);
+            program->set("uView", int(fr.options.debug)); // SSR_VIEW_* (options.h)
+            program->set("uUsePlanar", fr.options.method == SsrMethod::Planar ? 1 : 0);
+            program->set("uHavePlanar", pl >= 0 ? 1 : 0);
+            program->set("uInvProj", glm::inverse(proj));
+            program->set("uInvView", glm::inverse(view));
+            program->set("uPlaneHeight", fr.planeHeight);
+            program->set("uSkyZenith", sky.zenith);
+            program->set("uSkyHorizon", sky.horizon);
+            program->set("uSunDirection", sky.sunDirection);
+            program->set("uSunRadiance", sky.sunRadiance);
+            glBindTextureUnit(SSR_COMPOSITE_COLOUR, ctx.texture(fr.colour));
+            glBindTextureUnit(SSR_COMPOSITE_REFLECTION, refl >= 0 ? ctx.texture(refl) : 0);
+            glBindTextureUnit(SSR_COMPOSITE_NORMAL_ROUGHNESS, ctx.texture(fr.normalRoughness));
+            glBindTextureUnit(SSR_COMPOSITE_DEPTH, ctx.texture(fr.depth));
+            glBindTextureUnit(SSR_COMPOSITE_PLANAR, pl >= 0 ? ctx.texture(pl) : 0);
+            glBindTextureUnit(SSR_COMPOSITE_STEPS, st >= 0 ? ctx.texture(st) : 0);
+            glBindImageTexture(SSR_COMPOSITE_OUT_COLOUR, ctx.texture(out), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA16F);
+            dispatchOver(fr.width, fr.height);
+            unbindUnits(SSR_COMPOSITE_UNITS);
+        };
+    });
+}
+
+void SsrPass::addHistory(FrameGraph& graph, const SsrFrame& f, const SsrTargets& t,
+                         const std::string& reason) {
+    graph.addPass("ssr-history", reason, [&](PassBuilder& b) {
+        b.read(t.result);
+        b.read(f.depth);
+        b.markOutput();
+        const ResourceId colour = t.result;
+        const ResourceId depth = f.depth;
+        const gl::Program* copy = &mCopyDepth;
+        gl::Texture* hc = &mHistoryColour;
+        gl::Texture* hd = &mHistoryDepth;
+        const glm::mat4 viewProj = f.camera.projection(f.aspect) * f.camera.view();
+        const int w = f.width;
+        const int h = f.height;
+        return [=](PassContext& ctx) {
+            glCopyImageSubData(ctx.texture(colour), GL_TEXTURE_2D, 0, 0, 0, 0, hc->name(),
+                               GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
+            copy->use();
+            glBindTextureUnit(0, ctx.texture(depth));
+            glBindImageTexture(0, hd->name(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+            dispatchOver(w, h);
+            unbindUnits(1);
+            mHistoryViewProj = viewProj;
+            mHistoryValid = true;
+        };
+    });
 }
 
 } // namespace cliphud

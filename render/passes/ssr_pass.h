@@ -1,34 +1,31 @@
 #pragma once
-// Screen-space reflections as frame-graph passes, chosen by ssr.method:
-//   linear | refine | dda   ssr-trace (compute) -> ssr-composite
-//   hiz                     hiz-build -> ssr-trace -> ssr-composite
-//   ssr.resolution=half     ... ssr-trace (half size, hit positions) -> ssr-resolve (full size:
-//                           each pixel's own hit from its neighbours') -> ssr-composite
-//   planar                  forward-planar (the scene mirrored about the road plane, clipped
-//                           below it) -> ssr-composite: the exact reference, at the cost of a
-//                           second scene render
-// ssr.debug=difference also runs forward-planar beside the trace, to show |result - reference|.
-// ssr.source=previous marches last frame's colour and depth (the seed's way) and keeps their
-// copies as history targets that exist only while that source is chosen; ssr-history refreshes
-// them at the end of the frame.
+// Screen-space reflections as frame-graph passes, one function each; the frame plan decides
+// which run (frame_plan.h) and the renderer calls them in this order:
+//   hiz-build       ssr.method=hiz: the closest-depth pyramid the trace descends
+//   ssr-trace       one ray per pixel (full) or per 2x2 pixels (half: hit positions)
+//   ssr-resolve     half resolution: each full-resolution pixel's own hit from its neighbours'
+//   ssr-composite   adds reflections (or the planar render, or a debug view) to the colour
+//   ssr-history     ssr.source=previous: keeps this frame's colour and depth for the next
+// The planar reference (forward-planar) is the forward pass mirrored about the road plane.
+// Texture and image units and the METHOD define values come from shaders/ssr_interface.h, which
+// the GLSL includes too.
 
 #include "render/camera.h"
 #include "render/gl/program.h"
 #include "render/gl/texture.h"
 #include "render/graph/frame_graph.h"
-#include "render/passes/forward_pass.h"
+#include "render/options.h"
 #include "render/passes/hiz_pyramid.h"
-#include "render/settings.h"
+#include "render/scene/scene.h"
 
 #include <map>
 #include <string>
 
 namespace cliphud {
 
-enum class SsrMethod { Linear, Refine, Dda, HiZ, Planar };
-SsrMethod ssrMethodFromSettings(const Settings& settings);
-
+// What every SSR pass of one frame reads: the options, the view and the lit frame's targets.
 struct SsrFrame {
+    SsrOptions options;
     ResourceId colour = -1; // single-sample HDR, lit
     ResourceId depth = -1;  // single-sample window depth
     ResourceId normalRoughness = -1;
@@ -37,27 +34,50 @@ struct SsrFrame {
     int width = 0;
     int height = 0;
     int frameIndex = 0;
-    float planeHeight = 0.0f; // the road plane for the planar reference
-    ForwardFrame forward;     // for the planar pass
-    const CullResult* mirroredCull = nullptr;
+    float planeHeight = 0.0f;     // the road plane of the planar reference
+    const Scene* scene = nullptr; // for the sky that misses show
+};
+
+// The targets the SSR passes hand on to each other; -1 where a pass did not run.
+struct SsrTargets {
+    ResourceId planar = -1;     // forward-planar colour
+    ResourceId hiz = -1;        // hiz-build
+    ResourceId traced = -1;     // ssr-trace: reflections (full) or hit positions (half)
+    ResourceId reflection = -1; // full-resolution reflections: traced, or ssr-resolve's
+    ResourceId steps = -1;      // ssr.debug=steps: steps per pixel
+    ResourceId result = -1;     // ssr-composite: the colour with reflections
 };
 
 class SsrPass {
 public:
     SsrPass();
-    // Returns the HDR colour with reflections (or the debug view).
-    ResourceId add(FrameGraph& graph, const SsrFrame& frame, const Settings& settings,
-                   ForwardPass& forward, const std::string& reason);
-    // Drops the history copies (when the source is no longer `previous`).
+    // Before the passes: keeps, makes or drops the previous-frame copies for this frame.
+    void beginFrame(const SsrFrame& frame);
+
+    void addHiZBuild(FrameGraph& graph, const SsrFrame& frame, SsrTargets& t,
+                     const std::string& reason);
+    void addTrace(FrameGraph& graph, const SsrFrame& frame, SsrTargets& t,
+                  const std::string& reason);
+    void addResolve(FrameGraph& graph, const SsrFrame& frame, SsrTargets& t,
+                    const std::string& reason);
+    void addComposite(FrameGraph& graph, const SsrFrame& frame, SsrTargets& t,
+                      const std::string& reason);
+    void addHistory(FrameGraph& graph, const SsrFrame& frame, const SsrTargets& t,
+                    const std::string& reason);
+
+    // Drops the previous-frame copies (when no frame marches them).
     void releaseHistory();
     std::size_t historyBytes() const {
         return mHistoryColour.byteSize() + mHistoryDepth.byteSize();
     }
 
 private:
-    // hits: the half-resolution trace, which writes hit positions for ssr-resolve.
-    const gl::Program& traceProgram(SsrMethod method, bool steps, bool fragment, bool hits);
-    const gl::Program& program(const std::string& defines, bool fragment);
+    // The march's program for these options: METHOD, HITS (half resolution), DEBUG_STEPS, the
+    // stage; resolve: the ssr-resolve variant.
+    const gl::Program& traceProgram(const SsrOptions& options, bool fragment, bool resolve);
+    bool useHistory(const SsrFrame& frame) const {
+        return frame.options.source == SsrSource::Previous && mHistoryValid;
+    }
 
     std::map<std::string, gl::Program> mPrograms; // ssr_trace.glsl variants, by their defines
     gl::VertexArrayHandle mEmptyVao;

@@ -8,7 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
+#include <string>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -147,12 +149,18 @@ TEST(Cli, RenderOfAGltfFileUsesItsCamera) {
 TEST(Cli, InfoPrintsThePassesAndWhy) {
     CommandResult r = runCliphud("info", kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    EXPECT_NE(r.out.find("yes ssr"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("yes ssr-composite"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("yes hiz-build"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("wet asphalt"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("no  msaa-resolve  render.msaa=1"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no  msaa-resolve      render.msaa=1"), std::string::npos) << r.out;
     CommandResult off = runCliphud("info --set ssr.enabled=false --set render.msaa=4", kNoDisplay);
     ASSERT_EQ(off.exitCode, 0) << off.err;
-    EXPECT_NE(off.out.find("no  ssr           ssr.enabled=false"), std::string::npos) << off.out;
+    for (const char* pass : {"ssr-trace", "ssr-composite", "hiz-build"}) {
+        EXPECT_NE(off.out.find("no  " + std::string(pass) +
+                               std::string(18 - std::strlen(pass), ' ') + "ssr.enabled=false"),
+                  std::string::npos)
+            << off.out;
+    }
     EXPECT_NE(off.out.find("yes msaa-resolve"), std::string::npos) << off.out;
     CommandResult list = runCliphud("info --settings", kNoDisplay);
     EXPECT_NE(list.out.find("ssr.maxSteps"), std::string::npos);

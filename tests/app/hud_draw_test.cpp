@@ -3,6 +3,7 @@
 
 #include "app/hud/hud_draw.h"
 #include "app/hud/hud_settings.h"
+#include "render/settings.h"
 
 #include <gtest/gtest.h>
 
@@ -283,7 +284,7 @@ TEST(HudSettings, OverlaySettingsReachTheLayoutAndTheStyle) {
     s.set("overlay.arrowSize", "30");
     s.set("overlay.textScale", "2");
     s.set("overlay.declutter", "off");
-    const MarkerLayoutOptions o = markerLayoutOptions(s);
+    const MarkerLayoutOptions o = markerLayoutOptions(s.options().overlay);
     EXPECT_EQ(o.occlusion, OcclusionMode::Hide);
     EXPECT_EQ(o.safeArea.left, 40.0f);
     EXPECT_EQ(o.safeArea.bottom, 40.0f);
@@ -291,11 +292,11 @@ TEST(HudSettings, OverlaySettingsReachTheLayoutAndTheStyle) {
     EXPECT_FALSE(o.arrows);
     EXPECT_EQ(o.arrowSize, 30.0f);
     EXPECT_EQ(o.labelHeight, 2.0f * 13.0f + 2.0f * kLabelPadding + 1.0f); // textScale 2
-    const HudStyle style = hudStyle(s);
+    const HudStyle style = hudStyle(s.options().overlay);
     EXPECT_EQ(style.arrowSize, 30.0f);
     EXPECT_EQ(style.textScale, 2.0f);
     EXPECT_FALSE(style.declutterLabels);
-    EXPECT_EQ(markerLayoutOptions(Settings{}).occlusion, OcclusionMode::Dim);
+    EXPECT_EQ(markerLayoutOptions(OverlayOptions{}).occlusion, OcclusionMode::Dim);
 }
 
 } // namespace

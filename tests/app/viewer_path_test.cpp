@@ -106,11 +106,11 @@ TEST(PathSession, EditsDoNotBakeEventsIntoTheSettings) {
     Camera lens;
     session.playback()->seek(1.5);
     session.update(0.0, settings, lens);
-    EXPECT_FALSE(settings.getBool("ssr.enabled"));
+    EXPECT_FALSE(settings.options().ssr.enabled);
     session.addKey(lens, settings); // rebuilds the playback mid-event
     session.playback()->seek(0.5);
     session.update(0.0, settings, lens);
-    EXPECT_TRUE(settings.getBool("ssr.enabled")); // the value from before playback
+    EXPECT_TRUE(settings.options().ssr.enabled); // the value from before playback
 }
 
 struct Box {

@@ -88,9 +88,9 @@ void run(benchmark::State& state, Work work) {
     const std::vector<TrackedObject> objects = world(std::size_t(state.range(0)));
     ImGuiCpu imgui;
     ImDrawList list(ImGui::GetDrawListSharedData());
-    HudStyle style = hudStyle(Settings{});
+    HudStyle style = hudStyle(OverlayOptions{});
     style.font = ImGui::GetIO().Fonts->Fonts[0];
-    MarkerLayoutOptions options = markerLayoutOptions(Settings{});
+    MarkerLayoutOptions options = markerLayoutOptions(OverlayOptions{});
     if (work == Work::FrameAllDrawn) {
         options.maxMarkers = int(objects.size());
     }

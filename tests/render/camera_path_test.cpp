@@ -342,17 +342,17 @@ TEST(PathEvents, SettingsFollowPathTimeBothWays) {
     PathEventPlayer player({on, off}); // sorted by time on construction
     Settings s;
     player.update(0.5, s);
-    EXPECT_TRUE(s.getBool("ssr.enabled"));
+    EXPECT_TRUE(s.options().ssr.enabled);
     player.update(1.0, s);
-    EXPECT_FALSE(s.getBool("ssr.enabled"));
+    EXPECT_FALSE(s.options().ssr.enabled);
     player.update(3.5, s);
-    EXPECT_TRUE(s.getBool("ssr.enabled"));
-    EXPECT_EQ(s.getInt("ssr.maxSteps"), 16);
+    EXPECT_TRUE(s.options().ssr.enabled);
+    EXPECT_EQ(s.options().ssr.maxSteps, 16);
     player.update(2.0, s); // scrubbed back: the later event is undone
-    EXPECT_FALSE(s.getBool("ssr.enabled"));
-    EXPECT_EQ(s.getInt("ssr.maxSteps"), 64);
+    EXPECT_FALSE(s.options().ssr.enabled);
+    EXPECT_EQ(s.options().ssr.maxSteps, 64);
     player.update(0.0, s); // a loop coming round
-    EXPECT_TRUE(s.getBool("ssr.enabled"));
+    EXPECT_TRUE(s.options().ssr.enabled);
 }
 
 TEST(PathEvents, HandChangesStayUntilTheNextEvent) {
@@ -362,14 +362,14 @@ TEST(PathEvents, HandChangesStayUntilTheNextEvent) {
     PathEventPlayer player({off});
     Settings s;
     player.update(2.0, s);
-    EXPECT_FALSE(s.getBool("ssr.enabled"));
+    EXPECT_FALSE(s.options().ssr.enabled);
     s.set("ssr.enabled", "true"); // the user presses F2
     player.update(2.5, s);
-    EXPECT_TRUE(s.getBool("ssr.enabled"));
+    EXPECT_TRUE(s.options().ssr.enabled);
     s.set("render.exposure", "2");
     player.update(0.0, s);
-    EXPECT_TRUE(s.getBool("ssr.enabled"));          // back to the value before playback
-    EXPECT_EQ(s.getFloat("render.exposure"), 2.0f); // untouched by events
+    EXPECT_TRUE(s.options().ssr.enabled);          // back to the value before playback
+    EXPECT_EQ(s.options().render.exposure, 2.0f); // untouched by events
     player.restore(s);
 }
 
@@ -380,7 +380,7 @@ TEST(PathEvents, EveryDottedSettingWorksInAnEvent) {
         std::string value;
         switch (spec.type) {
         case SettingType::Bool:
-            value = defaults.getBool(spec.key) ? "false" : "true";
+            value = (defaults.number(spec.key) != 0.0) ? "false" : "true";
             break;
         case SettingType::Choice:
             value = spec.choices[std::size_t(spec.defaultValue) == 0 ? 1 : 0];

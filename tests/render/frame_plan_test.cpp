@@ -2,6 +2,7 @@
 // expected, and scene content decides SSR and the overlay.
 
 #include "render/frame_plan.h"
+#include "render/settings.h"
 #include "render/scene/default_scene.h"
 
 #include <gtest/gtest.h>
@@ -40,28 +41,33 @@ Scene sceneWithRoughness(float roughness) {
 }
 
 const std::set<std::string> kBase{"forward", "tonemap", "present"};
+// The default SSR: Hi-Z at half resolution.
+const std::set<std::string> kDefaultSsr{"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"};
 
 TEST(FramePlan, MatteSceneRunsNoSsr) {
     Settings settings;
-    FramePlan plan = planFrame(sceneWithRoughness(0.9f), settings, nullptr, 0);
+    FramePlan plan = planFrame(sceneWithRoughness(0.9f), settings.options(), nullptr, 0);
     EXPECT_EQ(running(plan), kBase);
     EXPECT_FALSE(plan.ssr);
-    EXPECT_NE(plan.reason("ssr").find("no used material is reflective"), std::string::npos);
+    EXPECT_NE(plan.reason("ssr-composite").find("no used material is reflective"),
+              std::string::npos);
+    EXPECT_EQ(plan.decisions.size(), 12u) << "every pass is named, running or not";
 }
 
 TEST(FramePlan, WetSceneRunsSsrAndSaysWhy) {
     Settings settings;
-    FramePlan plan = planFrame(sceneWithRoughness(0.1f), settings, nullptr, 0);
+    FramePlan plan = planFrame(sceneWithRoughness(0.1f), settings.options(), nullptr, 0);
     std::set<std::string> expected = kBase;
-    expected.insert("ssr");
+    expected.insert(kDefaultSsr.begin(), kDefaultSsr.end());
     EXPECT_EQ(running(plan), expected);
-    EXPECT_NE(plan.reason("ssr").find("'road'"), std::string::npos) << plan.reason("ssr");
+    EXPECT_NE(plan.reason("ssr-composite").find("'road'"), std::string::npos)
+        << plan.reason("ssr-composite");
 }
 
 TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
     Scene wet = sceneWithRoughness(0.1f);
     Settings s;
-    std::set<std::string> before = running(planFrame(wet, s, nullptr, 3));
+    std::set<std::string> before = running(planFrame(wet, s.options(), nullptr, 3));
     struct Toggle {
         const char* key;
         const char* value;
@@ -69,17 +75,28 @@ TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
         bool adds;
     } toggles[] = {
         {"render.msaa", "4", {"msaa-resolve"}, true},
-        {"ssr.enabled", "false", {"ssr"}, false},
+        {"ssr.enabled", "false", {"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"}, false},
+        {"ssr.method", "dda", {"hiz-build"}, false},
+        {"ssr.method", "planar", {"hiz-build", "ssr-trace", "ssr-resolve"}, false},
+        {"ssr.resolution", "full", {"ssr-resolve"}, false},
+        {"ssr.debug", "difference", {"forward-planar"}, true},
+        {"ssr.source", "previous", {"ssr-history"}, true},
         // The overlay's depth test goes with it.
         {"overlay.enabled", "false", {"overlay", "overlay-occlusion"}, false},
         {"overlay.occlusion", "show", {"overlay-occlusion"}, false},
-        {"ssr.roughnessCutoff", "0.05", {"ssr"}, false},
+        {"ssr.roughnessCutoff",
+         "0.05",
+         {"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"},
+         false},
     };
     for (const Toggle& t : toggles) {
         Settings changed;
         changed.set(t.key, t.value);
-        std::set<std::string> after = running(planFrame(wet, changed, nullptr, 3));
+        std::set<std::string> after = running(planFrame(wet, changed.options(), nullptr, 3));
         std::set<std::string> expected = before;
+        if (std::string(t.value) == "planar") {
+            expected.insert("forward-planar"); // the exact mirror render replaces the march
+        }
         for (const std::string& pass : t.passes) {
             if (t.adds) {
                 expected.insert(pass);
@@ -93,32 +110,32 @@ TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
 
 TEST(FramePlan, OverlayOnlyWithTrackedObjects) {
     Settings s;
-    EXPECT_FALSE(planFrame(sceneWithRoughness(0.9f), s, nullptr, 0).overlay);
-    EXPECT_TRUE(planFrame(sceneWithRoughness(0.9f), s, nullptr, 2).overlay);
+    EXPECT_FALSE(planFrame(sceneWithRoughness(0.9f), s.options(), nullptr, 0).overlay);
+    EXPECT_TRUE(planFrame(sceneWithRoughness(0.9f), s.options(), nullptr, 2).overlay);
 }
 
 TEST(FramePlan, OnlyVisibleMaterialsCount) {
     Scene wet = sceneWithRoughness(0.1f);
     Settings s;
     std::vector<int> nothingVisible;
-    EXPECT_FALSE(planFrame(wet, s, &nothingVisible, 0).ssr);
+    EXPECT_FALSE(planFrame(wet, s.options(), &nothingVisible, 0).ssr);
     std::vector<int> roadVisible{0};
-    EXPECT_TRUE(planFrame(wet, s, &roadVisible, 0).ssr);
+    EXPECT_TRUE(planFrame(wet, s.options(), &roadVisible, 0).ssr);
 }
 
 TEST(FramePlan, ExtrasOverrideRoughness) {
     Scene rough = sceneWithRoughness(0.9f);
     rough.materials[0].reflective = true;
     Settings s;
-    EXPECT_TRUE(planFrame(rough, s, nullptr, 0).ssr);
+    EXPECT_TRUE(planFrame(rough, s.options(), nullptr, 0).ssr);
     Scene wet = sceneWithRoughness(0.1f);
     wet.materials[0].reflective = false;
-    EXPECT_FALSE(planFrame(wet, s, nullptr, 0).ssr);
+    EXPECT_FALSE(planFrame(wet, s.options(), nullptr, 0).ssr);
 }
 
 TEST(FramePlan, BuiltInRoadCallsForSsr) {
     Settings s;
-    EXPECT_TRUE(planFrame(makeDefaultScene(), s, nullptr, 0).ssr);
+    EXPECT_TRUE(planFrame(makeDefaultScene(), s.options(), nullptr, 0).ssr);
 }
 
 } // namespace

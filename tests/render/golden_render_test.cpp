@@ -36,7 +36,7 @@ Image renderDefaultScene(int width, int height, const Settings& settings = Setti
     frame.gpu = &gpu;
     frame.camera = defaultCamera(scene);
     frame.target = context.target();
-    frame.settings = &settings;
+    frame.options = &settings.options();
     renderer.render(frame);
     RenderTarget t = context.target();
     return gl::readPixels(t.framebuffer, t.width, t.height);

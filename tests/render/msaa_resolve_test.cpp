@@ -46,7 +46,7 @@ DepthImage renderDepth(Scene& scene, GpuScene& gpu, const Settings& s, const cha
     in.gpu = &gpu;
     in.camera = lampFromBelow();
     in.target = sharedContext().target();
-    in.settings = &s;
+    in.options = &s.options();
     in.readback = &readback;
     renderer.render(in);
     DepthImage out;

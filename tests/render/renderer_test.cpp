@@ -152,5 +152,48 @@ TEST_F(RendererTest, TimingUsesTheSoftwareClockOnLlvmpipe) {
     }
 }
 
+// The plan is the one place that decides which passes run: over every SSR method, resolution,
+// source, debug view and MSAA, the graph runs exactly the passes the plan marks as running, in
+// the plan's order, each with the plan's reason (what `cliphud info` and the stats file print).
+TEST_F(RendererTest, TheGraphRunsExactlyThePlannedPasses) {
+    Scene scene = makeDefaultScene();
+    GpuScene gpu(scene);
+    const std::vector<std::vector<std::string>> cases = {
+        {},
+        {"ssr.method=linear"},
+        {"ssr.method=refine", "ssr.resolution=full"},
+        {"ssr.method=dda", "ssr.debug=difference"},
+        {"ssr.method=planar"},
+        {"ssr.source=previous", "ssr.debug=steps"},
+        {"ssr.stage=fragment", "ssr.resolution=full"},
+        {"render.msaa=4", "ssr.method=hiz"},
+        {"ssr.enabled=false"},
+        {"ssr.roughnessCutoff=0"},
+    };
+    for (const std::vector<std::string>& assignments : cases) {
+        Settings s;
+        std::string label;
+        for (const std::string& a : assignments) {
+            s.assign(a);
+            label += a + " ";
+        }
+        Renderer r;
+        for (int frameIndex = 0; frameIndex < 2; ++frameIndex) { // the second has history
+            const FrameStats& f = frame(r, scene, gpu, s);
+            std::vector<std::string> planned;
+            for (const PassDecision& d : r.plan().decisions) {
+                if (d.runs) {
+                    planned.push_back(d.pass);
+                }
+            }
+            EXPECT_EQ(ran(f), planned) << label;
+            for (const PassRecord& p : f.passes) {
+                EXPECT_NE(p.reason.find(r.plan().reason(p.name)), std::string::npos)
+                    << label << p.name << ": '" << p.reason << "'";
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace cliphud::test

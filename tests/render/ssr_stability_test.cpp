@@ -72,7 +72,7 @@ TEST_F(SsrStability, NoNaNOrInfInAnyFrameOfTheSweep) {
                 in.camera = hc.camera;
                 in.camera.eye.x += 0.05f * float(frame); // a moving camera for source=previous
                 in.target = sharedContext().target();
-                in.settings = &s;
+                in.options = &s.options();
                 in.readback = &readback;
                 renderer.render(in);
                 for (const auto& [name, data] : readback) {

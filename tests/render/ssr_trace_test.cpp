@@ -134,7 +134,7 @@ TEST_F(SsrTrace, HiZFindsTheLampsAFineMarchFinds) {
         in.gpu = &gpu;
         in.camera = c;
         in.target = sharedContext().target();
-        in.settings = &s;
+        in.options = &s.options();
         in.readback = &rb;
         renderer.render(in);
         return rb["ssr reflection"];

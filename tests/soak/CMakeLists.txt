@@ -1,9 +1,9 @@
 # The soak run (README: Reliability): cliphud_soak renders the road scene with SSR and the HUD
 # for many frames and fails if GL errors appear or memory or GL objects grow. CTest runs a short
 # form; the full 10,000 frames is `build/release/tests/soak/cliphud_soak`.
-add_executable(cliphud_soak soak.cpp ${PROJECT_SOURCE_DIR}/app/commands/hud_hook.cpp)
+add_executable(cliphud_soak soak.cpp)
 target_include_directories(cliphud_soak PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cliphud_soak PRIVATE cliphud_platform cliphud_appcore cliphud_hud
+target_link_libraries(cliphud_soak PRIVATE cliphud_platform cliphud_appcore cliphud_hud_hook
                       PkgConfig::IMGUI)
 cliphud_warnings(cliphud_soak)
 set(CLIPHUD_SOAK_ARGS --frames 400 --warmup 150 --size 160x90)

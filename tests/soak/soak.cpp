@@ -16,7 +16,7 @@
 // for a while (driver caches, allocator pools), hence warm-up and a small slack; a leak of one
 // small target per frame exceeds it within a few hundred frames.
 
-#include "app/commands/hud_hook.h"
+#include "app/hud/hud_hook.h"
 #include "app/platform/egl_context.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/path/default_drive.h"
@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
         frame.scene = &scene;
         frame.gpu = &gpu;
         frame.target = context.target();
-        frame.settings = &settings;
+        frame.options = &settings.options();
         frame.sceneSeconds = double(i) / fps;
         animateScene(scene, float(frame.sceneSeconds));
         sendFeedFrame(sender, i);
@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
         path.seek(path.evaluator().start() + double(i) / fps);
         path.applyEvents(settings);
         frame.camera = path.pose().camera(lens);
-        hud.attach(frame, tracked, settings);
+        hud.attach(frame, tracked, settings.options().overlay);
         renderer.render(frame);
         if (injectLeak) {
             GLuint leaked = 0;

@@ -17,7 +17,7 @@ FrameInput defaultFrameInput(Scene& scene, GpuScene& gpu, const Settings& settin
     in.gpu = &gpu;
     in.camera = defaultCamera(scene);
     in.target = sharedContext().target();
-    in.settings = &settings;
+    in.options = &settings.options();
     return in;
 }
 

@@ -4,6 +4,7 @@
 
 #include "app/platform/egl_context.h"
 #include "render/renderer.h"
+#include "render/settings.h"
 
 #include <gtest/gtest.h>
 

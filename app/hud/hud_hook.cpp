@@ -1,4 +1,4 @@
-#include "app/commands/hud_hook.h"
+#include "app/hud/hud_hook.h"
 
 #include "app/hud/hud_settings.h"
 
@@ -7,13 +7,13 @@ namespace cliphud {
 HudHook::HudHook(Mode mode) : mMode(mode) {}
 
 void HudHook::attach(FrameInput& frame, const std::vector<TrackedObject>& objects,
-                     const Settings& settings, const Insets& extraInsets) {
+                     const OverlayOptions& overlay, const Insets& extraInsets) {
     mPlaced = false;
     frame.trackedObjects = 0;
     frame.overlay = nullptr;
     frame.occlusionProbes = nullptr;
     frame.occlusionResults = nullptr;
-    if (!settings.getBool("overlay.enabled") || objects.empty()) {
+    if (!overlay.enabled || objects.empty()) {
         return;
     }
     const RenderTarget target = frame.target;
@@ -23,12 +23,12 @@ void HudHook::attach(FrameInput& frame, const std::vector<TrackedObject>& object
     frame.trackedObjects = objects.size();
     frame.occlusionProbes = &probes;
     frame.occlusionResults = &mResults;
-    MarkerLayoutOptions options = markerLayoutOptions(settings);
+    MarkerLayoutOptions options = markerLayoutOptions(overlay);
     options.safeArea.left += extraInsets.left;
     options.safeArea.top += extraInsets.top;
     options.safeArea.right += extraInsets.right;
     options.safeArea.bottom += extraInsets.bottom;
-    const HudStyle style = hudStyle(settings);
+    const HudStyle style = hudStyle(overlay);
     if (mMode == Mode::Headless && !mImGui) {
         mImGui = std::make_unique<HeadlessImGui>();
     }
@@ -47,10 +47,10 @@ void HudHook::attach(FrameInput& frame, const std::vector<TrackedObject>& object
 
 const std::vector<PlacedMarker>& HudHook::markers(const std::vector<TrackedObject>& objects,
                                                   const Camera& camera, const RenderTarget& target,
-                                                  const Settings& settings) {
+                                                  const OverlayOptions& overlay) {
     if (!mPlaced) {
         mHud.begin(objects, hudCamera(camera, target.width, target.height));
-        mHud.place(markerLayoutOptions(settings), {});
+        mHud.place(markerLayoutOptions(overlay), {});
         mPlaced = true;
     }
     return mHud.layout().markers();

@@ -6,8 +6,9 @@
 // context (Mode::Headless), or into the background list of the ImGui frame in progress (Mode::
 // ViewerFrame; the viewer's ImGui::Render draws it under the panel).
 //
-// With overlay.enabled off or no objects the frame gets no overlay passes at all; place() still
-// gives the layout (without occlusion) for `--markers`.
+// With overlay.enabled off or no objects the frame gets no overlay passes at all; markers() still
+// gives the layout (without occlusion) for `--markers` and the panel. The layout runs once a
+// frame either way.
 
 #include "app/hud/hud_frame.h"
 #include "app/platform/headless_imgui.h"
@@ -27,12 +28,12 @@ public:
     // must stay alive until after the render.
     // extraInsets: added to overlay.safeMargin (the viewer keeps arrows clear of its panel).
     void attach(FrameInput& frame, const std::vector<TrackedObject>& objects,
-                const Settings& settings, const Insets& extraInsets = {});
+                const OverlayOptions& options, const Insets& extraInsets = {});
     // After the render: this frame's markers (placed by the overlay pass, or here when it did
     // not run).
     const std::vector<PlacedMarker>& markers(const std::vector<TrackedObject>& objects,
                                              const Camera& camera, const RenderTarget& target,
-                                             const Settings& settings);
+                                             const OverlayOptions& options);
 
     const HudFrame& hud() const { return mHud; }
 

@@ -1,0 +1,84 @@
+#pragma once
+// The typed value of every run-time setting: one struct per group of the settings table
+// (render.*, ssr.*, overlay.*, stats.*), one member per row. Code reads these members; only the
+// settings room (settings.h, settings_table.cpp) knows the dotted keys. The defaults here are the
+// settings' defaults, and the reasons for them sit beside them.
+
+#include "overlay/overlay_options.h"
+#include "shaders/ssr_interface.h"
+
+namespace cliphud {
+
+// How a multisampled depth buffer becomes the single depth that SSR marches.
+enum class MsaaDepth {
+    Closest,     // the closest sample: no halos
+    FirstSample, // sample 0
+    Average,     // the mean: a depth where no surface is; kept to measure the halos it makes
+};
+
+struct RenderOptions {
+    int msaa = 1; // samples per pixel: 1, 2, 4 or 8
+    MsaaDepth msaaDepth = MsaaDepth::Closest;
+    float exposure = 1.0f;
+    bool culling = true; // skip nodes outside the view frustum
+};
+
+// The march an SSR ray takes; each value is the shader's METHOD define (ssr_interface.h).
+enum class SsrMethod {
+    Linear = SSR_METHOD_LINEAR, // the fixed-step march
+    Refine = SSR_METHOD_REFINE, // the fixed-step march, then a binary search
+    Dda = SSR_METHOD_DDA,       // perspective-correct screen-space DDA
+    HiZ = SSR_METHOD_HIZ,       // traversal of a closest-depth pyramid
+    Planar = SSR_METHOD_PLANAR, // no ray: the exact mirror render
+};
+enum class SsrStage { Compute, Fragment };
+enum class SsrResolution { Full, Half };
+enum class SsrSource { Current, Previous };
+// What the composite shows; each value is its uView (ssr_interface.h).
+enum class SsrDebug {
+    None = SSR_VIEW_NONE,
+    Reflection = SSR_VIEW_REFLECTION,
+    Confidence = SSR_VIEW_CONFIDENCE,
+    Steps = SSR_VIEW_STEPS,
+    Difference = SSR_VIEW_DIFFERENCE,
+};
+
+struct SsrOptions {
+    bool enabled = true;
+    float roughnessCutoff = 0.3f;
+    int maxSteps = 64;
+    float stepSize = 0.5f; // view-space metres per step (linear, refine)
+    // From `cliphud bench ssr` (assets/bench/ssr.md): Hi-Z at 64 steps reflects the most of what
+    // is on screen (coverage, PSNR) with a third of the linear march's depth fetches.
+    SsrMethod method = SsrMethod::HiZ;
+    SsrStage stage = SsrStage::Compute;
+    float stride = 2.0f; // dda: pixels per step
+    float jitter = 1.0f;
+    // From `cliphud bench ssr`: with ssr-resolve, half resolution is as accurate on what is on
+    // screen as full resolution (within a dB either way) for about 40% of the depth reads.
+    SsrResolution resolution = SsrResolution::Half;
+    SsrSource source = SsrSource::Current;
+    bool reprojection = true; // with the previous-frame source
+    SsrDebug debug = SsrDebug::None;
+    float thickness = 0.6f;
+    // 1000 m, the road scene's far plane: at 120 m rays missed the buildings further down the
+    // road that are on screen (`cliphud bench ssr`); Hi-Z and the DDA pay per screen cell, not
+    // per metre, and the linear march stops at its steps long before.
+    float maxDistance = 1000.0f;
+    float edgeFade = 0.12f;
+    float facingFade = 0.3f;
+    float intensity = 1.0f;
+};
+
+struct StatsOptions {
+    bool timing = false; // time every pass (costs a stall per pass)
+};
+
+struct Options {
+    RenderOptions render;
+    SsrOptions ssr;
+    OverlayOptions overlay;
+    StatsOptions stats;
+};
+
+} // namespace cliphud

@@ -1,0 +1,216 @@
+// The settings table: one row per setting, binding its dotted key to a member of Options. The
+// defaults are the members' initial values (options.h); a row adds the range, the words of a
+// choice and the help line.
+
+#include "render/settings.h"
+
+#include <initializer_list>
+#include <utility>
+
+namespace cliphud {
+namespace {
+
+template <class T> constexpr SettingType typeOf() {
+    if constexpr (std::is_same_v<T, bool>) {
+        return SettingType::Bool;
+    } else if constexpr (std::is_same_v<T, int>) {
+        return SettingType::Int;
+    } else {
+        static_assert(std::is_same_v<T, float>, "a setting is bool, int, float or an enum");
+        return SettingType::Float;
+    }
+}
+
+// A bool, int or float member of one group.
+template <class Group, class T>
+SettingSpec row(std::string key, Group Options::*group, T Group::*member, double minimum,
+                double maximum, std::string help, std::vector<std::string> allowed = {}) {
+    SettingSpec s;
+    s.key = std::move(key);
+    s.type = typeOf<T>();
+    s.minimum = minimum;
+    s.maximum = maximum;
+    s.choices = std::move(allowed);
+    s.help = std::move(help);
+    s.read = [group, member](const Options& o) { return double((o.*group).*member); };
+    s.write = [group, member](Options& o, double v) {
+        if constexpr (std::is_same_v<T, bool>) {
+            (o.*group).*member = v != 0.0;
+        } else {
+            (o.*group).*member = T(v);
+        }
+    };
+    return s;
+}
+
+template <class Group>
+SettingSpec toggle(std::string key, bool Group::*member, Group Options::*g, std::string help) {
+    return row(std::move(key), g, member, 0.0, 1.0, std::move(help));
+}
+
+// An enum member: its words, each paired with the enumerator it stands for.
+template <class Group, class E>
+SettingSpec choice(std::string key, Group Options::*group, E Group::*member,
+                   std::initializer_list<std::pair<const char*, E>> words, std::string help) {
+    std::vector<std::string> names;
+    std::vector<E> values;
+    for (const auto& [word, value] : words) {
+        names.emplace_back(word);
+        values.push_back(value);
+    }
+    SettingSpec s;
+    s.key = std::move(key);
+    s.type = SettingType::Choice;
+    s.choices = std::move(names);
+    s.help = std::move(help);
+    s.read = [group, member, values](const Options& o) {
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (values[i] == (o.*group).*member) {
+                return double(i);
+            }
+        }
+        return 0.0;
+    };
+    s.write = [group, member, values](Options& o, double index) {
+        (o.*group).*member = values[std::size_t(index)];
+    };
+    return s;
+}
+
+SettingSpec comparison(SettingSpec s) {
+    s.comparisonOnly = true;
+    return s;
+}
+
+std::vector<SettingSpec> makeTable() {
+    using O = Options;
+    using R = RenderOptions;
+    using S = SsrOptions;
+    using V = OverlayOptions;
+    using M = SsrMethod;
+    std::vector<SettingSpec> t = {
+        row("render.msaa", &O::render, &R::msaa, 1, 8,
+            "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory",
+            {"1", "2", "4", "8"}),
+        comparison(choice("render.msaaDepth", &O::render, &R::msaaDepth,
+                          {{"closest", MsaaDepth::Closest},
+                           {"sample0", MsaaDepth::FirstSample},
+                           {"average", MsaaDepth::Average}},
+                          "MSAA depth resolve for SSR: closest sample (no halos), sample 0, or "
+                          "the average (wrong: a depth where no surface is; it shows the halos "
+                          "that makes)")),
+        row("render.exposure", &O::render, &R::exposure, 0.01, 64.0,
+            "exposure multiplier before tone mapping"),
+        comparison(toggle("render.culling", &R::culling, &O::render,
+                          "skip nodes outside the view frustum (off: draw everything, to measure "
+                          "what culling saves)")),
+        toggle("ssr.enabled", &S::enabled, &O::ssr,
+               "screen-space reflections on reflective materials (wet roads); off saves the pass"),
+        row("ssr.roughnessCutoff", &O::ssr, &S::roughnessCutoff, 0.0, 1.0,
+            "materials rougher than this get no reflection: lower is cheaper, fewer surfaces"),
+        row("ssr.maxSteps", &O::ssr, &S::maxSteps, 1, 512,
+            "march steps per ray: more reach and fewer misses, linear cost per pixel"),
+        row("ssr.stepSize", &O::ssr, &S::stepSize, 0.01, 10.0,
+            "view-space metres per step: longer reaches further but skips thin objects"),
+        choice("ssr.method", &O::ssr, &S::method,
+               {{"linear", M::Linear},
+                {"refine", M::Refine},
+                {"dda", M::Dda},
+                {"hiz", M::HiZ},
+                {"planar", M::Planar}},
+               "linear: the fixed-step march; refine: + binary search; dda: per-pixel screen "
+               "DDA; hiz: depth-pyramid traversal; planar: exact mirror render (a second scene "
+               "pass)"),
+        comparison(choice("ssr.stage", &O::ssr, &S::stage,
+                          {{"compute", SsrStage::Compute}, {"fragment", SsrStage::Fragment}},
+                          "run the march as a compute or a fragment shader (same code; the "
+                          "fragment stage is there to measure what it costs)")),
+        row("ssr.stride", &O::ssr, &S::stride, 1.0, 32.0,
+            "dda: pixels per step; larger reaches further for the same steps, misses thin objects"),
+        row("ssr.jitter", &O::ssr, &S::jitter, 0.0, 1.0,
+            "per-pixel random start offset: trades banding for noise"),
+        choice("ssr.resolution", &O::ssr, &S::resolution,
+               {{"full", SsrResolution::Full}, {"half", SsrResolution::Half}},
+               "trace one ray per 2x2 pixels (half) and give each pixel its own hit from its "
+               "neighbours', or one ray per pixel (full): half is cheaper, misses more thin "
+               "things"),
+        comparison(choice("ssr.source", &O::ssr, &S::source,
+                          {{"current", SsrSource::Current}, {"previous", SsrSource::Previous}},
+                          "current: this frame's colour and depth; previous: last frame's "
+                          "copies (the previous-frame source, a frame late, at the cost of two "
+                          "copies)")),
+        comparison(toggle("ssr.reprojection", &S::reprojection, &O::ssr,
+                          "with source=previous: reproject rays into last frame's view (off: "
+                          "reflections lag the camera by a frame)")),
+        choice("ssr.debug", &O::ssr, &S::debug,
+               {{"none", SsrDebug::None},
+                {"reflection", SsrDebug::Reflection},
+                {"confidence", SsrDebug::Confidence},
+                {"steps", SsrDebug::Steps},
+                {"difference", SsrDebug::Difference}},
+               "show the reflection only, the hit mask, steps per pixel, or |result - planar "
+               "reference|"),
+        row("ssr.thickness", &O::ssr, &S::thickness, 0.01, 10.0,
+            "how far behind the depth buffer a ray may pass and still hit: more hits, more halos"),
+        row("ssr.maxDistance", &O::ssr, &S::maxDistance, 1.0, 10000.0,
+            "longest reflected ray in metres: shorter is cheaper and fades distant reflections"),
+        row("ssr.edgeFade", &O::ssr, &S::edgeFade, 0.0, 0.5,
+            "fade hits whose ray runs off the screen within this fraction of it, measured along "
+            "the ray (hides the cut-off; rays leaving through another border keep full "
+            "strength)"),
+        row("ssr.facingFade", &O::ssr, &S::facingFade, 0.0, 1.0,
+            "fade for rays turning back toward the camera, which the screen cannot contain"),
+        row("ssr.intensity", &O::ssr, &S::intensity, 0.0, 4.0, "strength of the reflection"),
+        toggle("overlay.enabled", &V::enabled, &O::overlay,
+               "draw the HUD markers for tracked objects"),
+        toggle("overlay.arrows", &V::arrows, &O::overlay,
+               "arrows on the safe-area border for objects off screen or behind (off: hide them)"),
+        toggle("overlay.labels", &V::labels, &O::overlay,
+               "label every marker with its name and distance"),
+        toggle("overlay.declutter", &V::declutter, &O::overlay,
+               "leave out a label that would overlap a better-ranked marker's label"),
+        toggle("overlay.stacking", &V::stacking, &O::overlay,
+               "spread arrows that would overlap along the border (off: they may pile up)"),
+        choice("overlay.occlusion", &O::overlay, &V::occlusion,
+               {{"hide", OcclusionMode::Hide},
+                {"dim", OcclusionMode::Dim},
+                {"show", OcclusionMode::Show}},
+               "on-screen markers behind scene geometry (depth test): hide, dim or show them"),
+        row("overlay.occludedAlpha", &O::overlay, &V::occludedAlpha, 0.0, 1.0,
+            "opacity of occluded markers with occlusion=dim"),
+        row("overlay.safeMargin", &O::overlay, &V::safeMargin, 0.0, 1000.0,
+            "pixels kept free at every viewport edge; markers there turn into arrows on it"),
+        row("overlay.maxMarkers", &O::overlay, &V::maxMarkers, 0, 1000000,
+            "most markers shown; the lowest ranked (priority, then distance) are dropped"),
+        row("overlay.fadeStart", &O::overlay, &V::fadeStart, 0.0, 1e6,
+            "metres: markers start fading beyond this distance"),
+        row("overlay.fadeEnd", &O::overlay, &V::fadeEnd, 0.0, 1e6,
+            "metres: markers are at overlay.fadeMinAlpha from this distance on"),
+        row("overlay.fadeMinAlpha", &O::overlay, &V::fadeMinAlpha, 0.0, 1.0,
+            "opacity of distant markers (0 hides everything beyond overlay.fadeEnd)"),
+        row("overlay.arrowSize", &O::overlay, &V::arrowSize, 4.0, 128.0,
+            "pixels: edge arrow length, also the least spacing between stacked arrows"),
+        row("overlay.markerSize", &O::overlay, &V::markerSize, 2.0, 128.0,
+            "pixels: radius of the ring around a point marker"),
+        row("overlay.textScale", &O::overlay, &V::textScale, 0.5, 4.0,
+            "label text size, times the font's"),
+        row("overlay.opacity", &O::overlay, &V::opacity, 0.0, 1.0, "opacity of the whole HUD"),
+        toggle("stats.timing", &StatsOptions::timing, &O::stats,
+               "time every pass (GPU timer queries, or glFinish + CPU clock on llvmpipe); costs a "
+               "stall"),
+    };
+    const Options defaults;
+    for (SettingSpec& s : t) {
+        s.defaultValue = s.read(defaults);
+    }
+    return t;
+}
+
+} // namespace
+
+const std::vector<SettingSpec>& settingSpecs() {
+    static const std::vector<SettingSpec> table = makeTable();
+    return table;
+}
+
+} // namespace cliphud
