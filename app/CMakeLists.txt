@@ -45,6 +45,12 @@ target_link_libraries(cliphud_appcore PUBLIC cliphud_render cliphud_overlay Thre
                       PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_appcore)
 
+# One frame assembled in one place (scene, GPU scene, renderer, tracking, HUD, clock), for the
+# commands, the soak test and the GL tests.
+add_library(cliphud_frame STATIC frame/frame_session.cpp)
+target_link_libraries(cliphud_frame PUBLIC cliphud_hud_hook cliphud_appcore cliphud_render)
+cliphud_warnings(cliphud_frame)
+
 # The viewer's camera and path state without ImGui or GLFW, shared with the app tests.
 add_library(cliphud_viewer STATIC
     viewer/fly_camera.cpp
@@ -71,6 +77,6 @@ add_executable(cliphud
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_viewer cliphud_appcore cliphud_platform
-                      cliphud_overlay cliphud_hud cliphud_hud_hook
+                      cliphud_overlay cliphud_hud cliphud_hud_hook cliphud_frame
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

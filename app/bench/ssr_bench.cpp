@@ -1,5 +1,6 @@
 #include "app/bench/ssr_bench.h"
 
+#include "app/frame/frame_session.h"
 #include "app/io/png_file.h"
 #include "app/platform/egl_context.h"
 #include "render/gl/readback.h"
@@ -190,24 +191,21 @@ Camera ssrBenchCamera(const Scene& scene, int frame) {
 
 struct SsrBench::State {
     State(int w, int h, int f, const Settings& b)
-        : context(w, h), scene(makeDefaultScene()), gpu(scene), width(w), height(h), frames(f),
-          base(b) {}
+        : context(w, h), scene(makeDefaultScene()), width(w), height(h), frames(f), base(b) {}
 
-    Image render(Renderer& renderer, const Settings& settings, int frame, Readback* readback) {
-        draw(renderer, settings, frame, readback);
+    // A frame session of its own for each role (timed, step-counting, reference): each keeps
+    // its renderer's history in step with its own frames.
+    FrameSession session() const { return FrameSession(scene, HudHook::Mode::Headless); }
+
+    Image render(FrameSession& session, const Settings& settings, int frame, Readback* readback) {
+        draw(session, settings, frame, readback);
         RenderTarget t = context.target();
         return gl::readPixels(t.framebuffer, t.width, t.height);
     }
 
-    void draw(Renderer& renderer, const Settings& settings, int frame, Readback* readback) {
-        FrameInput in;
-        in.scene = &scene;
-        in.gpu = &gpu;
-        in.camera = ssrBenchCamera(scene, frame);
-        in.target = context.target();
-        in.options = &settings.options();
-        in.readback = readback;
-        renderer.render(in);
+    void draw(FrameSession& session, const Settings& settings, int frame, Readback* readback) {
+        session.draw(
+            {ssrBenchCamera(scene, frame), context.target(), &settings.options(), {}, readback});
     }
 
     int warmup() const { return std::min(3, frames - 1); }
@@ -225,7 +223,7 @@ struct SsrBench::State {
         // are compared with the same exact reference.
         s.set("render.msaa", "1");
         Readback rb{{"depth", {}}, {"planar depth", {}}, {"normal+roughness", {}}};
-        Renderer renderer;
+        FrameSession renderer = session();
         FrameReference ref;
         ref.planar = render(renderer, s, f, &rb);
         const std::vector<float>& depth = rb["depth"];
@@ -295,7 +293,6 @@ struct SsrBench::State {
 
     EglContext context;
     Scene scene;
-    GpuScene gpu;
     int width;
     int height;
     int frames;
@@ -347,14 +344,14 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     Settings counting = timed;
     counting.set("stats.timing", "false");
     counting.set("ssr.debug", "steps");
-    Renderer renderer;
-    Renderer counter;
+    FrameSession renderer = st.session();
+    FrameSession counter = st.session();
     const bool planar = config.method == "planar";
     std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
     std::vector<std::pair<std::string, std::vector<double>>> passTimes;
     // The SSR passes' times of the frame `renderer` just drew, unless it is a warm-up frame
     // (shader compilation and the first history frame).
-    auto recordTimes = [&](const Renderer& r, int f) {
+    auto recordTimes = [&](const FrameSession& r, int f) {
         mClock = r.stats().clock;
         if (f < st.warmup()) {
             return;
@@ -383,7 +380,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     // llvmpipe's clock is the CPU's: its frames are timed as they come.
     const bool timeBackToBack = chooseTimerClock() == TimerClock::GpuTimerQuery;
     if (timeBackToBack) {
-        Renderer burst;
+        FrameSession burst = st.session();
         const auto warmUntil = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
         for (int f = 0; std::chrono::steady_clock::now() < warmUntil || f < st.warmup(); ++f) {
             st.draw(burst, timed, f % st.frames, nullptr);

@@ -11,14 +11,13 @@
 #include "app/io/scene_file.h"
 #include "app/io/video_file.h"
 #include "app/platform/egl_context.h"
-#include "app/hud/hud_hook.h"
+#include "app/frame/frame_session.h"
 #include "app/io/markers_file.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
 #include "render/path/path_playback.h"
 #include "render/renderer.h"
-#include "render/scene/animation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -95,7 +94,7 @@ int runRender(const std::vector<std::string>& args) {
     }
 
     Scene scene = loadScene(scenePath);
-    TrackingSources tracking(scene, cl); // --tracks, --feed
+    auto tracking = std::make_unique<TrackingSources>(scene, cl); // --tracks, --feed
     Camera camera = defaultCamera(scene);
     int cameraIndex = -1;
     for (std::size_t c = 0; c < scene.cameras.size() && cameraIndex < 0; ++c) {
@@ -140,9 +139,7 @@ int runRender(const std::vector<std::string>& args) {
     }
 
     EglContext context(size.width, size.height);
-    GpuScene gpu(scene);
-    Renderer renderer;
-    HudHook hud(HudHook::Mode::Headless);
+    FrameSession session(std::move(scene), HudHook::Mode::Headless, std::move(tracking));
     std::optional<MarkersFile> markers;
     if (cl.has("markers")) {
         markers.emplace(cl.value("markers"));
@@ -156,33 +153,25 @@ int runRender(const std::vector<std::string>& args) {
         progress.emplace(frames, "render");
     }
     for (int i = 0; i < frames; ++i) {
-        RenderTarget target = context.target();
-        FrameInput frame;
-        frame.scene = &scene;
-        frame.gpu = &gpu;
-        frame.camera = camera;
-        frame.target = target;
-        frame.options = &settings.options();
-        frame.sceneSeconds = double(i) / double(fps);
-        animateScene(scene, float(frame.sceneSeconds));
-        const std::vector<TrackedObject>& tracked = tracking.update(scene);
+        const RenderTarget target = context.target();
+        const double seconds = double(i) / double(fps);
+        session.advance(seconds);
+        FrameView view{camera, target, &settings.options()};
         if (cameraIndex >= 0) {
-            frame.camera = cameraFromScene(scene, cameraIndex); // follows an animated node
+            view.camera = cameraFromScene(session.scene(), cameraIndex); // follows its node
         }
         if (path) {
             // Path time from the frame number alone, so two runs give the same images.
             path->seek(path->evaluator().start() + double(i) / double(fps) * path->speed());
             path->applyEvents(settings);
-            frame.camera = path->pose().camera(camera);
+            view.camera = path->pose().camera(camera);
         }
-        hud.attach(frame, tracked, settings.options().overlay);
-        renderer.render(frame);
+        session.draw(view);
         if (markers) {
-            markers->write(i, frame.sceneSeconds, tracked,
-                           hud.markers(tracked, frame.camera, target, settings.options().overlay));
+            markers->write(i, seconds, session.tracked(), session.markers());
         }
         if (stats) {
-            stats->add(renderer.stats());
+            stats->add(session.stats());
         }
         gl::checkErrors("render");
         if (gl::errorCount() > 0) {

@@ -11,7 +11,7 @@
 #include "app/io/png_file.h"
 #include "app/io/scene_file.h"
 #include "app/platform/glfw_window.h"
-#include "app/hud/hud_hook.h"
+#include "app/frame/frame_session.h"
 #include "app/tracking/tracking_sources.h"
 #include "app/viewer/camera_controls.h"
 #include "app/viewer/view_options.h"
@@ -20,7 +20,6 @@
 #include "render/log.h"
 #include "render/orbit_camera.h"
 #include "render/renderer.h"
-#include "render/scene/animation.h"
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -131,12 +130,12 @@ int runView(const std::vector<std::string>& args) {
     std::vector<std::pair<int, std::string>> shots = parseShots(cl.values("shot"));
 
     // Load before opening the window, so a bad file fails fast with exit code 3.
-    Scene scene = loadScene(scenePath);
-    TrackingSources tracking(scene, cl); // --tracks, --feed
+    Scene loaded = loadScene(scenePath);
+    auto tracking = std::make_unique<TrackingSources>(loaded, cl); // --tracks, --feed
     CameraControls controls;
     PathPanelState pathPanel;
     if (cl.has("path")) {
-        controls.path().set(resolvePath(cl.value("path"), scene), cl.value("path"), settings);
+        controls.path().set(resolvePath(cl.value("path"), loaded), cl.value("path"), settings);
         std::snprintf(pathPanel.file, sizeof pathPanel.file, "%s", cl.value("path").c_str());
     }
 
@@ -144,9 +143,8 @@ int runView(const std::vector<std::string>& args) {
     GlfwWindow window("cliphud", size.width, size.height);
     glfwSetDropCallback(window.handle(), onDrop);
     ImGuiSession imgui(window.handle());
-    auto gpu = std::make_unique<GpuScene>(scene);
-    Renderer renderer;
-    HudHook hud(HudHook::Mode::ViewerFrame);
+    FrameSession session(std::move(loaded), HudHook::Mode::ViewerFrame, std::move(tracking));
+    const Scene& scene = session.scene();
 
     PanelState panel;
     panel.contextDescription = window.description();
@@ -166,12 +164,8 @@ int runView(const std::vector<std::string>& args) {
         glfwPollEvents();
         for (const std::string& path : gDropped) {
             try {
-                Scene next = loadScene(path);
-                gpu.reset(); // it points into the old scene
-                scene = std::move(next);
-                gpu = std::make_unique<GpuScene>(scene);
+                session.replaceScene(loadScene(path));
                 describe(panel, scene);
-                tracking.sceneChanged(scene);
                 start = defaultCamera(scene);
                 orbit.reset(start);
                 panel.fovDegrees = glm::degrees(start.fovY);
@@ -246,7 +240,7 @@ int runView(const std::vector<std::string>& args) {
                 panel.sceneCamera = -1;
             }
         }
-        drawViewerPanel(panel, scene, settings, renderer.stats());
+        drawViewerPanel(panel, scene, settings, session.stats());
         if (panel.showPanel) {
             drawPathPanel(pathPanel, controls, scene, settings, shown);
         }
@@ -263,8 +257,7 @@ int runView(const std::vector<std::string>& args) {
         }
 
         sceneClock += paused ? 0.0 : step;
-        animateScene(scene, float(sceneClock));
-        const std::vector<TrackedObject>& tracked = tracking.update(scene);
+        session.advance(sceneClock);
         Camera camera = orbit.camera();
         camera.fovY = glm::radians(panel.fovDegrees);
         if (panel.sceneCamera >= 0) {
@@ -274,23 +267,15 @@ int runView(const std::vector<std::string>& args) {
             camera = controls.camera(camera, camera, step, settings);
         }
         shown = camera;
-        FrameInput input;
-        input.scene = &scene;
-        input.gpu = gpu.get();
-        input.camera = camera;
-        input.target = target;
-        input.options = &settings.options();
-        input.sceneSeconds = sceneClock;
+        FrameView view{camera, target, &settings.options()};
         // Markers, arrows and labels into ImGui's background; arrows keep clear of a panel
         // docked at the left edge, which would hide them.
-        Insets clearOfPanel;
         if (panel.panelRight > 0.0f && panel.panelLeft < 0.25f * float(target.width)) {
-            clearOfPanel.left = panel.panelRight;
+            view.hudInsets.left = panel.panelRight;
         }
-        hud.attach(input, tracked, settings.options().overlay, clearOfPanel);
-        renderer.render(input);
-        panel.tracked = &tracked;
-        panel.markers = &hud.markers(tracked, camera, target, settings.options().overlay);
+        session.draw(view);
+        panel.tracked = &session.tracked();
+        panel.markers = &session.markers();
         ImGui::Render();
         glViewport(0, 0, target.width, target.height);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

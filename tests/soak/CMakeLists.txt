@@ -3,7 +3,7 @@
 # form; the full 10,000 frames is `build/release/tests/soak/cliphud_soak`.
 add_executable(cliphud_soak soak.cpp)
 target_include_directories(cliphud_soak PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(cliphud_soak PRIVATE cliphud_platform cliphud_appcore cliphud_hud_hook
+target_link_libraries(cliphud_soak PRIVATE cliphud_platform cliphud_appcore cliphud_frame
                       PkgConfig::IMGUI)
 cliphud_warnings(cliphud_soak)
 set(CLIPHUD_SOAK_ARGS --frames 400 --warmup 150 --size 160x90)

@@ -16,7 +16,7 @@
 // for a while (driver caches, allocator pools), hence warm-up and a small slack; a leak of one
 // small target per frame exceeds it within a few hundred frames.
 
-#include "app/hud/hud_hook.h"
+#include "app/frame/frame_session.h"
 #include "app/platform/egl_context.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/path/default_drive.h"
@@ -160,43 +160,32 @@ int main(int argc, char** argv) {
     }
 
     EglContext context(width, height);
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer renderer;
-    HudHook hud(HudHook::Mode::Headless);
     Settings settings;
     settings.set("ssr.enabled", "true");
     settings.set("overlay.enabled", "true");
     CameraPath drive = defaultDrivePath();
     drive.loop = true;
     PathPlayback path(drive);
-    Camera lens = defaultCamera(scene);
     const double fps = 30.0;
     FeedSpec feedSpec;
     feedSpec.source = FeedSpec::Source::Udp; // port 0: any free one
-    TrackingSources tracking(scene, std::nullopt, feedSpec);
-    cliphud::test::UdpSender sender(tracking.feed()->port());
+    Scene road = makeDefaultScene();
+    const Camera lens = defaultCamera(road);
+    auto tracking = std::make_unique<TrackingSources>(road, std::nullopt, feedSpec);
+    cliphud::test::UdpSender sender(tracking->feed()->port());
+    FrameSession session(std::move(road), HudHook::Mode::Headless, std::move(tracking));
     int framesWithFeedObjects = 0;
 
     double baseRss = 0.0;
     std::array<int, 3> baseLive{};
     double peakRss = 0.0;
     for (int i = 0; i < frames; ++i) {
-        FrameInput frame;
-        frame.scene = &scene;
-        frame.gpu = &gpu;
-        frame.target = context.target();
-        frame.options = &settings.options();
-        frame.sceneSeconds = double(i) / fps;
-        animateScene(scene, float(frame.sceneSeconds));
         sendFeedFrame(sender, i);
-        const std::vector<TrackedObject>& tracked = tracking.update(scene);
-        framesWithFeedObjects += feedObjectsIn(tracked) > 0 ? 1 : 0;
+        session.advance(double(i) / fps);
+        framesWithFeedObjects += feedObjectsIn(session.tracked()) > 0 ? 1 : 0;
         path.seek(path.evaluator().start() + double(i) / fps);
         path.applyEvents(settings);
-        frame.camera = path.pose().camera(lens);
-        hud.attach(frame, tracked, settings.options().overlay);
-        renderer.render(frame);
+        session.draw({path.pose().camera(lens), context.target(), &settings.options()});
         if (injectLeak) {
             GLuint leaked = 0;
             glCreateTextures(GL_TEXTURE_2D, 1, &leaked);
@@ -225,10 +214,11 @@ int main(int argc, char** argv) {
                 frames, rss, peakRss, live[0], live[1], live[2]);
     std::printf("cliphud_soak: feed: %zu lines read, %zu malformed, feed objects on %d of %d "
                 "frames\n",
-                tracking.feed()->lines(), tracking.feed()->malformed(), framesWithFeedObjects,
-                frames);
+                session.tracking()->feed()->lines(), session.tracking()->feed()->malformed(),
+                framesWithFeedObjects, frames);
     // The reader thread runs beside the frame loop, so the first frames may see nothing yet.
-    if (tracking.feed()->lines() < std::size_t(frames) || framesWithFeedObjects < frames / 2) {
+    if (session.tracking()->feed()->lines() < std::size_t(frames) ||
+        framesWithFeedObjects < frames / 2) {
         std::fprintf(stderr, "cliphud_soak: the live feed's updates did not arrive\n");
         return 1;
     }

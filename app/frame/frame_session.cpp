@@ -1,0 +1,58 @@
+#include "app/frame/frame_session.h"
+
+#include "render/scene/animation.h"
+
+namespace cliphud {
+
+FrameSession::FrameSession(Scene scene, HudHook::Mode hud,
+                           std::unique_ptr<TrackingSources> tracking)
+    : mScene(std::move(scene)), mGpu(std::make_unique<GpuScene>(mScene)),
+      mRenderer(std::make_unique<Renderer>()), mTracking(std::move(tracking)), mHud(hud) {}
+
+void FrameSession::advance(double seconds) {
+    mSeconds = seconds;
+    animateScene(mScene, float(seconds));
+    if (mTracking) {
+        mTracking->update(mScene);
+    }
+}
+
+const std::vector<TrackedObject>& FrameSession::tracked() const {
+    static const std::vector<TrackedObject> kNone;
+    return mTracking ? mTracking->objects() : kNone;
+}
+
+void FrameSession::draw(const FrameView& view) {
+    FrameInput input;
+    input.scene = &mScene;
+    input.gpu = mGpu.get();
+    input.camera = view.camera;
+    input.target = view.target;
+    input.options = view.options;
+    input.sceneSeconds = mSeconds;
+    input.readback = view.readback;
+    mHud.attach(input, tracked(), view.options->overlay, view.hudInsets);
+    mRenderer->render(input);
+    mLast = view;
+}
+
+const std::vector<PlacedMarker>& FrameSession::markers() {
+    static const std::vector<PlacedMarker> kNone;
+    if (mLast.options == nullptr) {
+        return kNone; // nothing drawn yet
+    }
+    return mHud.markers(tracked(), mLast.camera, mLast.target, mLast.options->overlay);
+}
+
+std::string FrameSession::replaceScene(Scene next) {
+    mGpu.reset(); // it points into the old scene
+    mScene = std::move(next);
+    mGpu = std::make_unique<GpuScene>(mScene);
+    return mTracking ? mTracking->sceneChanged(mScene) : std::string();
+}
+
+void FrameSession::resetRenderer() {
+    mRenderer = std::make_unique<Renderer>();
+}
+
+} // namespace cliphud
