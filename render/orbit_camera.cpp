@@ -1,12 +1,13 @@
 #include "render/orbit_camera.h"
 
+#include "render/yaw_pitch.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace cliphud {
 namespace {
 constexpr float kRadiansPerPixel = 0.005f;
-constexpr float kMaxPitch = glm::radians(89.0f);
 } // namespace
 
 void OrbitCamera::reset(const Camera& start) {
@@ -14,15 +15,15 @@ void OrbitCamera::reset(const Camera& start) {
     mTarget = start.target;
     glm::vec3 offset = start.eye - start.target;
     mDistance = std::max(glm::length(offset), 1e-3f);
-    offset /= mDistance;
-    mPitch = std::asin(std::clamp(offset.y, -1.0f, 1.0f));
-    mYaw = std::atan2(offset.x, offset.z);
-    mPitch = std::clamp(mPitch, -kMaxPitch, kMaxPitch);
+    YawPitch where = yawPitchOf(offset);
+    mYaw = where.yaw;
+    mPitch = where.pitch;
 }
 
 void OrbitCamera::rotate(float dx, float dy) {
-    mYaw -= dx * kRadiansPerPixel;
-    mPitch = std::clamp(mPitch + dy * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
+    // Dragging right moves the eye round the target to its own left: the scene follows the mouse.
+    mYaw += dx * kRadiansPerPixel;
+    mPitch = std::clamp(mPitch + dy * kRadiansPerPixel, -kMaxCameraPitch, kMaxCameraPitch);
 }
 
 void OrbitCamera::pan(float dx, float dy, float viewportHeight) {
@@ -42,10 +43,8 @@ void OrbitCamera::zoom(float steps) {
 
 Camera OrbitCamera::camera() const {
     Camera c = mBase;
-    glm::vec3 dir{std::cos(mPitch) * std::sin(mYaw), std::sin(mPitch),
-                  std::cos(mPitch) * std::cos(mYaw)};
     c.target = mTarget;
-    c.eye = mTarget + dir * mDistance;
+    c.eye = mTarget + directionOf({mYaw, mPitch}) * mDistance;
     c.up = glm::vec3(0.0f, 1.0f, 0.0f);
     return c;
 }

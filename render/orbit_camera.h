@@ -18,6 +18,7 @@ public:
     void zoom(float steps);
     Camera camera() const;
 
+    // The direction from the target to the eye, as render/yaw_pitch.h measures it.
     float yaw() const { return mYaw; }
     float pitch() const { return mPitch; }
     float distance() const { return mDistance; }

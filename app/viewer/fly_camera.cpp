@@ -1,5 +1,7 @@
 #include "app/viewer/fly_camera.h"
 
+#include "render/yaw_pitch.h"
+
 #include <glm/gtc/constants.hpp>
 
 #include <algorithm>
@@ -8,22 +10,18 @@
 namespace cliphud {
 namespace {
 constexpr float kRadiansPerPixel = 0.004f;
-const float kMaxPitch = glm::radians(89.0f);
 } // namespace
 
 void FlyCamera::reset(const Camera& start) {
     mBase = start;
     mEye = start.eye;
-    glm::vec3 f = start.target - start.eye;
-    float length = glm::length(f);
-    f = length > 0.0f ? f / length : glm::vec3(0.0f, 0.0f, -1.0f);
-    mYaw = std::atan2(f.x, -f.z);
-    mPitch = std::clamp(std::asin(std::clamp(f.y, -1.0f, 1.0f)), -kMaxPitch, kMaxPitch);
+    YawPitch look = yawPitchOf(start.target - start.eye);
+    mYaw = look.yaw;
+    mPitch = look.pitch;
 }
 
 glm::vec3 FlyCamera::forward() const {
-    return {std::sin(mYaw) * std::cos(mPitch), std::sin(mPitch),
-            -std::cos(mYaw) * std::cos(mPitch)};
+    return directionOf({mYaw, mPitch});
 }
 
 void FlyCamera::update(const FlyInput& input, float seconds) {
@@ -33,7 +31,8 @@ void FlyCamera::update(const FlyInput& input, float seconds) {
     seconds = std::min(seconds, 0.25f); // a stalled frame must not throw the camera far away
     mYaw += input.turnPixels.x * kRadiansPerPixel;
     mYaw = std::remainder(mYaw, glm::two_pi<float>());
-    mPitch = std::clamp(mPitch - input.turnPixels.y * kRadiansPerPixel, -kMaxPitch, kMaxPitch);
+    mPitch = std::clamp(mPitch - input.turnPixels.y * kRadiansPerPixel, -kMaxCameraPitch,
+                        kMaxCameraPitch);
     glm::vec3 f = forward();
     glm::vec3 right = glm::normalize(glm::vec3(std::cos(mYaw), 0.0f, std::sin(mYaw)));
     glm::vec3 move = f * std::clamp(input.forward, -1.0f, 1.0f) +

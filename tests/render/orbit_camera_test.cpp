@@ -2,6 +2,7 @@
 // keep the view direction.
 
 #include "render/orbit_camera.h"
+#include "render/yaw_pitch.h"
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,31 @@ TEST(OrbitCamera, PanMovesTargetSideways) {
     orbit.pan(100.0f, 0.0f, 200.0f);
     EXPECT_NEAR(orbit.camera().target.x, -10.0f, 1e-3f); // the scene follows the mouse
     EXPECT_NEAR(orbit.camera().target.y, 0.0f, 1e-4f);
+}
+
+TEST(YawPitch, RoundTripsDirectionsAndClampsAtThePoles) {
+    EXPECT_NEAR(yawPitchOf({0, 0, -1}).yaw, 0.0f, 1e-6f); // 0 looks down -Z
+    EXPECT_NEAR(yawPitchOf({1, 0, 0}).yaw, glm::radians(90.0f), 1e-6f);
+    EXPECT_NEAR(yawPitchOf({0, 3, -3}).pitch, glm::radians(45.0f), 1e-6f);
+    for (glm::vec3 d : {glm::vec3(3, 4, 12), glm::vec3(-1, -2, 0.5f), glm::vec3(0, 0.2f, 5)}) {
+        glm::vec3 back = directionOf(yawPitchOf(d * 7.0f));
+        EXPECT_NEAR(glm::distance(back, glm::normalize(d)), 0.0f, 1e-5f);
+    }
+    EXPECT_NEAR(yawPitchOf({0, 1, 0}).pitch, kMaxCameraPitch, 1e-6f);
+    EXPECT_NEAR(yawPitchOf({0, -1, 0}).pitch, -kMaxCameraPitch, 1e-6f);
+    YawPitch none = yawPitchOf(glm::vec3(0.0f));
+    EXPECT_EQ(none.yaw, 0.0f);
+    EXPECT_EQ(none.pitch, 0.0f);
+}
+
+TEST(OrbitCamera, MeasuresTheEyeFromTheTargetWithTheSharedAngles) {
+    Camera start;
+    start.eye = {3, 4, 12};
+    start.target = {1, 0, -2};
+    OrbitCamera orbit(start);
+    YawPitch expected = yawPitchOf(start.eye - start.target);
+    EXPECT_NEAR(orbit.yaw(), expected.yaw, 1e-6f);
+    EXPECT_NEAR(orbit.pitch(), expected.pitch, 1e-6f);
 }
 
 } // namespace
