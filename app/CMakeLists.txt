@@ -54,6 +54,18 @@ target_include_directories(cliphud_viewer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cliphud_viewer PUBLIC cliphud_render)
 cliphud_warnings(cliphud_viewer)
 
+# The viewer's keys: the hotkey table, the key event queue it drains and the camera controls
+# (fly mode's held keys). GLFW and ImGui state, no window of their own; shared with the app tests.
+add_library(cliphud_viewer_input STATIC
+    viewer/camera_controls.cpp
+    viewer/hotkeys.cpp
+    viewer/key_event_queue.cpp
+)
+target_include_directories(cliphud_viewer_input PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cliphud_viewer_input PUBLIC cliphud_viewer cliphud_overlay glfw
+                      PkgConfig::IMGUI)
+cliphud_warnings(cliphud_viewer_input)
+
 add_executable(cliphud
     main.cpp
     bench/bench_report.cpp
@@ -67,11 +79,10 @@ add_executable(cliphud
     gui/settings_panel.cpp
     gui/tracked_objects_panel.cpp
     gui/viewer_panel.cpp
-    viewer/camera_controls.cpp
     viewer/view_options.cpp
 )
 target_compile_definitions(cliphud PRIVATE CLIPHUD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_viewer cliphud_appcore cliphud_platform
+target_link_libraries(cliphud PRIVATE nlohmann_json::nlohmann_json cliphud_viewer_input cliphud_viewer cliphud_appcore cliphud_platform
                       cliphud_overlay cliphud_hud
                       PkgConfig::IMGUI glfw ${CMAKE_DL_LIBS})
 cliphud_warnings(cliphud)

@@ -14,6 +14,8 @@
 #include "app/commands/hud_hook.h"
 #include "app/tracking/tracking_sources.h"
 #include "app/viewer/camera_controls.h"
+#include "app/viewer/hotkeys.h"
+#include "app/viewer/key_event_queue.h"
 #include "app/viewer/view_options.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
@@ -93,7 +95,7 @@ int runView(const std::vector<std::string>& args) {
         "cliphud view", "[SCENE]",
         std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
                     "road scene.\n\nhotkeys:\n") +
-            viewerHotkeysText() + cameraHotkeysText(),
+            hotkeysHelpText(),
         {{"size", "WxH", "initial window size (default 1280x720)"},
          {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
          {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
@@ -143,6 +145,7 @@ int runView(const std::vector<std::string>& args) {
     // GL objects are declared after the window so they are destroyed while its context lives.
     GlfwWindow window("cliphud", size.width, size.height);
     glfwSetDropCallback(window.handle(), onDrop);
+    KeyEventQueue keyEvents(window.handle()); // before ImGui, whose key callback calls it
     ImGuiSession imgui(window.handle());
     auto gpu = std::make_unique<GpuScene>(scene);
     Renderer renderer;
@@ -196,42 +199,13 @@ int runView(const std::vector<std::string>& args) {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         const ImGuiIO& io = ImGui::GetIO();
-        if (!io.WantCaptureKeyboard) {
-            if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
-                window.requestClose();
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F1)) {
-                panel.showPanel = !panel.showPanel;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_H)) {
-                panel.showHelp = !panel.showHelp;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_R)) {
-                panel.resetCamera = true;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_V)) {
-                panel.vsync = !panel.vsync;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
-                panel.screenshotRequested = true;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {
-                paused = !paused;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F2)) {
-                settings.setNumber("ssr.enabled", settings.getBool("ssr.enabled") ? 0.0 : 1.0);
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F3)) {
-                settings.setNumber("overlay.enabled",
-                                   settings.getBool("overlay.enabled") ? 0.0 : 1.0);
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F4)) {
-                int next = settings.getInt("render.msaa") * 2;
-                settings.setNumber("render.msaa", next > 8 ? 1 : next);
-            }
+        HotkeyContext keys{panel, settings, controls, shown, paused};
+        dispatchHotkeys(keyEvents.drain(), io.WantCaptureKeyboard, keys);
+        if (keys.quit) {
+            window.requestClose();
         }
         double step = fixedStep ? *fixedStep : double(io.DeltaTime);
-        controls.handleInput(shown, settings, float(step));
+        controls.handleInput(float(step));
         if (!io.WantCaptureMouse && controls.mode() == CameraMode::Orbit) {
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
                 orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
@@ -251,7 +225,6 @@ int runView(const std::vector<std::string>& args) {
             drawPathPanel(pathPanel, controls, scene, settings, shown);
         }
         drawHelpOverlay(panel);
-        drawCameraHelp(panel.showHelp);
         if (panel.resetCamera) {
             orbit.reset(start);
             panel.fovDegrees = glm::degrees(start.fovY);

@@ -1,6 +1,7 @@
 #include "app/gui/path_panel.h"
 
 #include "app/io/path_file.h"
+#include "app/viewer/hotkeys.h"
 
 #include <imgui.h>
 
@@ -19,7 +20,7 @@ void drawPathPanel(PathPanelState& s, CameraControls& controls, const Scene& sce
     }
     PathSession& session = controls.path();
     int mode = int(controls.mode());
-    ImGui::TextUnformatted("camera (C)");
+    ImGui::TextUnformatted(withKey("camera", Hotkey::CameraMode).c_str());
     for (CameraMode m : {CameraMode::Orbit, CameraMode::Fly, CameraMode::Path}) {
         ImGui::SameLine();
         if (ImGui::RadioButton(cameraModeName(m), mode == int(m))) {
@@ -57,10 +58,11 @@ void drawPathPanel(PathPanelState& s, CameraControls& controls, const Scene& sce
             session.setLoop(loop, settings);
         }
     } else {
-        ImGui::TextDisabled("no path: load one, or add keys (K)");
+        ImGui::TextDisabled("%s",
+                            withKey("no path: load one, or add keys", Hotkey::PathAddKey).c_str());
     }
 
-    if (ImGui::Button("add key from camera (K)")) {
+    if (ImGui::Button(withKey("add key from camera", Hotkey::PathAddKey).c_str())) {
         session.addKey(current, settings);
     }
     const CameraPath& path = session.path();
@@ -134,15 +136,6 @@ void drawPathPanel(PathPanelState& s, CameraControls& controls, const Scene& sce
                            "%s", s.status.c_str());
     }
     ImGui::TextDisabled("file: a path .json, 'default' or 'scene[:N]'");
-    ImGui::End();
-}
-
-void drawCameraHelp(bool showHelp) {
-    if (!showHelp) {
-        return;
-    }
-    ImGui::Begin("Hotkeys"); // appends to the help overlay
-    ImGui::TextUnformatted(cameraHotkeysText());
     ImGui::End();
 }
 

@@ -3,6 +3,7 @@
 #include "app/gui/settings_panel.h"
 
 #include "app/gui/tracked_objects_panel.h"
+#include "app/viewer/hotkeys.h"
 
 #include <imgui.h>
 
@@ -14,23 +15,6 @@ namespace cliphud {
 void PanelState::pushFrameTime(float ms) {
     frameMs[std::size_t(frameMsHead)] = ms;
     frameMsHead = (frameMsHead + 1) % int(frameMs.size());
-}
-
-const char* viewerHotkeysText() {
-    return "  left drag     orbit the camera\n"
-           "  right drag    pan\n"
-           "  wheel         zoom\n"
-           "  F1            show or hide the panel\n"
-           "  H             show or hide this help\n"
-           "  R             reset the camera\n"
-           "  V             toggle vsync\n"
-           "  Space         pause or play the scene clock (animations)\n"
-           "  F2            toggle screen-space reflections (ssr.enabled)\n"
-           "  F3            toggle the HUD overlay (overlay.enabled)\n"
-           "  F4            cycle MSAA: off, 2x, 4x, 8x (render.msaa)\n"
-           "  F12           save a screenshot (cliphud_NNN.png in the current folder)\n"
-           "  Esc           quit\n"
-           "  drop a file   open a .gltf or .glb scene\n";
 }
 
 void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
@@ -75,14 +59,14 @@ void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
         if (ImGui::IsItemHovered()) {
             ImGui::SetTooltip("Vertical field of view of the free camera (orbit, fly, path)");
         }
-        if (ImGui::Button("reset camera (R)")) {
+        if (ImGui::Button(withKey("reset camera", Hotkey::ResetCamera).c_str())) {
             s.resetCamera = true;
         }
     }
     if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) {
         drawSettingsSection(settings, "render");
-        ImGui::Checkbox("vsync (V)", &s.vsync);
-        if (ImGui::Button("screenshot (F12)")) {
+        ImGui::Checkbox(withKey("vsync", Hotkey::ToggleVsync).c_str(), &s.vsync);
+        if (ImGui::Button(withKey("screenshot", Hotkey::Screenshot).c_str())) {
             s.screenshotRequested = true;
         }
     }
@@ -144,7 +128,7 @@ void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
             ImGui::TextWrapped("%s", s.statusLine.c_str());
         }
     }
-    ImGui::TextDisabled("H: help");
+    ImGui::TextDisabled("%s: help", keyName(hotkeyRow(Hotkey::ToggleHelp).key).c_str());
     ImGui::End();
 }
 
@@ -158,7 +142,7 @@ void drawHelpOverlay(PanelState& s) {
     ImGui::SetNextWindowBgAlpha(0.85f);
     ImGui::Begin("Hotkeys", &s.showHelp,
                  ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
-    ImGui::TextUnformatted(viewerHotkeysText());
+    ImGui::TextUnformatted(hotkeysHelpText().c_str());
     ImGui::End();
 }
 

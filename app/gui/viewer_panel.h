@@ -47,9 +47,7 @@ struct PanelState {
 
 void drawViewerPanel(PanelState& state, const Scene& scene, Settings& settings,
                      const FrameStats& stats);
+// The hotkey help (hotkeys.h) in a window at the centre while showHelp is on.
 void drawHelpOverlay(PanelState& state);
-
-// The hotkeys, for the help overlay and `cliphud view --help`.
-const char* viewerHotkeysText();
 
 } // namespace cliphud

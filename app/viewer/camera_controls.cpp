@@ -1,7 +1,7 @@
 #include "app/viewer/camera_controls.h"
 
-#define GLFW_INCLUDE_NONE
-#include <GLFW/glfw3.h>
+#include "app/viewer/hotkeys.h"
+
 #include <imgui.h>
 
 namespace cliphud {
@@ -18,15 +18,6 @@ const char* cameraModeName(CameraMode mode) {
     return "orbit";
 }
 
-const char* cameraHotkeysText() {
-    return "  C             camera mode: orbit, fly, path playback\n"
-           "  W A S D       fly: forward, left, back, right\n"
-           "  Q E           fly: down, up (Shift: 4x faster)\n"
-           "  left drag     fly: look around\n"
-           "  P             path: play or pause\n"
-           "  K             path: add a key from the current camera (record)\n";
-}
-
 void CameraControls::setMode(CameraMode mode, const Camera& current, Settings& settings) {
     if (mode == mMode) {
         return;
@@ -40,36 +31,25 @@ void CameraControls::setMode(CameraMode mode, const Camera& current, Settings& s
     mMode = mode;
 }
 
-bool CameraControls::handleInput(const Camera& current, Settings& settings, float seconds) {
+void CameraControls::handleInput(float seconds) {
+    if (mMode != CameraMode::Fly) {
+        return;
+    }
     const ImGuiIO& io = ImGui::GetIO();
-    bool recorded = false;
+    FlyInput in;
     if (!io.WantCaptureKeyboard) {
-        if (ImGui::IsKeyPressed(GLFW_KEY_C)) {
-            setMode(CameraMode((int(mMode) + 1) % 3), current, settings);
-        }
-        if (ImGui::IsKeyPressed(GLFW_KEY_P) && mPath.playback()) {
-            mPath.playback()->setPlaying(!mPath.playback()->playing());
-        }
-        if (ImGui::IsKeyPressed(GLFW_KEY_K)) {
-            mPath.addKey(current, settings);
-            recorded = true;
-        }
+        // Held keys are state: the camera moves for as long as they are down.
+        const FlyKeys& keys = flyKeys();
+        auto down = [](int key) { return ImGui::IsKeyDown(key) ? 1.0f : 0.0f; };
+        in.forward = down(keys.forward) - down(keys.back);
+        in.right = down(keys.right) - down(keys.left);
+        in.up = down(keys.up) - down(keys.down);
+        in.fast = io.KeyShift;
     }
-    if (mMode == CameraMode::Fly) {
-        FlyInput in;
-        if (!io.WantCaptureKeyboard) {
-            auto down = [](int key) { return ImGui::IsKeyDown(key) ? 1.0f : 0.0f; };
-            in.forward = down(GLFW_KEY_W) - down(GLFW_KEY_S);
-            in.right = down(GLFW_KEY_D) - down(GLFW_KEY_A);
-            in.up = down(GLFW_KEY_E) - down(GLFW_KEY_Q);
-            in.fast = io.KeyShift;
-        }
-        if (!io.WantCaptureMouse && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-            in.turnPixels = {io.MouseDelta.x, io.MouseDelta.y};
-        }
-        mFly.update(in, seconds);
+    if (!io.WantCaptureMouse && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        in.turnPixels = {io.MouseDelta.x, io.MouseDelta.y};
     }
-    return recorded;
+    mFly.update(in, seconds);
 }
 
 Camera CameraControls::camera(const Camera& lens, const Camera& orbit, double pathSeconds,

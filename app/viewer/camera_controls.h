@@ -1,7 +1,8 @@
 #pragma once
-// The viewer's camera modes and their keys: orbit (the mouse, handled by the view command),
-// fly (WASD + mouse drag) and path playback (the PathSession's pose and events). Reads input
-// from ImGui and leaves mouse and keys to ImGui when it wants them.
+// The viewer's camera modes: orbit (the mouse, handled by the view command), fly (held keys +
+// mouse drag) and path playback (the PathSession's pose and events). The fly camera reads held
+// keys and the mouse as ImGui state and leaves them to ImGui when it wants them; the one-shot
+// keys that switch modes, play the path and record are rows of the hotkey table (hotkeys.h).
 
 #include "app/viewer/fly_camera.h"
 #include "app/viewer/path_session.h"
@@ -23,10 +24,8 @@ public:
     FlyCamera& fly() { return mFly; }
     PathSession& path() { return mPath; }
 
-    // One frame: the mode keys (C cycles the mode, P plays or pauses the path, K records a
-    // key from `current`), then the fly camera's keys and mouse in fly mode. Returns true
-    // when a key was recorded.
-    bool handleInput(const Camera& current, Settings& settings, float seconds);
+    // One frame of the fly camera's held keys and mouse drag, in fly mode.
+    void handleInput(float seconds);
     // The camera of fly and path modes (`lens` gives near, far and fov); the orbit camera is
     // the view command's.
     Camera camera(const Camera& lens, const Camera& orbit, double pathSeconds, Settings& settings);
@@ -36,8 +35,5 @@ private:
     FlyCamera mFly;
     PathSession mPath;
 };
-
-// The camera hotkeys, for the help overlay and `cliphud view --help`.
-const char* cameraHotkeysText();
 
 } // namespace cliphud

@@ -22,3 +22,9 @@ add_executable(test_hud hud_draw_test.cpp)
 target_link_libraries(test_hud PRIVATE cliphud_hud GTest::gtest_main)
 cliphud_warnings(test_hud)
 gtest_discover_tests(test_hud DISCOVERY_TIMEOUT 60)
+
+# The hotkey table and its key event queue, fed synthetic GLFW events: no window, no GL.
+add_executable(test_hotkeys hotkeys_test.cpp)
+target_link_libraries(test_hotkeys PRIVATE cliphud_viewer_input GTest::gtest_main)
+cliphud_warnings(test_hotkeys)
+gtest_discover_tests(test_hotkeys DISCOVERY_TIMEOUT 60)
