@@ -12,14 +12,15 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 # Debian 12 packages the build, the tests and the viewer need (assimp-testmodels: third-party
-# glTF files the import tests load; gnuplot-nox: the plot of `cliphud bench ssr`; clang, llvm and
-# libclang-rt-dev: the libFuzzer build and readable sanitizer stacks).
+# glTF files the import tests load; gnuplot-nox: the plot of `cliphud bench ssr`; xdotool: key
+# taps at the viewer under Xvfb; clang, llvm and libclang-rt-dev: the libFuzzer build and
+# readable sanitizer stacks).
 PACKAGES=(
     cmake g++ make pkgconf
     libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
     nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev
     libegl-dev libegl1 libegl-mesa0 libgl1 libglx-mesa0 libgl1-mesa-dri
-    xvfb xauth gnuplot-nox
+    xvfb xauth gnuplot-nox xdotool
     assimp-testmodels
     clang llvm libclang-rt-dev
 )
