@@ -14,6 +14,8 @@
 #include "app/frame/frame_session.h"
 #include "app/tracking/tracking_sources.h"
 #include "app/viewer/camera_controls.h"
+#include "app/viewer/hotkeys.h"
+#include "app/viewer/key_event_queue.h"
 #include "app/viewer/view_options.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
@@ -92,7 +94,7 @@ int runView(const std::vector<std::string>& args) {
         "cliphud view", "[SCENE]",
         std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
                     "road scene.\n\nhotkeys:\n") +
-            viewerHotkeysText() + cameraHotkeysText(),
+            hotkeysHelpText(),
         {{"size", "WxH", "initial window size (default 1280x720)"},
          {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
          {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
@@ -142,6 +144,7 @@ int runView(const std::vector<std::string>& args) {
     // GL objects are declared after the window so they are destroyed while its context lives.
     GlfwWindow window("cliphud", size.width, size.height);
     glfwSetDropCallback(window.handle(), onDrop);
+    KeyEventQueue keyEvents(window.handle()); // before ImGui, whose key callback calls it
     ImGuiSession imgui(window.handle());
     FrameSession session(std::move(loaded), HudHook::Mode::ViewerFrame, std::move(tracking));
     const Scene& scene = session.scene();
@@ -190,42 +193,13 @@ int runView(const std::vector<std::string>& args) {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
         const ImGuiIO& io = ImGui::GetIO();
-        if (!io.WantCaptureKeyboard) {
-            if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
-                window.requestClose();
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F1)) {
-                panel.showPanel = !panel.showPanel;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_H)) {
-                panel.showHelp = !panel.showHelp;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_R)) {
-                panel.resetCamera = true;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_V)) {
-                panel.vsync = !panel.vsync;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F12)) {
-                panel.screenshotRequested = true;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_SPACE)) {
-                paused = !paused;
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F2)) {
-                settings.change([](Options& o) { o.ssr.enabled = !o.ssr.enabled; });
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F3)) {
-                settings.change([](Options& o) { o.overlay.enabled = !o.overlay.enabled; });
-            }
-            if (ImGui::IsKeyPressed(GLFW_KEY_F4)) {
-                settings.change([](Options& o) {
-                    o.render.msaa = o.render.msaa * 2 > 8 ? 1 : o.render.msaa * 2;
-                });
-            }
+        HotkeyContext keys{panel, settings, controls, shown, paused};
+        dispatchHotkeys(keyEvents.drain(), io.WantCaptureKeyboard, keys);
+        if (keys.quit) {
+            window.requestClose();
         }
         double step = fixedStep ? *fixedStep : double(io.DeltaTime);
-        controls.handleInput(shown, settings, float(step));
+        controls.handleInput(float(step));
         if (!io.WantCaptureMouse && controls.mode() == CameraMode::Orbit) {
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
                 orbit.rotate(io.MouseDelta.x, io.MouseDelta.y);
@@ -245,7 +219,6 @@ int runView(const std::vector<std::string>& args) {
             drawPathPanel(pathPanel, controls, scene, settings, shown);
         }
         drawHelpOverlay(panel);
-        drawCameraHelp(panel.showHelp);
         if (panel.resetCamera) {
             orbit.reset(start);
             panel.fovDegrees = glm::degrees(start.fovY);

@@ -8,6 +8,7 @@ add_executable(test_app
     path_file_test.cpp
     path_render_test.cpp
     ssr_accuracy_test.cpp
+    viewer_hotkeys_test.cpp
     viewer_path_test.cpp
     viewer_smoke_test.cpp
 )
@@ -31,3 +32,9 @@ add_test(NAME readme_settings
                  ${CMAKE_SOURCE_DIR}/scripts/readme_settings.py --check
                  --cliphud $<TARGET_FILE:cliphud> --readme ${CMAKE_SOURCE_DIR}/README.md)
 set_tests_properties(readme_settings PROPERTIES LABELS "app" SKIP_RETURN_CODE 77)
+
+# The hotkey table and its key event queue, fed synthetic GLFW events: no window, no GL.
+add_executable(test_hotkeys hotkeys_test.cpp)
+target_link_libraries(test_hotkeys PRIVATE cliphud_viewer_input GTest::gtest_main)
+cliphud_warnings(test_hotkeys)
+gtest_discover_tests(test_hotkeys DISCOVERY_TIMEOUT 60)
