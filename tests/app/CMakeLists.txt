@@ -24,14 +24,14 @@ target_link_libraries(test_hud PRIVATE cliphud_hud GTest::gtest_main)
 cliphud_warnings(test_hud)
 gtest_discover_tests(test_hud DISCOVERY_TIMEOUT 60)
 
-# README.md's settings table is generated from `cliphud info --settings` by
-# scripts/readme_settings.py; this fails, printing the diff, when a setting's row differs
-# (rerun the script after changing render/settings.cpp). Skipped (77) where python3 is missing.
-add_test(NAME readme_settings
+# README.md's settings and hotkeys tables are generated from `cliphud info --settings` and
+# `cliphud view --help` by scripts/readme_tables.py; this fails, printing the diff, when a row
+# differs (rerun the script after changing a setting or a hotkey). Skipped (77) without python3.
+add_test(NAME readme_tables
          COMMAND sh -c "command -v python3 >/dev/null || exit 77 && exec python3 \"$@\"" sh
-                 ${CMAKE_SOURCE_DIR}/scripts/readme_settings.py --check
+                 ${CMAKE_SOURCE_DIR}/scripts/readme_tables.py --check
                  --cliphud $<TARGET_FILE:cliphud> --readme ${CMAKE_SOURCE_DIR}/README.md)
-set_tests_properties(readme_settings PROPERTIES LABELS "app" SKIP_RETURN_CODE 77)
+set_tests_properties(readme_tables PROPERTIES LABELS "app" SKIP_RETURN_CODE 77)
 
 # The hotkey table and its key event queue, fed synthetic GLFW events: no window, no GL.
 add_executable(test_hotkeys hotkeys_test.cpp)
