@@ -62,38 +62,6 @@ private:
     FramePlan& mPlan;
 };
 
-const char* methodWord(SsrMethod m) {
-    switch (m) {
-    case SsrMethod::Linear:
-        return "linear";
-    case SsrMethod::Refine:
-        return "refine";
-    case SsrMethod::Dda:
-        return "dda";
-    case SsrMethod::HiZ:
-        return "hiz";
-    case SsrMethod::Planar:
-        break;
-    }
-    return "planar";
-}
-
-const char* debugWord(SsrDebug d) {
-    switch (d) {
-    case SsrDebug::Reflection:
-        return "reflection";
-    case SsrDebug::Confidence:
-        return "confidence";
-    case SsrDebug::Steps:
-        return "steps";
-    case SsrDebug::Difference:
-        return "difference";
-    case SsrDebug::None:
-        break;
-    }
-    return "none";
-}
-
 } // namespace
 
 bool materialReflects(const Material& m, float roughnessCutoff) {
@@ -164,7 +132,7 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
     plan.ssr = noSsr.empty();
     const bool marching = ssr.method != SsrMethod::Planar;
     const bool difference = ssr.debug == SsrDebug::Difference;
-    const std::string method = std::string("ssr.method=") + methodWord(ssr.method);
+    const std::string method = std::string("ssr.method=") + settingWord(ssr.method);
     if (!plan.ssr) {
         add.add("forward-planar", false, noSsr);
     } else if (!marching) {
@@ -197,7 +165,7 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                            (reflective.count > 1 ? "s" : "") + ": " + reflective.names +
                            (reflective.count > 3 ? ", ..." : "") +
                            (ssr.debug != SsrDebug::None
-                                ? std::string("; shows ssr.debug=") + debugWord(ssr.debug)
+                                ? std::string("; shows ssr.debug=") + settingWord(ssr.debug)
                                 : std::string())
                      : noSsr);
     const bool previous = ssr.source == SsrSource::Previous;

@@ -69,6 +69,10 @@ private:
     unsigned mVersion = 0;
 };
 
+// The word a choice row uses for an enum value ("hiz" for SsrMethod::HiZ): the row's own words,
+// so messages name values as `--set` takes them. Defined for every enum a row binds.
+template <class E> const char* settingWord(E value);
+
 // A number as the settings print it ("0.3", "1000").
 std::string formatSettingNumber(double value);
 

@@ -10,6 +10,40 @@
 namespace cliphud {
 namespace {
 
+// The words of each choice, with the enumerator each stands for: the rows and settingWord()
+// both read them.
+template <class E> using Words = std::initializer_list<std::pair<const char*, E>>;
+constexpr Words<MsaaDepth> kMsaaDepthWords = {{"closest", MsaaDepth::Closest},
+                                              {"sample0", MsaaDepth::FirstSample},
+                                              {"average", MsaaDepth::Average}};
+constexpr Words<SsrMethod> kMethodWords = {{"linear", SsrMethod::Linear},
+                                           {"refine", SsrMethod::Refine},
+                                           {"dda", SsrMethod::Dda},
+                                           {"hiz", SsrMethod::HiZ},
+                                           {"planar", SsrMethod::Planar}};
+constexpr Words<SsrStage> kStageWords = {{"compute", SsrStage::Compute},
+                                         {"fragment", SsrStage::Fragment}};
+constexpr Words<SsrResolution> kResolutionWords = {{"full", SsrResolution::Full},
+                                                   {"half", SsrResolution::Half}};
+constexpr Words<SsrSource> kSourceWords = {{"current", SsrSource::Current},
+                                           {"previous", SsrSource::Previous}};
+constexpr Words<SsrDebug> kDebugWords = {{"none", SsrDebug::None},
+                                         {"reflection", SsrDebug::Reflection},
+                                         {"confidence", SsrDebug::Confidence},
+                                         {"steps", SsrDebug::Steps},
+                                         {"difference", SsrDebug::Difference}};
+constexpr Words<OcclusionMode> kOcclusionWords = {
+    {"hide", OcclusionMode::Hide}, {"dim", OcclusionMode::Dim}, {"show", OcclusionMode::Show}};
+
+template <class E> const char* wordIn(Words<E> words, E value) {
+    for (const auto& [word, v] : words) {
+        if (v == value) {
+            return word;
+        }
+    }
+    return "?";
+}
+
 template <class T> constexpr SettingType typeOf() {
     if constexpr (std::is_same_v<T, bool>) {
         return SettingType::Bool;
@@ -50,8 +84,8 @@ SettingSpec toggle(std::string key, bool Group::*member, Group Options::*g, std:
 
 // An enum member: its words, each paired with the enumerator it stands for.
 template <class Group, class E>
-SettingSpec choice(std::string key, Group Options::*group, E Group::*member,
-                   std::initializer_list<std::pair<const char*, E>> words, std::string help) {
+SettingSpec choice(std::string key, Group Options::*group, E Group::*member, Words<E> words,
+                   std::string help) {
     std::vector<std::string> names;
     std::vector<E> values;
     for (const auto& [word, value] : words) {
@@ -87,15 +121,12 @@ std::vector<SettingSpec> makeTable() {
     using R = RenderOptions;
     using S = SsrOptions;
     using V = OverlayOptions;
-    using M = SsrMethod;
     std::vector<SettingSpec> t = {
         row("render.msaa", &O::render, &R::msaa, 1, 8,
             "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory",
             {"1", "2", "4", "8"}),
         comparison(choice("render.msaaDepth", &O::render, &R::msaaDepth,
-                          {{"closest", MsaaDepth::Closest},
-                           {"sample0", MsaaDepth::FirstSample},
-                           {"average", MsaaDepth::Average}},
+                          kMsaaDepthWords,
                           "MSAA depth resolve for SSR: closest sample (no halos), sample 0, or "
                           "the average (wrong: a depth where no surface is; it shows the halos "
                           "that makes)")),
@@ -113,16 +144,12 @@ std::vector<SettingSpec> makeTable() {
         row("ssr.stepSize", &O::ssr, &S::stepSize, 0.01, 10.0,
             "view-space metres per step: longer reaches further but skips thin objects"),
         choice("ssr.method", &O::ssr, &S::method,
-               {{"linear", M::Linear},
-                {"refine", M::Refine},
-                {"dda", M::Dda},
-                {"hiz", M::HiZ},
-                {"planar", M::Planar}},
+               kMethodWords,
                "linear: the fixed-step march; refine: + binary search; dda: per-pixel screen "
                "DDA; hiz: depth-pyramid traversal; planar: exact mirror render (a second scene "
                "pass)"),
         comparison(choice("ssr.stage", &O::ssr, &S::stage,
-                          {{"compute", SsrStage::Compute}, {"fragment", SsrStage::Fragment}},
+                          kStageWords,
                           "run the march as a compute or a fragment shader (same code; the "
                           "fragment stage is there to measure what it costs)")),
         row("ssr.stride", &O::ssr, &S::stride, 1.0, 32.0,
@@ -130,12 +157,12 @@ std::vector<SettingSpec> makeTable() {
         row("ssr.jitter", &O::ssr, &S::jitter, 0.0, 1.0,
             "per-pixel random start offset: trades banding for noise"),
         choice("ssr.resolution", &O::ssr, &S::resolution,
-               {{"full", SsrResolution::Full}, {"half", SsrResolution::Half}},
+               kResolutionWords,
                "trace one ray per 2x2 pixels (half) and give each pixel its own hit from its "
                "neighbours', or one ray per pixel (full): half is cheaper, misses more thin "
                "things"),
         comparison(choice("ssr.source", &O::ssr, &S::source,
-                          {{"current", SsrSource::Current}, {"previous", SsrSource::Previous}},
+                          kSourceWords,
                           "current: this frame's colour and depth; previous: last frame's "
                           "copies (the previous-frame source, a frame late, at the cost of two "
                           "copies)")),
@@ -143,11 +170,7 @@ std::vector<SettingSpec> makeTable() {
                           "with source=previous: reproject rays into last frame's view (off: "
                           "reflections lag the camera by a frame)")),
         choice("ssr.debug", &O::ssr, &S::debug,
-               {{"none", SsrDebug::None},
-                {"reflection", SsrDebug::Reflection},
-                {"confidence", SsrDebug::Confidence},
-                {"steps", SsrDebug::Steps},
-                {"difference", SsrDebug::Difference}},
+               kDebugWords,
                "show the reflection only, the hit mask, steps per pixel, or |result - planar "
                "reference|"),
         row("ssr.thickness", &O::ssr, &S::thickness, 0.01, 10.0,
@@ -172,9 +195,7 @@ std::vector<SettingSpec> makeTable() {
         toggle("overlay.stacking", &V::stacking, &O::overlay,
                "spread arrows that would overlap along the border (off: they may pile up)"),
         choice("overlay.occlusion", &O::overlay, &V::occlusion,
-               {{"hide", OcclusionMode::Hide},
-                {"dim", OcclusionMode::Dim},
-                {"show", OcclusionMode::Show}},
+               kOcclusionWords,
                "on-screen markers behind scene geometry (depth test): hide, dim or show them"),
         row("overlay.occludedAlpha", &O::overlay, &V::occludedAlpha, 0.0, 1.0,
             "opacity of occluded markers with occlusion=dim"),
@@ -212,5 +233,13 @@ const std::vector<SettingSpec>& settingSpecs() {
     static const std::vector<SettingSpec> table = makeTable();
     return table;
 }
+
+template <> const char* settingWord(MsaaDepth v) { return wordIn(kMsaaDepthWords, v); }
+template <> const char* settingWord(SsrMethod v) { return wordIn(kMethodWords, v); }
+template <> const char* settingWord(SsrStage v) { return wordIn(kStageWords, v); }
+template <> const char* settingWord(SsrResolution v) { return wordIn(kResolutionWords, v); }
+template <> const char* settingWord(SsrSource v) { return wordIn(kSourceWords, v); }
+template <> const char* settingWord(SsrDebug v) { return wordIn(kDebugWords, v); }
+template <> const char* settingWord(OcclusionMode v) { return wordIn(kOcclusionWords, v); }
 
 } // namespace cliphud

@@ -46,20 +46,24 @@ class FormatError(Exception):
     pass
 
 
-def read_settings(cliphud):
-    """Runs `cliphud info --settings` and returns [(key, default, range, help)]."""
+def run(cliphud, *args):
+    """The standard output of `cliphud ARGS...`; a FormatError when it cannot give one."""
+    command = " ".join((cliphud,) + args)
     try:
-        result = subprocess.run([cliphud, "info", "--settings"], capture_output=True, text=True,
-                                timeout=60)
+        result = subprocess.run([cliphud, *args], capture_output=True, text=True, timeout=60)
     except OSError as e:
         raise FormatError(f"{cliphud}: cannot run: {e.strerror}")
     except subprocess.TimeoutExpired:
-        raise FormatError(f"{cliphud} info --settings: no answer within 60 s")
+        raise FormatError(f"{command}: no answer within 60 s")
     if result.returncode != 0:
-        raise FormatError(f"{cliphud} info --settings exited with {result.returncode}: "
-                          f"{result.stderr.strip()}")
+        raise FormatError(f"{command} exited with {result.returncode}: {result.stderr.strip()}")
+    return result.stdout
+
+
+def read_settings(cliphud):
+    """Runs `cliphud info --settings` and returns [(key, default, range, help)]."""
     rows = []
-    for number, line in enumerate(result.stdout.splitlines(), 1):
+    for number, line in enumerate(run(cliphud, "info", "--settings").splitlines(), 1):
         if not line.strip():
             continue
         parts = line.split(None, 3)
@@ -85,18 +89,9 @@ def read_settings(cliphud):
 
 def read_hotkeys(cliphud):
     """The lines under "hotkeys:" of `cliphud view --help`: [(input, what it does)]."""
-    try:
-        result = subprocess.run([cliphud, "view", "--help"], capture_output=True, text=True,
-                                timeout=60)
-    except OSError as e:
-        raise FormatError(f"{cliphud}: cannot run: {e.strerror}")
-    except subprocess.TimeoutExpired:
-        raise FormatError(f"{cliphud} view --help: no answer within 60 s")
-    if result.returncode != 0:
-        raise FormatError(f"{cliphud} view --help exited with {result.returncode}")
     rows = []
     inside = False
-    for line in result.stdout.splitlines():
+    for line in run(cliphud, "view", "--help").splitlines():
         if line.strip() == "hotkeys:":
             inside = True
             continue

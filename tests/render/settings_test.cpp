@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -166,6 +167,31 @@ TEST(Settings, TypedMembersFollowTheirRows) {
     EXPECT_EQ(s.version(), v + 1);
     s.change([](Options&) {});
     EXPECT_EQ(s.version(), v + 1) << "no change, no bump";
+}
+
+// settingWord names a value with the row's own word, for every choice row.
+TEST(Settings, SettingWordIsTheRowsWord) {
+    for (const SettingSpec& spec : settingSpecs()) {
+        if (spec.type != SettingType::Choice) {
+            continue;
+        }
+        for (const std::string& word : spec.choices) {
+            Settings s;
+            s.set(spec.key, word);
+            const Options& o = s.options();
+            const std::map<std::string, std::string> words = {
+                {"render.msaaDepth", settingWord(o.render.msaaDepth)},
+                {"ssr.method", settingWord(o.ssr.method)},
+                {"ssr.stage", settingWord(o.ssr.stage)},
+                {"ssr.resolution", settingWord(o.ssr.resolution)},
+                {"ssr.source", settingWord(o.ssr.source)},
+                {"ssr.debug", settingWord(o.ssr.debug)},
+                {"overlay.occlusion", settingWord(o.overlay.occlusion)},
+            };
+            ASSERT_EQ(words.count(spec.key), 1u) << spec.key << " has no settingWord here";
+            EXPECT_EQ(words.at(spec.key), word) << spec.key;
+        }
+    }
 }
 
 TEST(Settings, ComparisonVariantsAreMarked) {
