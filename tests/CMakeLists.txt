@@ -17,7 +17,7 @@ target_compile_definitions(cliphud_test_support PUBLIC
     CLIPHUD_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     CLIPHUD_EXE="$<TARGET_FILE:cliphud>")
 target_link_libraries(cliphud_test_support PUBLIC
-    cliphud_platform cliphud_appcore GTest::gtest nlohmann_json::nlohmann_json)
+    cliphud_platform cliphud_appcore cliphud_frame GTest::gtest nlohmann_json::nlohmann_json)
 cliphud_warnings(cliphud_test_support)
 
 if(CLIPHUD_SANITIZE)

@@ -368,7 +368,7 @@ TEST(PathEvents, HandChangesStayUntilTheNextEvent) {
     EXPECT_TRUE(s.options().ssr.enabled);
     s.set("render.exposure", "2");
     player.update(0.0, s);
-    EXPECT_TRUE(s.options().ssr.enabled);          // back to the value before playback
+    EXPECT_TRUE(s.options().ssr.enabled);         // back to the value before playback
     EXPECT_EQ(s.options().render.exposure, 2.0f); // untouched by events
     player.restore(s);
 }

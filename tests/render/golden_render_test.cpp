@@ -28,16 +28,8 @@ class GoldenRender : public GlTest {};
 Image renderDefaultScene(int width, int height, const Settings& settings = Settings()) {
     EglContext& context = sharedContext();
     context.resize(width, height);
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer renderer;
-    FrameInput frame;
-    frame.scene = &scene;
-    frame.gpu = &gpu;
-    frame.camera = defaultCamera(scene);
-    frame.target = context.target();
-    frame.options = &settings.options();
-    renderer.render(frame);
+    auto session = testSession(makeDefaultScene());
+    session->draw(defaultView(*session, settings));
     RenderTarget t = context.target();
     return gl::readPixels(t.framebuffer, t.width, t.height);
 }

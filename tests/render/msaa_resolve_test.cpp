@@ -38,17 +38,10 @@ struct DepthImage {
     std::vector<float> depth; // window depth, GL row order
 };
 
-DepthImage renderDepth(Scene& scene, GpuScene& gpu, const Settings& s, const char* target) {
-    Renderer renderer;
+DepthImage renderDepth(const Settings& s, const char* target) {
+    auto session = testSession(makeDefaultScene());
     std::map<std::string, std::vector<float>> readback{{target, {}}};
-    FrameInput in;
-    in.scene = &scene;
-    in.gpu = &gpu;
-    in.camera = lampFromBelow();
-    in.target = sharedContext().target();
-    in.options = &s.options();
-    in.readback = &readback;
-    renderer.render(in);
+    session->draw({lampFromBelow(), sharedContext().target(), &s.options(), {}, &readback});
     DepthImage out;
     const std::vector<float>& rgba = readback[target];
     for (std::size_t i = 0; i < rgba.size(); i += 4) {
@@ -60,8 +53,6 @@ DepthImage renderDepth(Scene& scene, GpuScene& gpu, const Settings& s, const cha
 // Pixels whose resolved depth matches no real surface nearby.
 int phantomDepths(const std::string& mode, int* silhouettePixels) {
     sharedContext().resize(kWidth, kHeight);
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
     const Camera cam = lampFromBelow();
     const glm::mat4 invProj = glm::inverse(cam.projection(float(kWidth) / float(kHeight)));
     auto distance = [&](float d) {
@@ -69,11 +60,11 @@ int phantomDepths(const std::string& mode, int* silhouettePixels) {
         return -v.z / v.w;
     };
     Settings single;
-    const DepthImage truth = renderDepth(scene, gpu, single, "depth");
+    const DepthImage truth = renderDepth(single, "depth");
     Settings msaa;
     msaa.set("render.msaa", "4");
     msaa.set("render.msaaDepth", mode);
-    const DepthImage resolved = renderDepth(scene, gpu, msaa, "resolved depth");
+    const DepthImage resolved = renderDepth(msaa, "resolved depth");
     EXPECT_EQ(truth.depth.size(), std::size_t(kWidth * kHeight));
     EXPECT_EQ(resolved.depth.size(), truth.depth.size());
     if (resolved.depth.size() != truth.depth.size()) {
@@ -140,12 +131,12 @@ struct HitChanges {
     int hits = 0; // single-sample pixels with a hit
 };
 
-std::vector<float> reflectionConfidence(Scene& scene, GpuScene& gpu, const Settings& s) {
-    Renderer renderer;
+std::vector<float> reflectionConfidence(const Settings& s) {
+    auto session = testSession(makeDefaultScene());
     std::map<std::string, std::vector<float>> readback{{"ssr reflection", {}}};
-    FrameInput in = defaultFrameInput(scene, gpu, s);
-    in.readback = &readback;
-    renderer.render(in);
+    FrameView view = defaultView(*session, s);
+    view.readback = &readback;
+    session->draw(view);
     std::vector<float> confidence;
     const std::vector<float>& rgba = readback["ssr reflection"];
     for (std::size_t i = 3; i < rgba.size(); i += 4) {
@@ -160,15 +151,13 @@ HitChanges reflectionHitChanges(const std::string& depthMode) {
     constexpr int w = 960;
     constexpr int h = 540;
     sharedContext().resize(w, h);
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
     Settings single;
     single.set("ssr.resolution", "full"); // one ray per pixel: no resolve between them
     Settings msaa = single;
     msaa.set("render.msaa", "4");
     msaa.set("render.msaaDepth", depthMode);
-    const std::vector<float> truth = reflectionConfidence(scene, gpu, single);
-    const std::vector<float> test = reflectionConfidence(scene, gpu, msaa);
+    const std::vector<float> truth = reflectionConfidence(single);
+    const std::vector<float> test = reflectionConfidence(msaa);
     HitChanges c;
     EXPECT_EQ(truth.size(), std::size_t(w * h));
     EXPECT_EQ(test.size(), truth.size());

@@ -32,11 +32,18 @@ struct OcclusionRun {
     bool ran = false;
 };
 
+// Below the HUD on purpose: the pass is fed probes directly, so each case names the pixel and
+// depth it asks about (tests/app/hud_render_test.cpp covers the HUD's own probes end to end).
 OcclusionRun render(Scene& scene, GpuScene& gpu, const Settings& s,
                     const std::vector<OcclusionProbe>& p) {
     Renderer renderer;
     OcclusionRun run;
-    FrameInput in = defaultFrameInput(scene, gpu, s);
+    FrameInput in;
+    in.scene = &scene;
+    in.gpu = &gpu;
+    in.camera = defaultCamera(scene);
+    in.target = sharedContext().target();
+    in.options = &s.options();
     in.trackedObjects = p.size();
     in.overlay = [](const RenderTarget&) {};
     in.occlusionProbes = &p;

@@ -18,10 +18,9 @@ protected:
         GlTest::SetUp();
         sharedContext().resize(96, 54);
     }
-    const FrameStats& frame(Renderer& r, Scene& scene, GpuScene& gpu, const Settings& s) {
-        FrameInput in = defaultFrameInput(scene, gpu, s);
-        r.render(in);
-        return r.stats();
+    const FrameStats& frame(FrameSession& session, const Settings& s) {
+        session.draw(defaultView(session, s));
+        return session.stats();
     }
 };
 
@@ -49,22 +48,18 @@ Scene matteScene() {
 }
 
 TEST_F(RendererTest, MatteSceneRunsNoSsrAndAllocatesNoSsrTarget) {
-    Scene scene = matteScene();
-    GpuScene gpu(scene);
-    Renderer r;
+    auto r = testSession(matteScene());
     Settings s;
-    const FrameStats& f = frame(r, scene, gpu, s);
+    const FrameStats& f = frame(*r, s);
     EXPECT_EQ(ran(f), (std::vector<std::string>{"forward", "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(f, "normal+roughness"));
     EXPECT_FALSE(hasTarget(f, "hdr + reflections"));
 }
 
 TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer r;
+    auto r = testSession(makeDefaultScene());
     Settings s;
-    const FrameStats on = frame(r, scene, gpu, s); // a copy: the next frame replaces stats()
+    const FrameStats on = frame(*r, s); // a copy: the next frame replaces stats()
     // The default method is hiz: its pyramid pass runs before the trace; the default half
     // resolution resolves the trace's hits to full size before the composite.
     EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "hiz-build", "ssr-trace", "ssr-resolve",
@@ -73,7 +68,7 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
     std::size_t withSsr = on.poolBytes;
     s.set("ssr.enabled", "false");
-    const FrameStats& off = frame(r, scene, gpu, s);
+    const FrameStats& off = frame(*r, s);
     EXPECT_EQ(ran(off), (std::vector<std::string>{"forward", "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(off, "normal+roughness"));
     EXPECT_FALSE(hasTarget(off, "ssr reflection"));
@@ -87,12 +82,10 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
 }
 
 TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer r;
+    auto r = testSession(makeDefaultScene());
     Settings s;
     s.set("render.msaa", "4");
-    const FrameStats& f = frame(r, scene, gpu, s);
+    const FrameStats& f = frame(*r, s);
     EXPECT_EQ(ran(f),
               (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
                                         "ssr-resolve", "ssr-composite", "tonemap", "present"}));
@@ -111,36 +104,30 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
 }
 
 TEST_F(RendererTest, EveryMsaaLevelRendersWithoutErrors) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer r;
+    auto r = testSession(makeDefaultScene());
     for (const char* samples : {"1", "2", "4", "8"}) {
         Settings s;
         s.set("render.msaa", samples);
-        frame(r, scene, gpu, s);
+        frame(*r, s);
     }
 }
 
 TEST_F(RendererTest, FrustumCullingSkipsNodesBehindTheCamera) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer r;
+    auto r = testSession(makeDefaultScene());
     Settings s;
-    const FrameStats culled = frame(r, scene, gpu, s); // a copy: the next frame replaces stats()
+    const FrameStats culled = frame(*r, s); // a copy: the next frame replaces stats()
     s.set("render.culling", "false");
-    const FrameStats& all = frame(r, scene, gpu, s);
+    const FrameStats& all = frame(*r, s);
     EXPECT_EQ(all.drawsCulled, 0);
     EXPECT_GT(culled.drawsCulled, 0);
     EXPECT_EQ(all.drawsVisible, culled.drawsVisible + culled.drawsCulled);
 }
 
 TEST_F(RendererTest, TimingUsesTheSoftwareClockOnLlvmpipe) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer r;
+    auto r = testSession(makeDefaultScene());
     Settings s;
     s.set("stats.timing", "true");
-    const FrameStats& f = frame(r, scene, gpu, s);
+    const FrameStats& f = frame(*r, s);
     std::string renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (renderer.find("llvmpipe") != std::string::npos) {
         EXPECT_EQ(f.clock, "glfinish-steady-clock");
@@ -156,8 +143,6 @@ TEST_F(RendererTest, TimingUsesTheSoftwareClockOnLlvmpipe) {
 // source, debug view and MSAA, the graph runs exactly the passes the plan marks as running, in
 // the plan's order, each with the plan's reason (what `cliphud info` and the stats file print).
 TEST_F(RendererTest, TheGraphRunsExactlyThePlannedPasses) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
     const std::vector<std::vector<std::string>> cases = {
         {},
         {"ssr.method=linear"},
@@ -177,18 +162,18 @@ TEST_F(RendererTest, TheGraphRunsExactlyThePlannedPasses) {
             s.assign(a);
             label += a + " ";
         }
-        Renderer r;
+        auto r = testSession(makeDefaultScene());
         for (int frameIndex = 0; frameIndex < 2; ++frameIndex) { // the second has history
-            const FrameStats& f = frame(r, scene, gpu, s);
+            const FrameStats& f = frame(*r, s);
             std::vector<std::string> planned;
-            for (const PassDecision& d : r.plan().decisions) {
+            for (const PassDecision& d : r->plan().decisions) {
                 if (d.runs) {
                     planned.push_back(d.pass);
                 }
             }
             EXPECT_EQ(ran(f), planned) << label;
             for (const PassRecord& p : f.passes) {
-                EXPECT_NE(p.reason.find(r.plan().reason(p.name)), std::string::npos)
+                EXPECT_NE(p.reason.find(r->plan().reason(p.name)), std::string::npos)
                     << label << p.name << ": '" << p.reason << "'";
             }
         }

@@ -48,8 +48,6 @@ std::vector<HardCamera> hardCameras() {
 class SsrStability : public GlTest {};
 
 TEST_F(SsrStability, NoNaNOrInfInAnyFrameOfTheSweep) {
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
     const char* variants[][2] = {
         {"ssr.method", "linear"},   {"ssr.method", "refine"},   {"ssr.method", "dda"},
         {"ssr.method", "hiz"},      {"ssr.method", "planar"},   {"render.msaa", "4"},
@@ -62,19 +60,13 @@ TEST_F(SsrStability, NoNaNOrInfInAnyFrameOfTheSweep) {
         for (const auto& v : variants) {
             Settings s;
             s.set(v[0], v[1]);
-            Renderer renderer;
+            auto session = testSession(makeDefaultScene());
             std::map<std::string, std::vector<float>> readback{{"hdr + reflections", {}},
                                                                {"ssr reflection", {}}};
             for (int frame = 0; frame < 3; ++frame) {
-                FrameInput in;
-                in.scene = &scene;
-                in.gpu = &gpu;
-                in.camera = hc.camera;
-                in.camera.eye.x += 0.05f * float(frame); // a moving camera for source=previous
-                in.target = sharedContext().target();
-                in.options = &s.options();
-                in.readback = &readback;
-                renderer.render(in);
+                FrameView view{hc.camera, sharedContext().target(), &s.options(), {}, &readback};
+                view.camera.eye.x += 0.05f * float(frame); // a moving camera for source=previous
+                session->draw(view);
                 for (const auto& [name, data] : readback) {
                     for (std::size_t i = 0; i < data.size(); ++i) {
                         ASSERT_TRUE(std::isfinite(data[i]))

@@ -29,13 +29,11 @@ using Readback = std::map<std::string, std::vector<float>>;
 
 Readback renderDefault(const Settings& settings) {
     sharedContext().resize(kWidth, kHeight);
-    Scene scene = makeDefaultScene();
-    GpuScene gpu(scene);
-    Renderer renderer;
+    auto session = testSession(makeDefaultScene());
     Readback rb{{"hdr colour", {}}, {"ssr reflection", {}}};
-    FrameInput in = defaultFrameInput(scene, gpu, settings);
-    in.readback = &rb;
-    renderer.render(in);
+    FrameView view = defaultView(*session, settings);
+    view.readback = &rb;
+    session->draw(view);
     return rb;
 }
 
@@ -117,9 +115,8 @@ TEST_F(SsrTrace, HiZFindsTheLampsAFineMarchFinds) {
     fine.set("ssr.jitter", "0");
     sharedContext().resize(640, 360);
     auto render = [](const Settings& s) {
-        Scene scene = makeDefaultScene();
-        GpuScene gpu(scene);
-        Camera c = defaultCamera(scene);
+        auto session = testSession(makeDefaultScene());
+        Camera c = defaultCamera(session->scene());
         const glm::vec3 forward = glm::normalize(c.target - c.eye);
         const float yaw = glm::radians(1.5f);
         c.eye.z -= 1.2f;
@@ -127,16 +124,8 @@ TEST_F(SsrTrace, HiZFindsTheLampsAFineMarchFinds) {
             c.eye + glm::vec3(forward.x * std::cos(yaw) - forward.z * std::sin(yaw), forward.y,
                               forward.x * std::sin(yaw) + forward.z * std::cos(yaw)) *
                         10.0f;
-        Renderer renderer;
         Readback rb{{"ssr reflection", {}}};
-        FrameInput in;
-        in.scene = &scene;
-        in.gpu = &gpu;
-        in.camera = c;
-        in.target = sharedContext().target();
-        in.options = &s.options();
-        in.readback = &rb;
-        renderer.render(in);
+        session->draw({c, sharedContext().target(), &s.options(), {}, &rb});
         return rb["ssr reflection"];
     };
     const std::vector<float> marched = render(fine);

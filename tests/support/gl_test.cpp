@@ -11,14 +11,12 @@ EglContext& sharedContext() {
     return *context;
 }
 
-FrameInput defaultFrameInput(Scene& scene, GpuScene& gpu, const Settings& settings) {
-    FrameInput in;
-    in.scene = &scene;
-    in.gpu = &gpu;
-    in.camera = defaultCamera(scene);
-    in.target = sharedContext().target();
-    in.options = &settings.options();
-    return in;
+std::unique_ptr<FrameSession> testSession(Scene scene) {
+    return std::make_unique<FrameSession>(std::move(scene), HudHook::Mode::Headless);
+}
+
+FrameView defaultView(const FrameSession& session, const Settings& settings) {
+    return {defaultCamera(session.scene()), sharedContext().target(), &settings.options()};
 }
 
 void GlTest::SetUp() {

@@ -2,6 +2,7 @@
 // GoogleTest fixture for GL tests: one headless EGL context for the whole test binary, and a
 // check after every test that OpenGL reported no error (debug callback or glGetError).
 
+#include "app/frame/frame_session.h"
 #include "app/platform/egl_context.h"
 #include "render/renderer.h"
 #include "render/settings.h"
@@ -15,9 +16,12 @@ namespace cliphud::test {
 // The shared context; created on first use and kept until the process exits.
 EglContext& sharedContext();
 
-// The frame most GL tests draw: `scene` from its default camera into the shared context, with
-// `settings` (kept by pointer: it must outlive the render) and nothing else set.
-FrameInput defaultFrameInput(Scene& scene, GpuScene& gpu, const Settings& settings);
+// A frame session on `scene` with no tracked objects, as the GL tests step it.
+std::unique_ptr<FrameSession> testSession(Scene scene);
+
+// The view most GL tests draw: the session's scene from its default camera into the shared
+// context, with `settings` (kept by pointer: it must outlive the draw) and nothing else set.
+FrameView defaultView(const FrameSession& session, const Settings& settings);
 
 class GlTest : public ::testing::Test {
 protected:
