@@ -1,7 +1,8 @@
 #pragma once
 
-// The seed's ProjectAndClipToViewport (shared/seed/000_f5a224b5a38150be.txt), reproduced
-// faithfully as the baseline that tests and benchmarks compare against. Do not fix it.
+// The per-axis clamp ProjectAndClipToViewport, the usual way to pin an off-screen point to the
+// viewport edge, reproduced faithfully as the baseline that tests and benchmarks compare
+// against. Do not fix it.
 //
 // What it does: c = worldViewProjection * (world, 1); clamps x to [-w, w], then y to [-w, w],
 // then z to [0, w] (Direct3D depth), one comparison at a time in that order; wasInside is false
@@ -21,9 +22,9 @@
 namespace cliphud {
 
 struct SeedResult {
-    glm::vec2 screen; // the seed's return value
-    float depth;      // computed by the seed but not returned by it
-    bool wasInside;   // the seed's pWasInsideScreen
+    glm::vec2 screen; // the baseline's return value
+    float depth;      // computed by the baseline but not returned by it
+    bool wasInside;   // the baseline's pWasInsideScreen
 };
 
 SeedResult projectAndClipSeed(const glm::vec3& world, const glm::mat4& worldViewProjection,

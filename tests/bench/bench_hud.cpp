@@ -1,6 +1,6 @@
 // One HUD frame on the CPU for 1,000 / 10,000 / 100,000 tracked objects: the batch projection,
 // hysteresis, ranking and border stacking (MarkerLayout::update), then the ImGui draw-list
-// geometry (drawHud). The goal of issue 6: at most 1 ms per frame for 10,000 objects.
+// geometry (drawHud). The goal: at most 1 ms per frame for 10,000 objects.
 //
 // Cases: layout only; layout + drawing with the default settings (overlay.maxMarkers = 256,
 // safe margin 24 px); and the same with every marker drawn (maxMarkers unlimited), the worst

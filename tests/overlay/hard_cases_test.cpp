@@ -1,8 +1,9 @@
-// The named hard cases of issue 3. Each states the exact expected projectAndClip result and,
-// beside it, what the seed's ProjectAndClipToViewport does with the same input, so the suite
-// reads as a list of where the seed fails. Camera for most cases (scenes.h): identity view,
-// OpenGL depth, focal scales 1, near 0.1, far 100, 1920x1080: world (X, Y, Z) has NDC
-// (X / -Z, Y / -Z), clip w = -Z, and NDC (u, v) is pixel (960 + 960 u, 540 - 540 v).
+// The named hard cases of projectAndClip. Each states the exact expected projectAndClip result and,
+// beside it, what the per-axis clamp baseline ProjectAndClipToViewport (projection_seed.h) does
+// with the same input, so the suite reads as a list of where the baseline fails. Camera for most
+// cases (scenes.h): identity view, OpenGL depth, focal scales 1, near 0.1, far 100, 1920x1080:
+// world (X, Y, Z) has NDC (X / -Z, Y / -Z), clip w = -Z, and NDC (u, v) is pixel (960 + 960 u, 540
+// - 540 v).
 
 #include "expect.h"
 #include "reference.h"
@@ -57,7 +58,7 @@ TEST(HardCase, ExactlyOnFrustumEdge) {
     EXPECT_TRUE(corner.wasInside);
     EXPECT_EQ(corner.screen.x, 1920.0f);
     EXPECT_EQ(corner.screen.y, 1080.0f);
-    // The seed agrees on the edge.
+    // The baseline agrees on the edge.
     expectSeed(seed({5, 0, -5}), true, {1920, 540});
     expectSeed(seed({5, -5, -5}), true, {1920, 1080});
 }
@@ -69,7 +70,7 @@ TEST(HardCase, OneTenThousandthOutside) {
     EXPECT_EQ(r.screen.x, 1920.0f);
     // 1e-4 inside instead: inside at 960 + 960 * 0.9999.
     expectClip(clip({4.9995f, 0, -5}), {true, false, {1919.904f, 540}, {1, 0}});
-    // The seed gets this one right: clamping x alone is exact when y is 0.
+    // The baseline gets this one right: clamping x alone is exact when y is 0.
     expectSeed(seed({5.0005f, 0, -5}), false, {1920, 540});
 }
 
@@ -77,7 +78,7 @@ TEST(HardCase, NdcThreeHalfLandsAtOneSixth) {
     // NDC (3, 0.5): the ray from the centre leaves through x = 1 at y = 0.5 / 3 = 1/6,
     // pixel (1920, 540 - 540 / 6) = (1920, 450). Direction in pixels: (3 * 960, -0.5 * 540).
     expectClip(clip({15, 2.5f, -5}), {false, false, {1920, 450}, {2880, -270}});
-    // The seed clamps each axis on its own: NDC (1, 0.5), pixel (1920, 270), off the line.
+    // The baseline clamps each axis on its own: NDC (1, 0.5), pixel (1920, 270), off the line.
     expectSeed(seed({15, 2.5f, -5}), false, {1920, 270});
 }
 
@@ -89,7 +90,7 @@ TEST(HardCase, ThroughACorner) {
     EXPECT_EQ(r.screen.y, 0.0f);
     // NDC (2, 1.5) passes just below it: x edge at y = 540 - 1.5 * 540 / 2 = 135.
     expectClip(clip({10, 7.5f, -5}), {false, false, {1920, 135}, {1920, -810}});
-    // The seed lands on the corner in both cases.
+    // The baseline lands on the corner in both cases.
     expectSeed(seed({10, 10, -5}), false, {1920, 0});
     expectSeed(seed({10, 7.5f, -5}), false, {1920, 0});
 }
@@ -106,7 +107,7 @@ TEST(HardCase, StraightBehind) {
     const ClipResult r = clip({0, 0, 5});
     expectClip(r, {false, true, {960, 1080}, {0, 1}});
     EXPECT_EQ(r.screen.y, 1080.0f);
-    // The seed: for w < 0 every clamp range is inverted, so x and y always end at w and every
+    // The baseline: for w < 0 every clamp range is inverted, so x and y always end at w and every
     // point behind the eye lands on NDC (1, 1), the top-right corner, depth maxZ.
     const SeedResult s = seed({0, 0, 5});
     expectSeed(s, false, {1920, 0});
@@ -130,7 +131,7 @@ TEST(HardCase, WExactlyZero) {
     // On the eye plane: d = (2 * 960, -1 * 540) with no division by w; x edge at t = 1/2,
     // y = 540 - 270. Not in front of the eye, so behind.
     expectClip(clip({2, 1, 0}), {false, true, {1920, 270}, {1920, -540}});
-    // The seed clamps x and y to 0 and divides 0 by 0.
+    // The baseline clamps x and y to 0 and divides 0 by 0.
     const SeedResult s = seed({2, 1, 0});
     EXPECT_FALSE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
@@ -140,7 +141,7 @@ TEST(HardCase, WExactlyZero) {
 TEST(HardCase, WTinyPositive) {
     // w = +1e-30, just in front of the eye plane: same place as w = 0, continuous.
     expectClip(clip({2, 1, -1e-30f}), {false, false, {1920, 270}, {1920, -540}});
-    // The seed clamps both axes to w: the top-right corner.
+    // The baseline clamps both axes to w: the top-right corner.
     expectSeed(seed({2, 1, -1e-30f}), false, {1920, 0});
 }
 
@@ -154,7 +155,7 @@ TEST(HardCase, BetweenEyeAndNearPlane) {
     // Distance 0.05 < near 0.1, image at NDC (0.4, 0.2): outside, so on the border along the ray
     // through the image: d = (0.02 * 960, -0.01 * 540), x edge at y = 540 - 270.
     expectClip(clip({0.02f, 0.01f, -0.05f}), {false, false, {1920, 270}, {19.2, -5.4}});
-    // The seed flags it outside but leaves it at its image, inside the screen.
+    // The baseline flags it outside but leaves it at its image, inside the screen.
     expectSeed(seed({0.02f, 0.01f, -0.05f}), false, {1344, 432});
 }
 
@@ -186,7 +187,7 @@ TEST(HardCase, InfiniteFarPlaneAt1e7) {
     expectClip(lenient, {true, false, {1056, 540}, {1, 0}});
     EXPECT_EQ(lenient.depth, 1.0f);
 
-    // The seed has no notion of an infinite far plane: inside for the exact matrix (z rounds to
+    // The baseline has no notion of an infinite far plane: inside for the exact matrix (z rounds to
     // w in float), outside and left at its image for the rounded one.
     expectSeed(projectAndClipSeed({1e6f, 0, -1e7f}, infinite, kFullHd), true, {1056, 540});
     expectSeed(projectAndClipSeed({1e6f, 0, -1e7f}, rounded, kFullHd), false, {1056, 540});
@@ -207,7 +208,7 @@ TEST(HardCase, ReversedZ) {
                {false, false, {1920, 270}, {19.2, -5.4}});
     expectClip(projectAndClip({20, 10, -200}, m, kFullHd, o),
                {false, false, {1920, 270}, {19200, -5400}});
-    // Reversed Z is a [0, w] range, so the seed's depth rule happens to fit; its outside points
+    // Reversed Z is a [0, w] range, so the baseline's depth rule happens to fit; its outside points
     // stay at their images.
     const SeedResult s = projectAndClipSeed({0, 0, -10}, m, kFullHd);
     expectSeed(s, true, {960, 540});
@@ -223,7 +224,7 @@ TEST(HardCase, OpenGlMidDepth) {
     expectClip(r, {true, false, {1152, 540}, {1, 0}});
     EXPECT_NEAR(r.depth, glDepth(glUnit(), 0.15), 1e-6);
     EXPECT_NEAR(r.depth, 1.0 / 3.0, 1e-3);
-    // The seed's [0, w] depth rule clamps z: reported outside although it is visible.
+    // The baseline's [0, w] depth rule clamps z: reported outside although it is visible.
     const SeedResult s = seed({0.03f, 0, -0.15f});
     expectSeed(s, false, {1152, 540});
     EXPECT_EQ(s.depth, 0.0f);
@@ -279,7 +280,7 @@ TEST(HardCase, CameraAt1e7) {
     EXPECT_LT(pixelError(plain, ofRounded), 1e-2);
     EXPECT_GT(pixelError(plain, ref), 5.0);
 
-    // The seed takes the same float inputs and is off by the same amount.
+    // The baseline takes the same float inputs and is off by the same amount.
     const SeedResult s = projectAndClipSeed(roundedTarget, roundedViewProj, kFullHd);
     EXPECT_TRUE(s.wasInside);
     EXPECT_GT(std::hypot(s.screen.x - double(ref.screenX), s.screen.y - double(ref.screenY)), 5.0);
@@ -352,7 +353,7 @@ TEST(HardCase, TenthPixelOscillationHysteresis) {
     }
     EXPECT_EQ(rawToggles, 19);
     EXPECT_EQ(stableToggles, 0);
-    EXPECT_EQ(seedToggles, 19); // the seed flickers like any memoryless test
+    EXPECT_EQ(seedToggles, 19); // the baseline flickers like any memoryless test
 
     // Beyond the 1 px threshold it does leave, and re-enters only 1 px inside.
     EXPECT_FALSE(projectAndClipStable(state, at(1921.5), glUnit(), kFullHd).wasInside);
@@ -384,7 +385,7 @@ TEST(HardCase, NearlyBehindTinyRotations) {
         // Stable: it started inside the behind cone, so it holds the straight-behind place.
         const ClipResult stable = projectAndClipStable(state, target, viewProj, kFullHd);
         expectClip(stable, {false, true, {960, 1080}, {0, 1}});
-        // The seed: top-right corner whatever the rotation.
+        // The baseline: top-right corner whatever the rotation.
         expectSeed(projectAndClipSeed(target, viewProj, kFullHd), false, {1920, 0});
     }
 }
@@ -406,7 +407,7 @@ TEST(HardCase, AsymmetricSafeArea) {
     // the safe centre.
     expectClip(clip({0, 0, -5}, kFullHd, o), {true, false, {960, 540}, {-40, 75}});
     expectClip(clip({4.95f, 0, -5}, kFullHd, o), {true, false, {1910.4f, 540}, {910.4, 75}});
-    // The seed knows no safe area.
+    // The baseline knows no safe area.
     expectSeed(seed({15, 2.5f, -5}), false, {1920, 270});
 }
 
@@ -420,7 +421,7 @@ TEST(HardCase, SplitScreenViewportOffset) {
     const Viewport bottomHalf{0, 540, 1920, 540};
     expectClip(clip({0, 0, -5}, bottomHalf), {true, false, {960, 810}, {0, 1}});
     expectClip(clip({0, 0, 5}, bottomHalf), {false, true, {960, 1080}, {0, 1}});
-    // The seed applies the offset to what it computes.
+    // The baseline applies the offset to what it computes.
     expectSeed(seed({0, 0, -5}, rightHalf), true, {1440, 540});
     expectSeed(seed({15, 2.5f, -5}, rightHalf), false, {1920, 270});
     expectSeed(seed({-3, 0, 5}, rightHalf), false, {1920, 0});
@@ -430,7 +431,7 @@ TEST(HardCase, NanInput) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     expectInvalid(clip({nan, 0, -5}), {960, 540});
     expectInvalid(clip({0, 0, nan}), {960, 540});
-    // The seed: every comparison with NaN is false, so nothing is clamped and it reports the
+    // The baseline: every comparison with NaN is false, so nothing is clamped and it reports the
     // point inside, at NaN.
     const SeedResult s = seed({nan, 0, -5});
     EXPECT_TRUE(s.wasInside);
@@ -441,7 +442,7 @@ TEST(HardCase, InfInput) {
     const float inf = std::numeric_limits<float>::infinity();
     expectInvalid(clip({inf, 0, -5}), {960, 540});
     expectInvalid(clip({0, -inf, -5}), {960, 540});
-    // The seed: 0 * Inf makes w NaN, so again nothing is clamped: "inside", at NaN.
+    // The baseline: 0 * Inf makes w NaN, so again nothing is clamped: "inside", at NaN.
     const SeedResult s = seed({inf, 0, -5});
     EXPECT_TRUE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
@@ -464,7 +465,7 @@ TEST(HardCase, DegenerateMatrix) {
     flat[2][3] = 0;
     expectClip(projectAndClip({15, 2.5f, -5}, flat, kFullHd),
                {false, true, {1920, 450}, {15 * 960, -2.5 * 540}});
-    // The seed divides 0 by 0 and calls it inside.
+    // The baseline divides 0 by 0 and calls it inside.
     const SeedResult s = projectAndClipSeed({1, 2, -5}, zero, kFullHd);
     EXPECT_TRUE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
@@ -495,7 +496,7 @@ TEST(HardCase, ZeroSizeViewport) {
     const Viewport empty{10, 20, 0, 0};
     expectInvalid(clip({0, 0, -5}, empty), {10, 20});
     expectInvalid(clip({15, 2.5f, -5}, empty), {10, 20});
-    // The seed maps everything to (x, y) and calls the centre inside.
+    // The baseline maps everything to (x, y) and calls the centre inside.
     expectSeed(seed({0, 0, -5}, empty), true, {10, 20});
 }
 

@@ -370,7 +370,7 @@ void checkPoint(const glm::vec3& p, const Scene& s, const ClipResult& r, Tally& 
         }
     }
 
-    // What the seed does with the same point, for the record.
+    // What the baseline does with the same point, for the record.
     const SeedResult seed = projectAndClipSeed(p, s.viewProj, vp);
     t.seedNonFinite += !(std::isfinite(seed.screen.x) && std::isfinite(seed.screen.y));
     if (!ref.wasInside && unambiguous && wellConditioned && std::isfinite(seed.screen.x)) {
@@ -446,7 +446,7 @@ TEST(Property, MillionRandomAndAdversarialPoints) {
     std::printf("%zu points in %zu scenes: %zu outside, %zu behind, %zu invalid, %zu within "
                 "rounding of a boundary, %zu ill-conditioned directions skipped\n"
                 "worst direction error %.3g deg, worst position error %.3g px\n"
-                "seed on the same points: %zu non-finite, %zu outside points > 1 px off the "
+                "baseline on the same points: %zu non-finite, %zu outside points > 1 px off the "
                 "line to the target\n",
                 t.points, scenes, t.outside, t.behind, t.invalid, t.ambiguous, t.directionSkipped,
                 t.worstDirectionRad * 180 / 3.14159265358979323846, t.worstPositionPx,

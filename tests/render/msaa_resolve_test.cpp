@@ -26,7 +26,7 @@ constexpr int kHeight = 90;
 class MsaaResolve : public GlTest {};
 
 // Looking up at the first lamp post's arm and head (x = 5.5, z = 10, 7 m up): its silhouette
-// against the sky, where the seed's averaged depth made SSR halos.
+// against the sky, where the averaged depth (render.msaaDepth=average) makes SSR halos.
 Camera lampFromBelow() {
     Camera c;
     c.eye = {3.0f, 4.0f, 14.0f};
@@ -111,7 +111,7 @@ TEST_F(MsaaResolve, SampleZeroDepthIsAlwaysARealSurface) {
     EXPECT_LE(phantoms, silhouettes / 100) << "of " << silhouettes;
 }
 
-// The check above can fail: the averaged resolve (the seed's mistake) puts depths where no
+// The check above can fail: the averaged resolve (render.msaaDepth=average) puts depths where no
 // surface is along the silhouettes.
 TEST_F(MsaaResolve, AveragedDepthInventsSurfacesAlongSilhouettes) {
     int silhouettes = 0;

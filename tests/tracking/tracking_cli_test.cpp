@@ -93,7 +93,7 @@ TEST(TrackingCli, ViewerRunsWithATracksFileAndAStdinFeed) {
     EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
 }
 
-// The "a marker moved from another process": this test process sends a moving object
+// "A marker moved from another process": this test process sends a moving object
 // over UDP while `cliphud render` runs, and the markers file shows it at changing distances.
 TEST(TrackingCli, UdpFeedFromAnotherProcessMovesAMarkerInRender) {
     int port = 0;
