@@ -10,13 +10,14 @@
 // its rectangle into shared memory once and builds every level in between there. One dispatch
 // instead of one per level: on the GPU each dispatch and its barrier cost more than the
 // arithmetic of the small levels.
+#include "screen_interface.h"
 layout(local_size_x = 16, local_size_y = 16) in;
 
-const int kMaxLevels = 5;
+const int kMaxLevels = HIZ_LEVELS_PER_DISPATCH;
 const int kMaxSpan = (2 << kMaxLevels) - 1; // source texels a side of the widest rectangle
 
-layout(binding = 0) uniform sampler2D uSource; // the depth buffer, or the pyramid itself
-layout(binding = 0, r32f) uniform writeonly image2D oCopy; // level 0 (uCopySource only)
+layout(binding = HIZ_IN_SOURCE) uniform sampler2D uSource; // the depth buffer, or the pyramid itself
+layout(binding = HIZ_OUT_COPY, r32f) uniform writeonly image2D oCopy; // level 0 (uCopySource only)
 layout(binding = 1, r32f) uniform writeonly image2D oLevel1;
 layout(binding = 2, r32f) uniform writeonly image2D oLevel2;
 layout(binding = 3, r32f) uniform writeonly image2D oLevel3;

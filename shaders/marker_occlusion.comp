@@ -4,17 +4,18 @@
 // size, so the object's surface does not hide its own centre). Occluded when even the farthest
 // depth of the 3x3 pixels around it is nearer than the marker by more than the tolerance, so a
 // thin pole crossing the marker does not hide it.
+#include "screen_interface.h"
 layout(local_size_x = 64) in;
 
-layout(binding = 0) uniform sampler2D uDepth; // window depth in r
+layout(binding = OCCLUSION_IN_DEPTH) uniform sampler2D uDepth; // window depth in r
 
 struct Probe {
     vec2 pixel;
     float depth;
     float tolerance;
 };
-layout(std430, binding = 0) readonly buffer Probes { Probe probes[]; };
-layout(std430, binding = 1) writeonly buffer Results { uint occluded[]; };
+layout(std430, binding = OCCLUSION_PROBES) readonly buffer Probes { Probe probes[]; };
+layout(std430, binding = OCCLUSION_RESULTS) writeonly buffer Results { uint occluded[]; };
 
 uniform int uCount;
 uniform mat4 uInvProj;

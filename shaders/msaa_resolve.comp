@@ -4,20 +4,21 @@
 // mapping. Depth: the closest sample, never an average (an average is a depth where no surface
 // is, which is what makes SSR halo along silhouettes). Normal and roughness: from that closest
 // sample, so they describe the same surface as the depth.
+#include "screen_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2DMS uColour;
-layout(binding = 1) uniform sampler2DMS uDepth;
-layout(binding = 2) uniform sampler2DMS uNormal;
+layout(binding = MSAA_IN_COLOUR) uniform sampler2DMS uColour;
+layout(binding = MSAA_IN_DEPTH) uniform sampler2DMS uDepth;
+layout(binding = MSAA_IN_NORMAL) uniform sampler2DMS uNormal;
 uniform int uSamples;
 // 0: the closest sample (what the SSR passes need); 1: sample 0; 2: the average of the samples,
 // kept only so the benchmark and the tests can show the halos it makes.
 uniform int uDepthMode;
 
-layout(binding = 0, rgba16f) uniform writeonly image2D oColour;
-layout(binding = 1, r32f) uniform writeonly image2D oDepth;
+layout(binding = MSAA_OUT_COLOUR, rgba16f) uniform writeonly image2D oColour;
+layout(binding = MSAA_OUT_DEPTH, r32f) uniform writeonly image2D oDepth;
 #ifdef WITH_NORMALS
-layout(binding = 2, rgba16f) uniform writeonly image2D oNormal;
+layout(binding = MSAA_OUT_NORMAL, rgba16f) uniform writeonly image2D oNormal;
 #endif
 
 void main() {

@@ -1,9 +1,10 @@
 #version 450 core
 // Linear HDR to display: exposure, ACES filmic fit (Narkowicz 2015), sRGB transfer function.
+#include "screen_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = 0) uniform sampler2D uHdr;
-layout(binding = 0, rgba8) uniform writeonly image2D uOut;
+layout(binding = TONEMAP_IN_HDR) uniform sampler2D uHdr;
+layout(binding = TONEMAP_OUT_DISPLAY, rgba8) uniform writeonly image2D uOut;
 uniform float uExposure;
 
 vec3 acesFit(vec3 x) {

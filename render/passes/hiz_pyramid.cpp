@@ -1,6 +1,7 @@
 #include "render/passes/hiz_pyramid.h"
 
 #include "render/passes/compute_dispatch.h"
+#include "shaders/screen_interface.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +9,7 @@
 namespace cliphud {
 namespace {
 
-constexpr int kLevelsPerDispatch = 5; // kMaxLevels in hiz_build.comp
+constexpr int kLevelsPerDispatch = HIZ_LEVELS_PER_DISPATCH;
 
 int levelExtent(int size, int level) {
     for (int i = 0; i < level; ++i) {
@@ -38,8 +39,8 @@ void HiZPyramid::build(GLuint depth, GLuint pyramid, int width, int height) cons
                      glm::ivec2(levelExtent(width, source), levelExtent(height, source)));
         mProgram.set("uLevels", count);
         mProgram.set("uCopySource", first ? 1 : 0);
-        glBindTextureUnit(0, first ? depth : pyramid);
-        glBindImageTexture(0, pyramid, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+        glBindTextureUnit(HIZ_IN_SOURCE, first ? depth : pyramid);
+        glBindImageTexture(HIZ_OUT_COPY, pyramid, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
         // Units of levels this dispatch does not build still need a valid level; never written.
         for (int k = 1; k <= kLevelsPerDispatch; ++k) {
             glBindImageTexture(GLuint(k), pyramid, std::min(source + k, levels - 1), GL_FALSE, 0,

@@ -1,4 +1,5 @@
 #include "render/passes/occlusion_pass.h"
+#include "shaders/screen_interface.h"
 
 #include <algorithm>
 
@@ -42,9 +43,9 @@ void OcclusionPass::add(FrameGraph& graph, ResourceId depth, const glm::mat4& pr
             mProgram.use();
             mProgram.set("uCount", int(n));
             mProgram.set("uInvProj", invProj);
-            glBindTextureUnit(0, ctx.texture(depth));
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, mProbes.get());
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, mResults.get());
+            glBindTextureUnit(OCCLUSION_IN_DEPTH, ctx.texture(depth));
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OCCLUSION_PROBES, mProbes.get());
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OCCLUSION_RESULTS, mResults.get());
             glDispatchCompute(GLuint((n + 63) / 64), 1, 1);
             glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
             std::vector<std::uint32_t> flags(n);
@@ -53,9 +54,9 @@ void OcclusionPass::add(FrameGraph& graph, ResourceId depth, const glm::mat4& pr
             for (std::size_t i = 0; i < n; ++i) {
                 (*out)[i] = flags[i] ? 1 : 0;
             }
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, 0);
-            glBindTextureUnit(0, 0);
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OCCLUSION_PROBES, 0);
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, OCCLUSION_RESULTS, 0);
+            glBindTextureUnit(OCCLUSION_IN_DEPTH, 0);
         };
     });
 }

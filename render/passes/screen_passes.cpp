@@ -1,6 +1,7 @@
 #include "render/passes/screen_passes.h"
 
 #include "render/passes/compute_dispatch.h"
+#include "shaders/screen_interface.h"
 
 namespace cliphud {
 namespace {
@@ -34,18 +35,20 @@ ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, Resou
             program->use();
             program->set("uSamples", samples);
             program->set("uDepthMode", int(depthMode));
-            glBindTextureUnit(0, ctx.texture(colour));
-            glBindTextureUnit(1, ctx.texture(depth));
-            glBindImageTexture(0, ctx.texture(o.colour), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-            glBindImageTexture(1, ctx.texture(o.depth), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+            glBindTextureUnit(MSAA_IN_COLOUR, ctx.texture(colour));
+            glBindTextureUnit(MSAA_IN_DEPTH, ctx.texture(depth));
+            glBindImageTexture(MSAA_OUT_COLOUR, ctx.texture(o.colour), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA16F);
+            glBindImageTexture(MSAA_OUT_DEPTH, ctx.texture(o.depth), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                               GL_R32F);
             if (o.normalRoughness >= 0) {
-                glBindTextureUnit(2, ctx.texture(normalRoughness));
-                glBindImageTexture(2, ctx.texture(o.normalRoughness), 0, GL_FALSE, 0, GL_WRITE_ONLY,
-                                   GL_RGBA16F);
+                glBindTextureUnit(MSAA_IN_NORMAL, ctx.texture(normalRoughness));
+                glBindImageTexture(MSAA_OUT_NORMAL, ctx.texture(o.normalRoughness), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, GL_RGBA16F);
             }
             const TextureDesc& d = ctx.desc(o.colour);
             dispatchOver(d.width, d.height);
-            unbindUnits(3);
+            unbindUnits(MSAA_IN_UNITS);
         };
     });
     return out;
@@ -62,8 +65,9 @@ ResourceId TonemapPass::add(FrameGraph& graph, ResourceId hdr, float exposure,
         return [=](PassContext& ctx) {
             program->use();
             program->set("uExposure", exposure);
-            glBindTextureUnit(0, ctx.texture(hdr));
-            glBindImageTexture(0, ctx.texture(o), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+            glBindTextureUnit(TONEMAP_IN_HDR, ctx.texture(hdr));
+            glBindImageTexture(TONEMAP_OUT_DISPLAY, ctx.texture(o), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                               GL_RGBA8);
             const TextureDesc& d = ctx.desc(o);
             dispatchOver(d.width, d.height);
             unbindUnits(1);

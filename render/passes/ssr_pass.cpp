@@ -2,6 +2,7 @@
 
 #include "render/passes/compute_dispatch.h"
 #include "render/passes/forward_pass.h"
+#include "shaders/screen_interface.h"
 
 #include <algorithm>
 #include <cmath>
@@ -311,8 +312,8 @@ void SsrPass::addHistory(FrameGraph& graph, const SsrFrame& f, const SsrTargets&
             glCopyImageSubData(ctx.texture(colour), GL_TEXTURE_2D, 0, 0, 0, 0, hc->name(),
                                GL_TEXTURE_2D, 0, 0, 0, 0, w, h, 1);
             copy->use();
-            glBindTextureUnit(0, ctx.texture(depth));
-            glBindImageTexture(0, hd->name(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
+            glBindTextureUnit(COPY_DEPTH_IN, ctx.texture(depth));
+            glBindImageTexture(COPY_DEPTH_OUT, hd->name(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
             dispatchOver(w, h);
             unbindUnits(1);
             mHistoryViewProj = viewProj;

@@ -1,0 +1,35 @@
+// The texture, image and storage-buffer units of the screen-space passes other than SSR
+// (ssr_interface.h), as their C++ (render/passes/) binds them and their GLSL declares them.
+// Only #define lines and comments, so it is valid C, C++ and GLSL alike.
+#ifndef CLIPHUD_SCREEN_INTERFACE_H
+#define CLIPHUD_SCREEN_INTERFACE_H
+
+// msaa-resolve (msaa_resolve.comp): multisampled inputs and their single-sample outputs.
+#define MSAA_IN_COLOUR 0
+#define MSAA_IN_DEPTH 1
+#define MSAA_IN_NORMAL 2 // WITH_NORMALS only
+#define MSAA_IN_UNITS 3
+#define MSAA_OUT_COLOUR 0
+#define MSAA_OUT_DEPTH 1
+#define MSAA_OUT_NORMAL 2
+
+// tonemap (tonemap.comp).
+#define TONEMAP_IN_HDR 0
+#define TONEMAP_OUT_DISPLAY 0
+
+// ssr-history's depth copy (copy_depth.comp).
+#define COPY_DEPTH_IN 0
+#define COPY_DEPTH_OUT 0
+
+// hiz-build (hiz_build.comp): the source texture, level 0 (a copy) and the levels a dispatch
+// writes, image unit k for level source + k.
+#define HIZ_IN_SOURCE 0
+#define HIZ_OUT_COPY 0
+#define HIZ_LEVELS_PER_DISPATCH 5
+
+// overlay-occlusion (marker_occlusion.comp): the depth texture and two storage buffers.
+#define OCCLUSION_IN_DEPTH 0
+#define OCCLUSION_PROBES 0
+#define OCCLUSION_RESULTS 1
+
+#endif
