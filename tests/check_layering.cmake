@@ -23,7 +23,8 @@ check_room(render "GLFW|backends/imgui_impl|\"app/|<app/" "render never knows th
 check_room(shaders "GLFW|imgui|\"app/|\"render/" "shaders only embed GLSL")
 
 # Settings are read as typed members (render/options.h), never by key: outside the settings room
-# (render/settings*) no code reads or writes a setting by a literal dotted key.
+# (render/settings*) no code reads or writes a setting by a literal dotted key; --set, path
+# events and the bench grid pass KEY=VALUE text through Settings::assign.
 foreach(room app render overlay)
     file(GLOB_RECURSE files ${ROOT}/${room}/*.h ${ROOT}/${room}/*.cpp)
     foreach(f IN LISTS files)
@@ -31,7 +32,7 @@ foreach(room app render overlay)
             continue()
         endif()
         file(STRINGS ${f} lines REGEX
-             "(get(Bool|Int|Float|Choice)|[.>](number|text|setNumber))[ \t]*\\([ \t]*\"[A-Za-z]+\\.")
+             "(get(Bool|Int|Float|Choice)|[.>](number|text|setNumber|set))[ \t]*\\([ \t]*\"[A-Za-z]+\\.")
         foreach(line IN LISTS lines)
             file(RELATIVE_PATH rel ${ROOT} ${f})
             string(STRIP "${line}" line)

@@ -44,8 +44,8 @@ std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
            "pass_ms\n";
     for (const SsrBenchRow& r : rows) {
         const SsrBenchConfig& c = r.config;
-        out << '"' << c.name << "\"," << c.method << ',' << c.variant << ',' << c.steps << ','
-            << c.stepSize << ',' << c.stride << ',' << c.thickness << ','
+        out << '"' << c.name << "\"," << settingWord(c.method) << ',' << c.variant << ',' << c.steps
+            << ',' << c.stepSize << ',' << c.stride << ',' << c.thickness << ','
             << format("%.4f", r.medianMs) << ',' << format("%.2f", r.psnr) << ','
             << format("%.2f", r.psnrOnScreen) << ',' << format("%.2f", r.psnrHits) << ','
             << format("%.4f", r.ssim) << ',' << format("%.3f", r.meanError) << ','
@@ -109,11 +109,11 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
     std::vector<const SsrBenchRow*> front;
     const SsrBenchRow* planar = nullptr;
     for (const SsrBenchRow& r : rows) {
-        if (r.config.method == "planar") {
+        if (r.config.method == SsrMethod::Planar) {
             planar = &r; // exact by definition: drawn as its cost, not as a point at 100 dB
             continue;
         }
-        std::string group = r.config.method;
+        std::string group = settingWord(r.config.method);
         if (r.config.variant == "fragment") {
             group += " (fragment)";
         } else if (r.config.variant == "half") {

@@ -87,8 +87,8 @@ bool isSsrPass(const std::string& name) {
 } // namespace
 
 std::vector<std::string> SsrBenchConfig::settings() const {
-    std::vector<std::string> s{"ssr.method=" + method};
-    if (method == "planar") {
+    std::vector<std::string> s{std::string("ssr.method=") + settingWord(method)};
+    if (method == SsrMethod::Planar) {
         return s;
     }
     s.push_back("ssr.maxSteps=" + std::to_string(steps));
@@ -111,24 +111,24 @@ std::vector<std::string> SsrBenchConfig::settings() const {
 
 std::vector<SsrBenchConfig> ssrBenchGrid() {
     std::vector<SsrBenchConfig> grid;
-    auto add = [&](std::string method, int steps, float stepSize, float stride, float thickness,
+    auto add = [&](SsrMethod method, int steps, float stepSize, float stride, float thickness,
                    std::string variant = "") {
         SsrBenchConfig c;
-        c.method = std::move(method);
+        c.method = method;
         c.variant = std::move(variant);
         c.steps = steps;
         c.stepSize = stepSize;
         c.stride = stride;
         c.thickness = thickness;
         char name[128];
-        if (c.method == "planar") {
+        if (c.method == SsrMethod::Planar) {
             std::snprintf(name, sizeof name, "planar (reference)");
-        } else if (c.method == "dda") {
+        } else if (c.method == SsrMethod::Dda) {
             std::snprintf(name, sizeof name, "dda %d stride %g thick %g", steps, stride, thickness);
-        } else if (c.method == "hiz") {
+        } else if (c.method == SsrMethod::HiZ) {
             std::snprintf(name, sizeof name, "hiz %d thick %g", steps, thickness);
         } else {
-            std::snprintf(name, sizeof name, "%s %d step %g thick %g", c.method.c_str(), steps,
+            std::snprintf(name, sizeof name, "%s %d step %g thick %g", settingWord(c.method), steps,
                           stepSize, thickness);
         }
         c.name = name;
@@ -137,41 +137,41 @@ std::vector<SsrBenchConfig> ssrBenchGrid() {
         }
         grid.push_back(c);
     };
-    add("planar", 0, 0, 0, 0);
+    add(SsrMethod::Planar, 0, 0, 0, 0);
     for (int steps : {16, 32, 64, 128, 256}) {
         for (float stepSize : {0.25f, 0.5f, 1.0f}) {
-            add("linear", steps, stepSize, 1, 0.6f);
+            add(SsrMethod::Linear, steps, stepSize, 1, 0.6f);
         }
     }
     for (float thickness : {0.2f, 2.0f}) {
-        add("linear", 64, 0.5f, 1, thickness);
+        add(SsrMethod::Linear, 64, 0.5f, 1, thickness);
     }
     for (int steps : {16, 32, 64, 128}) {
         for (float stepSize : {0.5f, 1.0f}) {
-            add("refine", steps, stepSize, 1, 0.6f);
+            add(SsrMethod::Refine, steps, stepSize, 1, 0.6f);
         }
     }
     for (int steps : {32, 64, 128, 256}) {
         for (float stride : {1.0f, 2.0f, 4.0f, 8.0f}) {
-            add("dda", steps, 0.5f, stride, 0.6f);
+            add(SsrMethod::Dda, steps, 0.5f, stride, 0.6f);
         }
     }
     for (float thickness : {0.2f, 2.0f}) {
-        add("dda", 128, 0.5f, 4, thickness);
+        add(SsrMethod::Dda, 128, 0.5f, 4, thickness);
     }
     for (int steps : {16, 32, 64, 128}) {
         for (float thickness : {0.2f, 0.6f, 2.0f}) {
-            add("hiz", steps, 0.5f, 1, thickness);
+            add(SsrMethod::HiZ, steps, 0.5f, 1, thickness);
         }
     }
     for (const char* variant : {"half", "fragment"}) {
-        add("linear", 64, 0.5f, 1, 0.6f, variant);
-        add("dda", 128, 0.5f, 4, 0.6f, variant);
-        add("hiz", 64, 0.5f, 1, 0.6f, variant);
+        add(SsrMethod::Linear, 64, 0.5f, 1, 0.6f, variant);
+        add(SsrMethod::Dda, 128, 0.5f, 4, 0.6f, variant);
+        add(SsrMethod::HiZ, 64, 0.5f, 1, 0.6f, variant);
     }
     for (const char* variant : {"previous", "previous+reprojection"}) {
-        add("linear", 64, 0.5f, 1, 0.6f, variant);
-        add("dda", 128, 0.5f, 4, 0.6f, variant);
+        add(SsrMethod::Linear, 64, 0.5f, 1, 0.6f, variant);
+        add(SsrMethod::Dda, 128, 0.5f, 4, 0.6f, variant);
     }
     return grid;
 }
@@ -217,11 +217,13 @@ struct SsrBench::State {
             return found->second;
         }
         Settings s = base;
-        s.set("ssr.method", "planar");
-        s.set("ssr.debug", "none");
+        s.change([](Options& o) {
+            o.ssr.method = SsrMethod::Planar;
+            o.ssr.debug = SsrDebug::None;
+        });
         // Single-sampled, so its depth and normals can be read back for the masks; MSAA rows
         // are compared with the same exact reference.
-        s.set("render.msaa", "1");
+        s.change([](Options& o) { o.render.msaa = 1; });
         Readback rb{{"depth", {}}, {"planar depth", {}}, {"normal+roughness", {}}};
         FrameSession renderer = session();
         FrameReference ref;
@@ -337,16 +339,18 @@ double SsrBench::onScreenPixelsPerFrame() const {
 SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     State& st = *mState;
     Settings timed = st.base;
-    timed.set("stats.timing", "true");
+    timed.change([](Options& o) { o.stats.timing = true; });
     for (const std::string& kv : config.settings()) {
         timed.assign(kv);
     }
     Settings counting = timed;
-    counting.set("stats.timing", "false");
-    counting.set("ssr.debug", "steps");
+    counting.change([](Options& o) {
+        o.stats.timing = false;
+        o.ssr.debug = SsrDebug::Steps;
+    });
     FrameSession renderer = st.session();
     FrameSession counter = st.session();
-    const bool planar = config.method == "planar";
+    const bool planar = config.method == SsrMethod::Planar;
     std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
     std::vector<std::pair<std::string, std::vector<double>>> passTimes;
     // The SSR passes' times of the frame `renderer` just drew, unless it is a warm-up frame

@@ -37,7 +37,7 @@ namespace cliphud {
 
 struct SsrBenchConfig {
     std::string name;
-    std::string method;  // linear, refine, dda, hiz, planar
+    SsrMethod method = SsrMethod::HiZ;
     std::string variant; // "", "half", "fragment", "previous", "previous+reprojection"
     int steps = 64;
     float stepSize = 0.5f;

@@ -42,11 +42,11 @@ std::string defaultRowName(const std::vector<SsrBenchRow>& rows, const Settings&
 
 // Fastest row of the given methods (full resolution, compute, current frame) reaching psnr.
 const SsrBenchRow* fastestReaching(const std::vector<SsrBenchRow>& rows,
-                                   std::initializer_list<const char*> methods, double psnr) {
+                                   std::initializer_list<SsrMethod> methods, double psnr) {
     const SsrBenchRow* best = nullptr;
     for (const SsrBenchRow& r : rows) {
         bool wanted = false;
-        for (const char* m : methods) {
+        for (SsrMethod m : methods) {
             wanted = wanted || r.config.method == m;
         }
         if (wanted && r.config.variant.empty() && r.psnrOnScreen >= psnr &&
@@ -63,7 +63,7 @@ std::string targets(const std::vector<SsrBenchRow>& rows, const BenchInfo& info)
     const SsrBenchRow* planar = nullptr;
     for (const SsrBenchRow& r : rows) {
         def = r.config.name == info.defaultName ? &r : def;
-        planar = r.config.method == "planar" ? &r : planar;
+        planar = r.config.method == SsrMethod::Planar ? &r : planar;
     }
     std::string out = "\nTargets (times are only meaningful with clock gl-timer-query):\n";
     char line[256];
@@ -85,11 +85,13 @@ std::string targets(const std::vector<SsrBenchRow>& rows, const BenchInfo& info)
     double bestRatio = std::numeric_limits<double>::infinity();
     std::string bestPair;
     for (const SsrBenchRow& r : rows) {
-        if (r.config.method != "linear" || !r.config.variant.empty() || r.medianMs <= 0.0) {
+        if (r.config.method != SsrMethod::Linear || !r.config.variant.empty() ||
+            r.medianMs <= 0.0) {
             continue;
         }
-        const SsrBenchRow* lin = fastestReaching(rows, {"linear"}, r.psnrOnScreen);
-        const SsrBenchRow* other = fastestReaching(rows, {"dda", "hiz"}, r.psnrOnScreen);
+        const SsrBenchRow* lin = fastestReaching(rows, {SsrMethod::Linear}, r.psnrOnScreen);
+        const SsrBenchRow* other =
+            fastestReaching(rows, {SsrMethod::Dda, SsrMethod::HiZ}, r.psnrOnScreen);
         if (lin == &r && other && other->medianMs / r.medianMs < bestRatio) {
             bestRatio = other->medianMs / r.medianMs;
             bestPair = other->config.name + " vs " + r.config.name;

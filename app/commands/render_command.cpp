@@ -86,7 +86,7 @@ int runRender(const std::vector<std::string>& args) {
     std::optional<std::string> statsPath;
     if (cl.has("stats")) {
         statsPath = cl.value("stats");
-        settings.set("stats.timing", "true");
+        settings.change([](Options& o) { o.stats.timing = true; });
     }
     std::optional<std::string> scenePath;
     if (!cl.positionals().empty()) {
