@@ -171,7 +171,7 @@ int runRender(const std::vector<std::string>& args) {
             markers->write(i, seconds, session.tracked(), session.markers());
         }
         if (stats) {
-            stats->add(session.stats());
+            stats->add(session.stats(), settings);
         }
         gl::checkErrors("render");
         if (gl::errorCount() > 0) {

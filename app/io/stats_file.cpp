@@ -13,16 +13,48 @@ namespace cliphud {
 StatsFile::StatsFile(std::filesystem::path path, std::string device)
     : mPath(std::move(path)), mDevice(std::move(device)) {}
 
-void StatsFile::add(const FrameStats& frame) {
+namespace {
+
+// A row's value as JSON: true/false, a number, or the choice's word.
+nlohmann::json settingValue(const SettingSpec& spec, double value) {
+    switch (spec.type) {
+    case SettingType::Bool:
+        return value != 0.0;
+    case SettingType::Int:
+        return (long long)value;
+    case SettingType::Float:
+        return value;
+    case SettingType::Choice:
+        break;
+    }
+    return spec.choices[std::size_t(value)];
+}
+
+} // namespace
+
+void StatsFile::add(const FrameStats& frame, const Settings& settings) {
     mFrames.push_back(frame);
+    std::vector<double> values;
+    for (const SettingSpec& spec : settingSpecs()) {
+        values.push_back(settings.number(spec.key));
+    }
+    mSettings.push_back(std::move(values));
 }
 
 void StatsFile::write() const {
     using nlohmann::json;
     json doc;
     doc["device"] = mDevice;
+    const std::vector<SettingSpec>& rows = settingSpecs();
+    doc["settings"] = json::object();
+    if (!mSettings.empty()) {
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            doc["settings"][rows[r].key] = settingValue(rows[r], mSettings[0][r]);
+        }
+    }
     doc["frames"] = json::array();
-    for (const FrameStats& f : mFrames) {
+    for (std::size_t i = 0; i < mFrames.size(); ++i) {
+        const FrameStats& f = mFrames[i];
         json frame;
         frame["frame"] = f.frame;
         frame["sceneSeconds"] = f.sceneSeconds;
@@ -47,6 +79,12 @@ void StatsFile::write() const {
         frame["targetPoolBytes"] = f.poolBytes;
         frame["sceneTextureBytes"] = f.textureBytes;
         frame["draws"] = {{"visible", f.drawsVisible}, {"culled", f.drawsCulled}};
+        frame["settingsChanged"] = json::object();
+        for (std::size_t r = 0; i > 0 && r < rows.size(); ++r) {
+            if (mSettings[i][r] != mSettings[i - 1][r]) {
+                frame["settingsChanged"][rows[r].key] = settingValue(rows[r], mSettings[i][r]);
+            }
+        }
         doc["frames"].push_back(frame);
     }
     std::string text = doc.dump(2) + "\n";

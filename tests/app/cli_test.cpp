@@ -4,6 +4,7 @@
 #include "app/io/png_file.h"
 #include "tests/support/gltf_samples.h"
 #include "tests/support/image_compare.h"
+#include "render/settings.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -195,6 +196,41 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
     EXPECT_GT(bytes, 0u);
     EXPECT_EQ(f["targetPoolBytes"].get<std::size_t>() > 0, true);
     EXPECT_FALSE(std::filesystem::exists(dir + "/stats.json.partial"));
+}
+
+// The stats file records the settings the run started with (every row, typed) and, per frame,
+// the ones a camera-path event changed since the frame before.
+TEST(Cli, StatsFileRecordsTheSettingsAndTheirChanges) {
+    const std::string dir = freshDir("stats_settings");
+    {
+        std::ofstream path(dir + "/toggle.json");
+        path << R"({"version": 1, "keys": [{"t": 0, "eye": [0.5, 2, -4], "target": [0, 0.3, 24]},
+                                           {"t": 1, "eye": [0.5, 2, -2], "target": [0, 0.3, 24]}],
+                    "events": [{"t": 0.5, "set": {"ssr.enabled": false, "ssr.maxSteps": 16}}]})";
+    }
+    CommandResult r = runCliphud("render --size 64x36 --fps 4 --set render.msaa=2 --path '" + dir +
+                                     "/toggle.json' --stats '" + dir + "/stats.json'",
+                                 kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::ifstream in(dir + "/stats.json");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    const nlohmann::json& settings = doc["settings"];
+    EXPECT_EQ(settings.size(), settingSpecs().size());
+    EXPECT_EQ(settings["render.msaa"], 2);
+    EXPECT_EQ(settings["ssr.enabled"], true);
+    EXPECT_EQ(settings["ssr.method"], "hiz");
+    EXPECT_EQ(settings["stats.timing"], true); // --stats times every pass
+    EXPECT_DOUBLE_EQ(settings["ssr.roughnessCutoff"].get<double>(), double(0.3f));
+    const nlohmann::json& frames = doc["frames"];
+    ASSERT_EQ(frames.size(), 5u); // t = 0, 0.25, ..., 1
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const nlohmann::json& changed = frames[i]["settingsChanged"];
+        if (i == 2) { // t = 0.5: the event
+            EXPECT_EQ(changed, (nlohmann::json{{"ssr.enabled", false}, {"ssr.maxSteps", 16}}));
+        } else {
+            EXPECT_TRUE(changed.empty()) << "frame " << i << ": " << changed.dump();
+        }
+    }
 }
 
 // Without --out, a run for its stats alone: every frame drawn and timed, nothing read back or
