@@ -238,6 +238,51 @@ BatchIsa resolve(BatchIsa wanted) {
     return wanted == BatchIsa::Automatic ? best : std::min(wanted, best);
 }
 
+// One input layout's copies of the batch loop, one per instruction set, so both layouts share
+// the per-call set-up and the dispatch below.
+template <typename... Points> struct IsaCopies {
+    using Copy = void (*)(Points..., std::size_t, const Job&);
+    Copy baseline, avx2, avx512;
+};
+
+#if defined(__x86_64__) && defined(__GNUC__)
+constexpr IsaCopies<const float*, const float*, const float*> kSoACopies{soaBaseline, soaAvx2,
+                                                                         soaAvx512};
+constexpr IsaCopies<const glm::vec3*> kPackedCopies{packedBaseline, packedAvx2, packedAvx512};
+#else
+// resolve() only ever gives Baseline here.
+constexpr IsaCopies<const float*, const float*, const float*> kSoACopies{soaBaseline, soaBaseline,
+                                                                         soaBaseline};
+constexpr IsaCopies<const glm::vec3*> kPackedCopies{packedBaseline, packedBaseline, packedBaseline};
+#endif
+
+// The set-up is paid once per call, whatever the layout: an unusable matrix or viewport fills
+// every element with the invalid result before any constant is derived from it.
+template <typename... Points>
+void clipBatch(const IsaCopies<Points...>& copies, std::size_t count, const glm::mat4& viewProj,
+               const Viewport& viewport, const ClipOptions& options, const ClipBatchOutput& out,
+               BatchIsa isa, Points... points) {
+    auto k = detail::prepareKernel<float>(detail::allFinite(viewProj), viewport, options);
+    if (!k.usable) {
+        fillInvalid(k, count, out);
+        return;
+    }
+    detail::loadMatrix(k, viewProj);
+    const detail::FastConstants fast = detail::prepareFast(viewProj, k, viewport);
+    const Job job{&k, &fast, &out};
+    switch (resolve(isa)) {
+    case BatchIsa::Avx512:
+        copies.avx512(points..., count, job);
+        return;
+    case BatchIsa::Avx2:
+        copies.avx2(points..., count, job);
+        return;
+    default:
+        copies.baseline(points..., count, job);
+        return;
+    }
+}
+
 } // namespace
 
 BatchIsa batchIsa(BatchIsa wanted) {
@@ -247,53 +292,13 @@ BatchIsa batchIsa(BatchIsa wanted) {
 void projectAndClipBatch(const float* x, const float* y, const float* z, std::size_t count,
                          const glm::mat4& viewProj, const Viewport& viewport,
                          const ClipOptions& options, const ClipBatchOutput& out, BatchIsa isa) {
-    auto k = detail::prepareKernel<float>(detail::allFinite(viewProj), viewport, options);
-    if (!k.usable) {
-        fillInvalid(k, count, out);
-        return;
-    }
-    detail::loadMatrix(k, viewProj);
-    const detail::FastConstants fast = detail::prepareFast(viewProj, k, viewport);
-    const Job job{&k, &fast, &out};
-    switch (resolve(isa)) {
-#if defined(__x86_64__) && defined(__GNUC__)
-    case BatchIsa::Avx512:
-        soaAvx512(x, y, z, count, job);
-        return;
-    case BatchIsa::Avx2:
-        soaAvx2(x, y, z, count, job);
-        return;
-#endif
-    default:
-        soaBaseline(x, y, z, count, job);
-        return;
-    }
+    clipBatch(kSoACopies, count, viewProj, viewport, options, out, isa, x, y, z);
 }
 
 void projectAndClipBatch(const glm::vec3* world, std::size_t count, const glm::mat4& viewProj,
                          const Viewport& viewport, const ClipOptions& options,
                          const ClipBatchOutput& out, BatchIsa isa) {
-    auto k = detail::prepareKernel<float>(detail::allFinite(viewProj), viewport, options);
-    if (!k.usable) {
-        fillInvalid(k, count, out);
-        return;
-    }
-    detail::loadMatrix(k, viewProj);
-    const detail::FastConstants fast = detail::prepareFast(viewProj, k, viewport);
-    const Job job{&k, &fast, &out};
-    switch (resolve(isa)) {
-#if defined(__x86_64__) && defined(__GNUC__)
-    case BatchIsa::Avx512:
-        packedAvx512(world, count, job);
-        return;
-    case BatchIsa::Avx2:
-        packedAvx2(world, count, job);
-        return;
-#endif
-    default:
-        packedBaseline(world, count, job);
-        return;
-    }
+    clipBatch(kPackedCopies, count, viewProj, viewport, options, out, isa, world);
 }
 
 ClipResult clipResultAt(const ClipBatchOutput& out, std::size_t i) {
