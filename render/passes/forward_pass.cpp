@@ -69,6 +69,208 @@ void setLights(const gl::Program& p, const Scene& scene) {
     }
 }
 
+// The frame's matrices and eye, with the scene mirrored for a planar reflection.
+struct FrameView {
+    glm::mat4 view, proj, viewProj;
+    glm::vec3 eye;
+};
+
+FrameView frameView(const ForwardFrame& f) {
+    // Mirroring: view * M with M the reflection about y = h, which flips the winding.
+    const glm::mat4 mirror = f.mirrored ? mirrorAboutHeight(f.mirrorHeight) : glm::mat4(1.0f);
+    FrameView v;
+    v.view = f.camera.view() * mirror;
+    v.proj = f.camera.projection(f.aspect);
+    v.viewProj = v.proj * v.view;
+    v.eye = glm::vec3(mirror * glm::vec4(f.camera.eye, 1.0f));
+    return v;
+}
+
+// The fixed-function state of the opaque draws; endPass puts back what other passes expect.
+void beginPass(const ForwardFrame& f, GLuint framebuffer) {
+    if (f.mirrored) {
+        glFrontFace(GL_CW);
+        glEnable(GL_CLIP_DISTANCE0);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    glViewport(0, 0, f.width, f.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    if (f.samples > 1) {
+        glEnable(GL_MULTISAMPLE);
+    }
+}
+
+// Blended draws write neither depth nor normal+roughness, so the screen-space passes see the
+// opaque surface behind them.
+void beginBlending(bool withNormals) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+    if (withNormals) {
+        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    }
+}
+
+// Back to the state the other passes assume, textures and vertex array unbound.
+void endPass(bool withNormals) {
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+    glDisable(GL_CLIP_DISTANCE0);
+    if (withNormals) {
+        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
+    for (GLuint slot = 0; slot < 5; ++slot) {
+        glBindTextureUnit(slot, 0);
+        glBindSampler(slot, 0);
+    }
+    glBindVertexArray(0);
+}
+
+// Where no opaque draw wrote depth; leaves the material program bound.
+void drawSky(const gl::Program& sky, const gl::Program& material, GLuint emptyVao,
+             const Scene& scene, const FrameView& v, bool withNormals) {
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    if (withNormals) {
+        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    }
+    sky.use();
+    sky.set("uInvViewProj", glm::inverse(v.proj * glm::mat4(glm::mat3(v.view))));
+    const SkyParameters parameters = skyParameters(scene);
+    sky.set("uSunDirection", parameters.sunDirection);
+    sky.set("uSunRadiance", parameters.sunRadiance);
+    sky.set("uSkyZenith", scene.skyZenith);
+    sky.set("uSkyHorizon", scene.skyHorizon);
+    glBindVertexArray(emptyVao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (withNormals) {
+        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    }
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    material.use();
+}
+
+// Uniforms that are the same for every draw of the frame; leaves the material program bound.
+void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameView& v,
+                      bool withNormals) {
+    const Scene& scene = *f.scene;
+    p.use();
+    p.set("uViewProj", v.viewProj);
+    p.set("uView", v.view);
+    p.set("uEye", v.eye);
+    // Keep only what is above the mirror plane (a hair below, so the plane's own edge is kept).
+    p.set("uClipPlane", f.mirrored ? glm::vec4(0.0f, 1.0f, 0.0f, -f.mirrorHeight + 1e-3f)
+                                   : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    p.set("uSkyZenith", scene.skyZenith);
+    p.set("uSkyHorizon", scene.skyHorizon);
+    p.set("uDeferReflections", withNormals ? 1 : 0);
+    setLights(p, scene);
+}
+
+const Material& materialOf(const Scene& scene, const GpuDraw& d) {
+    static const Material fallback;
+    return d.material >= 0 ? scene.materials[std::size_t(d.material)] : fallback;
+}
+
+struct DrawItem {
+    int draw;
+    float distance;
+    bool blend;
+};
+
+// Opaque and masked first (sorted front to back for early depth rejection), blended last (back
+// to front, so each blends over what is behind it).
+std::vector<DrawItem> sortedItems(const Scene& scene, const GpuScene& gpu, const CullResult& cull,
+                                  const glm::vec3& eye) {
+    std::vector<DrawItem> items;
+    for (int i : cull.visibleDraws) {
+        const GpuDraw& d = gpu.draws()[std::size_t(i)];
+        const Material& m = materialOf(scene, d);
+        glm::vec3 centre = glm::vec3(scene.nodes[std::size_t(d.node)].world[3]);
+        items.push_back({i, glm::distance(centre, eye), m.alphaMode == AlphaMode::Blend});
+    }
+    std::stable_sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
+        if (a.blend != b.blend) {
+            return !a.blend;
+        }
+        return a.blend ? a.distance > b.distance : a.distance < b.distance;
+    });
+    return items;
+}
+
+constexpr const char* kHas[5] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
+                                 "uHasTexture[3]", "uHasTexture[4]"};
+constexpr const char* kCoord[5] = {"uTexCoord[0]", "uTexCoord[1]", "uTexCoord[2]", "uTexCoord[3]",
+                                   "uTexCoord[4]"};
+constexpr const char* kXform[5] = {"uTexTransform[0]", "uTexTransform[1]", "uTexTransform[2]",
+                                   "uTexTransform[3]", "uTexTransform[4]"};
+
+void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
+                         const GpuPrimitive& prim, const glm::mat4& model, float roughnessCutoff) {
+    p.set("uModel", model);
+    p.set("uNormalMatrix", glm::inverseTranspose(glm::mat3(model)));
+    p.set("uBaseColour", m.baseColor);
+    p.set("uMetallic", m.metallic);
+    p.set("uRoughness", m.roughness);
+    p.set("uEmissive", m.emissive * m.emissiveStrength);
+    p.set("uNormalScale", m.normalScale);
+    p.set("uOcclusionStrength", m.occlusionStrength);
+    p.set("uAlphaMode", int(m.alphaMode));
+    p.set("uAlphaCutoff", m.alphaCutoff);
+    p.set("uReflective", materialReflects(m, roughnessCutoff) ? 1.0f : 0.0f);
+    p.set("uHasTangents", prim.hasTangents ? 1 : 0);
+    const TextureRef* refs[5] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
+                                 &m.occlusionTexture, &m.emissiveTexture};
+    for (int slot = 0; slot < 5; ++slot) {
+        const TextureRef& t = *refs[slot];
+        bool srgb = slot == 0 || slot == 4;
+        GLuint tex = t.valid() ? gpu.texture(t.image, srgb) : 0;
+        p.set(kHas[slot], tex != 0 ? 1 : 0);
+        p.set(kCoord[slot], t.texCoord);
+        p.set(kXform[slot], textureTransform(t));
+        // Unit bound even when unused: every sampler in the array needs a valid texture type.
+        glBindTextureUnit(GLuint(slot), tex);
+        glBindSampler(GLuint(slot), gpu.sampler(t.sampler));
+    }
+}
+
+// Draws [first, last) with the material program, in order; the blend state is the caller's.
+void drawItems(const gl::Program& p, const ForwardFrame& f,
+               std::vector<DrawItem>::const_iterator first,
+               std::vector<DrawItem>::const_iterator last) {
+    const Scene& scene = *f.scene;
+    GpuScene& gpu = *f.gpu;
+    for (auto item = first; item != last; ++item) {
+        const GpuDraw& d = gpu.draws()[std::size_t(item->draw)];
+        const GpuPrimitive& prim = gpu.primitives()[std::size_t(d.primitive)];
+        if (prim.count == 0) {
+            continue;
+        }
+        const Material& m = materialOf(scene, d);
+        setMaterialUniforms(p, gpu, m, prim, scene.nodes[std::size_t(d.node)].world,
+                            f.roughnessCutoff);
+        if (m.doubleSided) {
+            glDisable(GL_CULL_FACE);
+        } else {
+            glEnable(GL_CULL_FACE);
+            glCullFace(GL_BACK);
+        }
+        glBindVertexArray(prim.vao.get());
+        if (prim.indexed) {
+            glDrawElements(GL_TRIANGLES, prim.count, GL_UNSIGNED_INT, nullptr);
+        } else {
+            glDrawArrays(GL_TRIANGLES, 0, prim.count);
+        }
+    }
+}
+
 } // namespace
 
 SkyParameters skyParameters(const Scene& scene) {
@@ -163,167 +365,20 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
 
 void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint framebuffer,
                        bool withNormals) {
-    const Scene& scene = *f.scene;
-    GpuScene& gpu = *f.gpu;
-    // Mirroring: view * M with M the reflection about y = h, which flips the winding.
-    const glm::mat4 mirror = f.mirrored ? mirrorAboutHeight(f.mirrorHeight) : glm::mat4(1.0f);
-    const glm::mat4 view = f.camera.view() * mirror;
-    const glm::mat4 proj = f.camera.projection(f.aspect);
-    const glm::mat4 viewProj = proj * view;
-    const glm::vec3 eye = glm::vec3(mirror * glm::vec4(f.camera.eye, 1.0f));
-    if (f.mirrored) {
-        glFrontFace(GL_CW);
-        glEnable(GL_CLIP_DISTANCE0);
+    const FrameView v = frameView(f);
+    beginPass(f, framebuffer);
+    setFrameUniforms(mMaterial, f, v, withNormals);
+    const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v.eye);
+    // The sky fills what the opaque draws left, before the blended draws can cover it.
+    const auto firstBlended =
+        std::find_if(items.begin(), items.end(), [](const DrawItem& item) { return item.blend; });
+    drawItems(mMaterial, f, items.begin(), firstBlended);
+    drawSky(mSky, mMaterial, mEmptyVao.get(), *f.scene, v, withNormals);
+    if (firstBlended != items.end()) {
+        beginBlending(withNormals);
+        drawItems(mMaterial, f, firstBlended, items.end());
     }
-
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    glViewport(0, 0, f.width, f.height);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    if (f.samples > 1) {
-        glEnable(GL_MULTISAMPLE);
-    }
-
-    mMaterial.use();
-    mMaterial.set("uViewProj", viewProj);
-    mMaterial.set("uView", view);
-    mMaterial.set("uEye", eye);
-    // Keep only what is above the mirror plane (a hair below, so the plane's own edge is kept).
-    mMaterial.set("uClipPlane", f.mirrored ? glm::vec4(0.0f, 1.0f, 0.0f, -f.mirrorHeight + 1e-3f)
-                                           : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    mMaterial.set("uSkyZenith", scene.skyZenith);
-    mMaterial.set("uSkyHorizon", scene.skyHorizon);
-    mMaterial.set("uDeferReflections", withNormals ? 1 : 0);
-    setLights(mMaterial, scene);
-    static const char* kHas[5] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
-                                  "uHasTexture[3]", "uHasTexture[4]"};
-    static const char* kCoord[5] = {"uTexCoord[0]", "uTexCoord[1]", "uTexCoord[2]", "uTexCoord[3]",
-                                    "uTexCoord[4]"};
-    static const char* kXform[5] = {"uTexTransform[0]", "uTexTransform[1]", "uTexTransform[2]",
-                                    "uTexTransform[3]", "uTexTransform[4]"};
-
-    // Opaque and masked first (sorted front to back for early depth rejection), blended last
-    // (back to front, no depth writes).
-    struct Item {
-        int draw;
-        float distance;
-        bool blend;
-    };
-    std::vector<Item> items;
-    const Material fallback;
-    for (int i : cull.visibleDraws) {
-        const GpuDraw& d = gpu.draws()[std::size_t(i)];
-        const Material& m = d.material >= 0 ? scene.materials[std::size_t(d.material)] : fallback;
-        glm::vec3 centre = glm::vec3(scene.nodes[std::size_t(d.node)].world[3]);
-        items.push_back({i, glm::distance(centre, eye), m.alphaMode == AlphaMode::Blend});
-    }
-    std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) {
-        if (a.blend != b.blend) {
-            return !a.blend;
-        }
-        return a.blend ? a.distance > b.distance : a.distance < b.distance;
-    });
-
-    bool skyDrawn = false;
-    auto drawSky = [&]() {
-        glDepthFunc(GL_LEQUAL);
-        glDepthMask(GL_FALSE);
-        glDisable(GL_CULL_FACE);
-        if (withNormals) {
-            glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-        }
-        mSky.use();
-        mSky.set("uInvViewProj", glm::inverse(proj * glm::mat4(glm::mat3(view))));
-        SkyParameters sky = skyParameters(scene);
-        mSky.set("uSunDirection", sky.sunDirection);
-        mSky.set("uSunRadiance", sky.sunRadiance);
-        mSky.set("uSkyZenith", scene.skyZenith);
-        mSky.set("uSkyHorizon", scene.skyHorizon);
-        glBindVertexArray(mEmptyVao.get());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        if (withNormals) {
-            glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        }
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        mMaterial.use();
-        skyDrawn = true;
-    };
-
-    for (const Item& item : items) {
-        if (item.blend && !skyDrawn) {
-            drawSky();
-            glEnable(GL_BLEND);
-            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
-                                GL_ONE_MINUS_SRC_ALPHA);
-            glDepthMask(GL_FALSE);
-            if (withNormals) {
-                glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-            }
-        }
-        const GpuDraw& d = gpu.draws()[std::size_t(item.draw)];
-        const GpuPrimitive& prim = gpu.primitives()[std::size_t(d.primitive)];
-        if (prim.count == 0) {
-            continue;
-        }
-        const Material& m = d.material >= 0 ? scene.materials[std::size_t(d.material)] : fallback;
-        const glm::mat4& model = scene.nodes[std::size_t(d.node)].world;
-        mMaterial.set("uModel", model);
-        mMaterial.set("uNormalMatrix", glm::inverseTranspose(glm::mat3(model)));
-        mMaterial.set("uBaseColour", m.baseColor);
-        mMaterial.set("uMetallic", m.metallic);
-        mMaterial.set("uRoughness", m.roughness);
-        mMaterial.set("uEmissive", m.emissive * m.emissiveStrength);
-        mMaterial.set("uNormalScale", m.normalScale);
-        mMaterial.set("uOcclusionStrength", m.occlusionStrength);
-        mMaterial.set("uAlphaMode", int(m.alphaMode));
-        mMaterial.set("uAlphaCutoff", m.alphaCutoff);
-        mMaterial.set("uReflective", materialReflects(m, f.roughnessCutoff) ? 1.0f : 0.0f);
-        mMaterial.set("uHasTangents", prim.hasTangents ? 1 : 0);
-        const TextureRef* refs[5] = {&m.baseColorTexture, &m.metallicRoughnessTexture,
-                                     &m.normalTexture, &m.occlusionTexture, &m.emissiveTexture};
-        for (int slot = 0; slot < 5; ++slot) {
-            const TextureRef& t = *refs[slot];
-            bool srgb = slot == 0 || slot == 4;
-            GLuint tex = t.valid() ? gpu.texture(t.image, srgb) : 0;
-            mMaterial.set(kHas[slot], tex != 0 ? 1 : 0);
-            mMaterial.set(kCoord[slot], t.texCoord);
-            mMaterial.set(kXform[slot], textureTransform(t));
-            // Unit bound even when unused: every sampler in the array needs a valid texture type.
-            glBindTextureUnit(GLuint(slot), tex);
-            glBindSampler(GLuint(slot), gpu.sampler(t.sampler));
-        }
-        if (m.doubleSided) {
-            glDisable(GL_CULL_FACE);
-        } else {
-            glEnable(GL_CULL_FACE);
-            glCullFace(GL_BACK);
-        }
-        glBindVertexArray(prim.vao.get());
-        if (prim.indexed) {
-            glDrawElements(GL_TRIANGLES, prim.count, GL_UNSIGNED_INT, nullptr);
-        } else {
-            glDrawArrays(GL_TRIANGLES, 0, prim.count);
-        }
-    }
-    if (!skyDrawn) {
-        drawSky();
-    }
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
-    glFrontFace(GL_CCW);
-    glDisable(GL_CLIP_DISTANCE0);
-    if (withNormals) {
-        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    }
-    for (GLuint slot = 0; slot < 5; ++slot) {
-        glBindTextureUnit(slot, 0);
-        glBindSampler(slot, 0);
-    }
-    glBindVertexArray(0);
+    endPass(withNormals);
 }
 
 } // namespace cliphud
