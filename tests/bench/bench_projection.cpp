@@ -88,51 +88,45 @@ void setBatchRates(benchmark::State& state) {
         std::int64_t(double(state.iterations() * state.range(0)) * kBatchBytesPerPoint));
 }
 
-void BM_Seed(benchmark::State& state) {
-    const auto n = std::size_t(state.range(0));
-    const std::vector<glm::vec3> in = scenePoints(n);
-    std::vector<SeedResult> out(n);
-    const glm::mat4 viewProj = camera().viewProj;
+// The loop every per-point case times: `project` once per point of `in`, stored so the calls
+// cannot be dropped. It is inlined, so each case measures its own call and nothing more.
+template <typename In, typename Project>
+auto timePerPoint(benchmark::State& state, const std::vector<In>& in, Project project) {
+    const std::size_t n = in.size();
+    std::vector<decltype(project(in[0]))> out(n);
     for (auto _ : state) {
         for (std::size_t i = 0; i < n; ++i) {
-            out[i] = projectAndClipSeed(in[i], viewProj, kViewport);
+            out[i] = project(in[i]);
         }
         benchmark::DoNotOptimize(out.data());
         benchmark::ClobberMemory();
     }
     setRates(state, state.range(0));
+    return out;
+}
+
+void BM_Seed(benchmark::State& state) {
+    const std::vector<glm::vec3> in = scenePoints(std::size_t(state.range(0)));
+    const glm::mat4 viewProj = camera().viewProj;
+    timePerPoint(state, in,
+                 [&](const glm::vec3& p) { return projectAndClipSeed(p, viewProj, kViewport); });
 }
 
 // The usual glm call: view and projection passed separately, window coordinates out.
 void BM_GlmProject(benchmark::State& state) {
-    const auto n = std::size_t(state.range(0));
-    const std::vector<glm::vec3> in = scenePoints(n);
-    std::vector<glm::vec3> out(n);
+    const std::vector<glm::vec3> in = scenePoints(std::size_t(state.range(0)));
     const Camera c = camera();
     const glm::vec4 viewport(kViewport.x, kViewport.y, kViewport.width, kViewport.height);
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            out[i] = glm::project(in[i], c.view, c.projection, viewport);
-        }
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    setRates(state, state.range(0));
+    timePerPoint(state, in, [&](const glm::vec3& p) {
+        return glm::project(p, c.view, c.projection, viewport);
+    });
 }
 
 void BM_ScalarRobust(benchmark::State& state) {
-    const auto n = std::size_t(state.range(0));
-    const std::vector<glm::vec3> in = scenePoints(n);
-    std::vector<ClipResult> out(n);
+    const std::vector<glm::vec3> in = scenePoints(std::size_t(state.range(0)));
     const glm::mat4 viewProj = camera().viewProj;
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            out[i] = projectAndClip(in[i], viewProj, kViewport);
-        }
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    setRates(state, state.range(0));
+    timePerPoint(state, in,
+                 [&](const glm::vec3& p) { return projectAndClip(p, viewProj, kViewport); });
 }
 
 struct BatchStorage {
@@ -144,6 +138,20 @@ struct BatchStorage {
     std::vector<std::uint8_t> flags;
 };
 
+// The loop every batch case times: `project(out)` fills the arrays once per iteration. Callers
+// allocate their inputs before calling, so the arrays come after them on the heap: heap order
+// sets each array's offset within a cache line, which the kernel's speed depends on.
+template <typename Project> BatchStorage timeBatch(benchmark::State& state, Project project) {
+    BatchStorage storage(std::size_t(state.range(0)));
+    const ClipBatchOutput out = storage.out();
+    for (auto _ : state) {
+        project(out);
+        benchmark::DoNotOptimize(out.screenX);
+        benchmark::ClobberMemory();
+    }
+    return storage;
+}
+
 // Arg 0: points; arg 1 (optional): BatchIsa to force, capped at what this CPU supports.
 void BM_Batch(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
@@ -151,14 +159,10 @@ void BM_Batch(benchmark::State& state) {
     state.SetLabel(isa == BatchIsa::Automatic ? "automatic" : "forced");
     state.counters["isa"] = double(int(batchIsa(isa)));
     const std::vector<glm::vec3> in = scenePoints(n);
-    BatchStorage storage(n);
-    const ClipBatchOutput out = storage.out();
     const glm::mat4 viewProj = camera().viewProj;
-    for (auto _ : state) {
+    timeBatch(state, [&](const ClipBatchOutput& out) {
         projectAndClipBatch(in.data(), n, viewProj, kViewport, {}, out, isa);
-        benchmark::DoNotOptimize(out.screenX);
-        benchmark::ClobberMemory();
-    }
+    });
     setBatchRates(state);
 }
 
@@ -169,14 +173,10 @@ void BM_BatchSoA(benchmark::State& state) {
     for (std::size_t i = 0; i < n; ++i) {
         x[i] = in[i].x, y[i] = in[i].y, z[i] = in[i].z;
     }
-    BatchStorage storage(n);
-    const ClipBatchOutput out = storage.out();
     const glm::mat4 viewProj = camera().viewProj;
-    for (auto _ : state) {
+    timeBatch(state, [&](const ClipBatchOutput& out) {
         projectAndClipBatch(x.data(), y.data(), z.data(), n, viewProj, kViewport, {}, out);
-        benchmark::DoNotOptimize(out.screenX);
-        benchmark::ClobberMemory();
-    }
+    });
     setRates(state, state.range(0));
 }
 
@@ -192,6 +192,19 @@ std::uint32_t sumWords(const std::uint32_t* __restrict words, std::size_t n) {
         sum += words[i];
     }
     return sum;
+}
+
+// The mixes' read half, block by block: `write(base, m, sum)` stores block [base, base + m), and
+// sum (of the block's words) is what keeps the reads from being dropped. A multiple of 64 points,
+// so MemoryStreamsFullLines' blocks stay line-aligned.
+constexpr std::size_t kMixBlock = 256;
+
+template <typename Write>
+void forEachMixBlock(const std::uint32_t* words, std::size_t n, Write write) {
+    for (std::size_t base = 0; base < n; base += kMixBlock) {
+        const std::size_t m = std::min(kMixBlock, n - base);
+        write(base, m, sumWords(words + 3 * base, 3 * m));
+    }
 }
 
 void BM_MemoryRead(benchmark::State& state) {
@@ -210,11 +223,8 @@ void BM_MemoryStreams(benchmark::State& state) {
     const std::vector<glm::vec3> in = scenePoints(n);
     const auto* words = reinterpret_cast<const std::uint32_t*>(in.data());
     BatchStorage s(n);
-    constexpr std::size_t kBlock = 256;
     for (auto _ : state) {
-        for (std::size_t base = 0; base < n; base += kBlock) {
-            const std::size_t m = std::min(kBlock, n - base);
-            const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
+        forEachMixBlock(words, n, [&](std::size_t base, std::size_t m, std::uint32_t sum) {
             const float v = float(sum & 0xffu);
             // One fill per array: a single loop storing five floats and a byte per point does not
             // vectorise (GCC 12 keeps it scalar, ~1.5 ns/point even in cache), which would make
@@ -223,7 +233,7 @@ void BM_MemoryStreams(benchmark::State& state) {
                 std::fill_n(a->data() + base, m, v);
             }
             std::fill_n(s.flags.data() + base, m, std::uint8_t(sum));
-        }
+        });
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
     }
@@ -240,7 +250,6 @@ void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
     const std::vector<glm::vec3> in = scenePoints(n);
     const auto* words = reinterpret_cast<const std::uint32_t*>(in.data());
     BatchStorage s(n);
-    constexpr std::size_t kBlock = 256;
     const auto aligned = [](const void* p) {
         return (reinterpret_cast<std::uintptr_t>(p) & 15) == 0;
     };
@@ -250,9 +259,7 @@ void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
         return;
     }
     for (auto _ : state) {
-        for (std::size_t base = 0; base < n; base += kBlock) {
-            const std::size_t m = std::min(kBlock, n - base);
-            const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
+        forEachMixBlock(words, n, [&](std::size_t base, std::size_t m, std::uint32_t sum) {
             const __m128 v = _mm_set1_ps(float(sum & 0xffu));
             const __m128i f = _mm_set1_epi8(char(sum));
             float* const arrays[] = {s.sx.data() + base, s.sy.data() + base, s.dx.data() + base,
@@ -265,7 +272,7 @@ void BM_MemoryStreamsNonTemporal(benchmark::State& state) {
             for (std::size_t i = 0; i < m; i += 16) {
                 _mm_stream_si128(reinterpret_cast<__m128i*>(s.flags.data() + base + i), f);
             }
-        }
+        });
         _mm_sfence();
         benchmark::DoNotOptimize(s.sx.data());
         benchmark::ClobberMemory();
@@ -310,16 +317,13 @@ void BM_MemoryStreamsFullLines(benchmark::State& state) {
     BatchStorage s(n);
     float* const arrays[] = {s.sx.data(), s.sy.data(), s.dx.data(), s.dy.data(), s.depth.data()};
     std::uint8_t* const flags = s.flags.data();
-    constexpr std::size_t kBlock = 256; // a multiple of 64, so blocks stay line-aligned
     for (auto _ : state) {
         for (float* a : arrays) {
             std::fill_n(a, std::min(n, toLine(a)), 0.0f);
         }
         std::fill_n(flags, std::min(n, toLine(flags)), std::uint8_t{0});
         float v = 0.0f;
-        for (std::size_t base = 0; base < n; base += kBlock) {
-            const std::size_t m = std::min(kBlock, n - base);
-            const std::uint32_t sum = sumWords(words + 3 * base, 3 * m);
+        forEachMixBlock(words, n, [&](std::size_t base, std::size_t m, std::uint32_t sum) {
             v = float(sum & 0xffu);
             for (float* a : arrays) {
                 const std::size_t start = toLine(a) + base;
@@ -331,7 +335,7 @@ void BM_MemoryStreamsFullLines(benchmark::State& state) {
             if (start < n) {
                 streamLines(flags + start, std::min(m, n - start) / 64 * 64, char(sum));
             }
-        }
+        });
         // The last partial line of each array, with plain stores.
         for (float* a : arrays) {
             const std::size_t head = std::min(n, toLine(a));
@@ -392,20 +396,20 @@ double worstError(const std::vector<ClipResult>& got, const LargeWorld& w) {
     return worst;
 }
 
+double worstError(const ClipBatchOutput& out, const LargeWorld& w) {
+    std::vector<ClipResult> results(w.targets.size());
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        results[i] = clipResultAt(out, i);
+    }
+    return worstError(results, w);
+}
+
 void BM_LargeWorldFloat(benchmark::State& state) {
-    const auto n = std::size_t(state.range(0));
-    const LargeWorld w = largeWorld(n);
+    const LargeWorld w = largeWorld(std::size_t(state.range(0)));
     const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
-    std::vector<ClipResult> out(n);
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            out[i] = projectAndClip(in[i], viewProj, kViewport);
-        }
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    setRates(state, state.range(0));
+    const std::vector<ClipResult> out = timePerPoint(
+        state, in, [&](const glm::vec3& p) { return projectAndClip(p, viewProj, kViewport); });
     state.counters["max_err_px"] = worstError(out, w);
 }
 
@@ -416,19 +420,11 @@ void BM_LargeWorldFloatBatch(benchmark::State& state) {
     const LargeWorld w = largeWorld(n);
     const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
-    BatchStorage storage(n);
-    const ClipBatchOutput out = storage.out();
-    for (auto _ : state) {
+    BatchStorage storage = timeBatch(state, [&](const ClipBatchOutput& out) {
         projectAndClipBatch(in.data(), n, viewProj, kViewport, {}, out);
-        benchmark::DoNotOptimize(out.screenX);
-        benchmark::ClobberMemory();
-    }
+    });
     setRates(state, state.range(0));
-    std::vector<ClipResult> results(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        results[i] = clipResultAt(out, i);
-    }
-    state.counters["max_err_px"] = worstError(results, w);
+    state.counters["max_err_px"] = worstError(storage.out(), w);
 }
 
 void BM_LargeWorldSeed(benchmark::State& state) {
@@ -436,15 +432,8 @@ void BM_LargeWorldSeed(benchmark::State& state) {
     const LargeWorld w = largeWorld(n);
     const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
-    std::vector<SeedResult> out(n);
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            out[i] = projectAndClipSeed(in[i], viewProj, kViewport);
-        }
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    setRates(state, state.range(0));
+    const std::vector<SeedResult> out = timePerPoint(
+        state, in, [&](const glm::vec3& p) { return projectAndClipSeed(p, viewProj, kViewport); });
     std::vector<ClipResult> results(n);
     for (std::size_t i = 0; i < n; ++i) {
         results[i].screen = out[i].screen;
@@ -453,19 +442,12 @@ void BM_LargeWorldSeed(benchmark::State& state) {
 }
 
 void BM_LargeWorldCameraRelative(benchmark::State& state) {
-    const auto n = std::size_t(state.range(0));
-    const LargeWorld w = largeWorld(n);
+    const LargeWorld w = largeWorld(std::size_t(state.range(0)));
     const glm::dvec3 eye = cameraPosition(w.view);
     const glm::mat4 atOrigin = viewProjAtOrigin(w.view, w.projection);
-    std::vector<ClipResult> out(n);
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            out[i] = projectAndClipCameraRelative(w.targets[i], eye, atOrigin, kViewport);
-        }
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    setRates(state, state.range(0));
+    const std::vector<ClipResult> out = timePerPoint(state, w.targets, [&](const glm::dvec3& p) {
+        return projectAndClipCameraRelative(p, eye, atOrigin, kViewport);
+    });
     state.counters["max_err_px"] = worstError(out, w);
 }
 
@@ -476,35 +458,20 @@ void BM_LargeWorldCameraRelativeBatch(benchmark::State& state) {
     const glm::dvec3 eye = cameraPosition(w.view);
     const glm::mat4 atOrigin = viewProjAtOrigin(w.view, w.projection);
     std::vector<glm::vec3> relative(n);
-    BatchStorage storage(n);
-    const ClipBatchOutput out = storage.out();
-    for (auto _ : state) {
+    BatchStorage storage = timeBatch(state, [&](const ClipBatchOutput& out) {
         toCameraRelative(w.targets.data(), n, eye, relative.data());
         projectAndClipBatch(relative.data(), n, atOrigin, kViewport, {}, out);
-        benchmark::DoNotOptimize(out.screenX);
-        benchmark::ClobberMemory();
-    }
+    });
     setRates(state, state.range(0));
-    std::vector<ClipResult> results(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        results[i] = clipResultAt(out, i);
-    }
-    state.counters["max_err_px"] = worstError(results, w);
+    state.counters["max_err_px"] = worstError(storage.out(), w);
 }
 
 void BM_LargeWorldDouble(benchmark::State& state) {
-    const auto n = std::size_t(state.range(0));
-    const LargeWorld w = largeWorld(n);
+    const LargeWorld w = largeWorld(std::size_t(state.range(0)));
     const glm::dmat4 viewProj = w.projection * w.view;
-    std::vector<ClipResult> out(n);
-    for (auto _ : state) {
-        for (std::size_t i = 0; i < n; ++i) {
-            out[i] = projectAndClipDouble(w.targets[i], viewProj, kViewport);
-        }
-        benchmark::DoNotOptimize(out.data());
-        benchmark::ClobberMemory();
-    }
-    setRates(state, state.range(0));
+    const std::vector<ClipResult> out = timePerPoint(state, w.targets, [&](const glm::dvec3& p) {
+        return projectAndClipDouble(p, viewProj, kViewport);
+    });
     state.counters["max_err_px"] = worstError(out, w);
 }
 
