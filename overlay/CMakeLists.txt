@@ -6,7 +6,7 @@ add_library(cliphud_overlay STATIC
     projection.cpp
     projection_batch.cpp
     projection_double.cpp
-    projection_seed.cpp
+    projection_baseline.cpp
 )
 # The repository root, so includes read "overlay/projection.h" whichever project adds us.
 target_include_directories(cliphud_overlay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

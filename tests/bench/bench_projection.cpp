@@ -14,7 +14,7 @@
 #include "overlay/projection.h"
 #include "overlay/projection_batch.h"
 #include "overlay/projection_double.h"
-#include "overlay/projection_seed.h"
+#include "overlay/projection_baseline.h"
 
 #include <benchmark/benchmark.h>
 
@@ -105,11 +105,12 @@ auto timePerPoint(benchmark::State& state, const std::vector<In>& in, Project pr
     return out;
 }
 
-void BM_Seed(benchmark::State& state) {
+void BM_Baseline(benchmark::State& state) {
     const std::vector<glm::vec3> in = scenePoints(std::size_t(state.range(0)));
     const glm::mat4 viewProj = camera().viewProj;
-    timePerPoint(state, in,
-                 [&](const glm::vec3& p) { return projectAndClipSeed(p, viewProj, kViewport); });
+    timePerPoint(state, in, [&](const glm::vec3& p) {
+        return projectAndClipBaseline(p, viewProj, kViewport);
+    });
 }
 
 // The usual glm call: view and projection passed separately, window coordinates out.
@@ -427,13 +428,14 @@ void BM_LargeWorldFloatBatch(benchmark::State& state) {
     state.counters["max_err_px"] = worstError(storage.out(), w);
 }
 
-void BM_LargeWorldSeed(benchmark::State& state) {
+void BM_LargeWorldBaseline(benchmark::State& state) {
     const auto n = std::size_t(state.range(0));
     const LargeWorld w = largeWorld(n);
     const std::vector<glm::vec3> in = floatTargets(w);
     const glm::mat4 viewProj(w.projection * w.view);
-    const std::vector<SeedResult> out = timePerPoint(
-        state, in, [&](const glm::vec3& p) { return projectAndClipSeed(p, viewProj, kViewport); });
+    const std::vector<BaselineResult> out = timePerPoint(state, in, [&](const glm::vec3& p) {
+        return projectAndClipBaseline(p, viewProj, kViewport);
+    });
     std::vector<ClipResult> results(n);
     for (std::size_t i = 0; i < n; ++i) {
         results[i].screen = out[i].screen;
@@ -487,7 +489,7 @@ void batchSizes(benchmark::internal::Benchmark* b) {
     }
 }
 
-BENCHMARK(BM_Seed)->Apply(sizes);
+BENCHMARK(BM_Baseline)->Apply(sizes);
 BENCHMARK(BM_GlmProject)->Apply(sizes);
 BENCHMARK(BM_ScalarRobust)->Apply(sizes);
 BENCHMARK(BM_Batch)->Apply(batchSizes);
@@ -498,7 +500,7 @@ BENCHMARK(BM_MemoryStreamsNonTemporal)->Apply(sizes);
 #if defined(__x86_64__) && defined(__GNUC__)
 BENCHMARK(BM_MemoryStreamsFullLines)->Apply(sizes);
 #endif
-BENCHMARK(BM_LargeWorldSeed)->Arg(kInCache);
+BENCHMARK(BM_LargeWorldBaseline)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloat)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldFloatBatch)->Arg(kInCache);
 BENCHMARK(BM_LargeWorldCameraRelative)->Arg(kInCache);

@@ -3,7 +3,7 @@
 // Assertion helpers shared by the overlay tests.
 
 #include "overlay/projection.h"
-#include "overlay/projection_seed.h"
+#include "overlay/projection_baseline.h"
 
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ inline void expectInvalid(const ClipResult& r, glm::vec2 place) {
     EXPECT_EQ(r.depth, 0.0f);
 }
 
-inline void expectSeed(const SeedResult& s, bool wasInside, glm::vec2 screen) {
+inline void expectBaseline(const BaselineResult& s, bool wasInside, glm::vec2 screen) {
     EXPECT_EQ(s.wasInside, wasInside);
     EXPECT_NEAR(s.screen.x, screen.x, kPixelTolerance);
     EXPECT_NEAR(s.screen.y, screen.y, kPixelTolerance);

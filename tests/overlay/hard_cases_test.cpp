@@ -1,5 +1,5 @@
 // The named hard cases of projectAndClip. Each states the exact expected projectAndClip result and,
-// beside it, what the per-axis clamp baseline ProjectAndClipToViewport (projection_seed.h) does
+// beside it, what the per-axis clamp baseline ProjectAndClipToViewport (projection_baseline.h) does
 // with the same input, so the suite reads as a list of where the baseline fails. Camera for most
 // cases (scenes.h): identity view, OpenGL depth, focal scales 1, near 0.1, far 100, 1920x1080:
 // world (X, Y, Z) has NDC (X / -Z, Y / -Z), clip w = -Z, and NDC (u, v) is pixel (960 + 960 u, 540
@@ -13,7 +13,7 @@
 #include "overlay/hysteresis.h"
 #include "overlay/projection.h"
 #include "overlay/projection_double.h"
-#include "overlay/projection_seed.h"
+#include "overlay/projection_baseline.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -30,8 +30,8 @@ ClipResult clip(const glm::vec3& p, const Viewport& vp = kFullHd, const ClipOpti
     return projectAndClip(p, glUnit(), vp, o);
 }
 
-SeedResult seed(const glm::vec3& p, const Viewport& vp = kFullHd) {
-    return projectAndClipSeed(p, glUnit(), vp);
+BaselineResult baseline(const glm::vec3& p, const Viewport& vp = kFullHd) {
+    return projectAndClipBaseline(p, glUnit(), vp);
 }
 
 // OpenGL viewport depth of a point straight ahead at distance d, from the matrix's own floats.
@@ -45,8 +45,8 @@ TEST(HardCase, DeadCentre) {
     // At the safe centre the direction is undefined: the documented fallback (0, 1).
     expectClip(r, {true, false, {960, 540}, {0, 1}});
     EXPECT_NEAR(r.depth, glDepth(glUnit(), 5), 1e-6);
-    const SeedResult s = seed({0, 0, -5});
-    expectSeed(s, true, {960, 540});
+    const BaselineResult s = baseline({0, 0, -5});
+    expectBaseline(s, true, {960, 540});
 }
 
 TEST(HardCase, ExactlyOnFrustumEdge) {
@@ -59,8 +59,8 @@ TEST(HardCase, ExactlyOnFrustumEdge) {
     EXPECT_EQ(corner.screen.x, 1920.0f);
     EXPECT_EQ(corner.screen.y, 1080.0f);
     // The baseline agrees on the edge.
-    expectSeed(seed({5, 0, -5}), true, {1920, 540});
-    expectSeed(seed({5, -5, -5}), true, {1920, 1080});
+    expectBaseline(baseline({5, 0, -5}), true, {1920, 540});
+    expectBaseline(baseline({5, -5, -5}), true, {1920, 1080});
 }
 
 TEST(HardCase, OneTenThousandthOutside) {
@@ -71,7 +71,7 @@ TEST(HardCase, OneTenThousandthOutside) {
     // 1e-4 inside instead: inside at 960 + 960 * 0.9999.
     expectClip(clip({4.9995f, 0, -5}), {true, false, {1919.904f, 540}, {1, 0}});
     // The baseline gets this one right: clamping x alone is exact when y is 0.
-    expectSeed(seed({5.0005f, 0, -5}), false, {1920, 540});
+    expectBaseline(baseline({5.0005f, 0, -5}), false, {1920, 540});
 }
 
 TEST(HardCase, NdcThreeHalfLandsAtOneSixth) {
@@ -79,7 +79,7 @@ TEST(HardCase, NdcThreeHalfLandsAtOneSixth) {
     // pixel (1920, 540 - 540 / 6) = (1920, 450). Direction in pixels: (3 * 960, -0.5 * 540).
     expectClip(clip({15, 2.5f, -5}), {false, false, {1920, 450}, {2880, -270}});
     // The baseline clamps each axis on its own: NDC (1, 0.5), pixel (1920, 270), off the line.
-    expectSeed(seed({15, 2.5f, -5}), false, {1920, 270});
+    expectBaseline(baseline({15, 2.5f, -5}), false, {1920, 270});
 }
 
 TEST(HardCase, ThroughACorner) {
@@ -91,15 +91,15 @@ TEST(HardCase, ThroughACorner) {
     // NDC (2, 1.5) passes just below it: x edge at y = 540 - 1.5 * 540 / 2 = 135.
     expectClip(clip({10, 7.5f, -5}), {false, false, {1920, 135}, {1920, -810}});
     // The baseline lands on the corner in both cases.
-    expectSeed(seed({10, 10, -5}), false, {1920, 0});
-    expectSeed(seed({10, 7.5f, -5}), false, {1920, 0});
+    expectBaseline(baseline({10, 10, -5}), false, {1920, 0});
+    expectBaseline(baseline({10, 7.5f, -5}), false, {1920, 0});
 }
 
 TEST(HardCase, Viewport21By9) {
     const Viewport wide{0, 0, 2560, 1080};
     // NDC (3, 0.5) again: still NDC (1, 1/6) -> (2560, 450); direction (3 * 1280, -0.5 * 540).
     expectClip(clip({15, 2.5f, -5}, wide), {false, false, {2560, 450}, {3840, -270}});
-    expectSeed(seed({15, 2.5f, -5}, wide), false, {2560, 270});
+    expectBaseline(baseline({15, 2.5f, -5}, wide), false, {2560, 270});
 }
 
 TEST(HardCase, StraightBehind) {
@@ -109,8 +109,8 @@ TEST(HardCase, StraightBehind) {
     EXPECT_EQ(r.screen.y, 1080.0f);
     // The baseline: for w < 0 every clamp range is inverted, so x and y always end at w and every
     // point behind the eye lands on NDC (1, 1), the top-right corner, depth maxZ.
-    const SeedResult s = seed({0, 0, 5});
-    expectSeed(s, false, {1920, 0});
+    const BaselineResult s = baseline({0, 0, 5});
+    expectBaseline(s, false, {1920, 0});
     EXPECT_EQ(s.depth, 1.0f);
 }
 
@@ -119,12 +119,12 @@ TEST(HardCase, BehindLeftGoesToLeftEdge) {
     // Behind, left and a little low: still the left edge, a little low.
     expectClip(clip({-3, -0.5f, 5}),
                {false, true, {0, 540 + 0.5f * 540 * 960 / (3 * 960)}, {-3 * 960, 0.5 * 540}});
-    expectSeed(seed({-3, 0, 5}), false, {1920, 0});
+    expectBaseline(baseline({-3, 0, 5}), false, {1920, 0});
 }
 
 TEST(HardCase, BehindAboveGoesToTopEdge) {
     expectClip(clip({0, 3, 5}), {false, true, {960, 0}, {0, -1}});
-    expectSeed(seed({0, 3, 5}), false, {1920, 0});
+    expectBaseline(baseline({0, 3, 5}), false, {1920, 0});
 }
 
 TEST(HardCase, WExactlyZero) {
@@ -132,7 +132,7 @@ TEST(HardCase, WExactlyZero) {
     // y = 540 - 270. Not in front of the eye, so behind.
     expectClip(clip({2, 1, 0}), {false, true, {1920, 270}, {1920, -540}});
     // The baseline clamps x and y to 0 and divides 0 by 0.
-    const SeedResult s = seed({2, 1, 0});
+    const BaselineResult s = baseline({2, 1, 0});
     EXPECT_FALSE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
     EXPECT_TRUE(std::isnan(s.screen.y));
@@ -142,13 +142,13 @@ TEST(HardCase, WTinyPositive) {
     // w = +1e-30, just in front of the eye plane: same place as w = 0, continuous.
     expectClip(clip({2, 1, -1e-30f}), {false, false, {1920, 270}, {1920, -540}});
     // The baseline clamps both axes to w: the top-right corner.
-    expectSeed(seed({2, 1, -1e-30f}), false, {1920, 0});
+    expectBaseline(baseline({2, 1, -1e-30f}), false, {1920, 0});
 }
 
 TEST(HardCase, WTinyNegative) {
     // w = -1e-30, just behind: same place again, now flagged behind.
     expectClip(clip({2, 1, 1e-30f}), {false, true, {1920, 270}, {1920, -540}});
-    expectSeed(seed({2, 1, 1e-30f}), false, {1920, 0});
+    expectBaseline(baseline({2, 1, 1e-30f}), false, {1920, 0});
 }
 
 TEST(HardCase, BetweenEyeAndNearPlane) {
@@ -156,13 +156,13 @@ TEST(HardCase, BetweenEyeAndNearPlane) {
     // through the image: d = (0.02 * 960, -0.01 * 540), x edge at y = 540 - 270.
     expectClip(clip({0.02f, 0.01f, -0.05f}), {false, false, {1920, 270}, {19.2, -5.4}});
     // The baseline flags it outside but leaves it at its image, inside the screen.
-    expectSeed(seed({0.02f, 0.01f, -0.05f}), false, {1344, 432});
+    expectBaseline(baseline({0.02f, 0.01f, -0.05f}), false, {1344, 432});
 }
 
 TEST(HardCase, BeyondFarPlane) {
     // Distance 200 > far 100, image at NDC (0.1, 0.05): border along the same ray.
     expectClip(clip({20, 10, -200}), {false, false, {1920, 270}, {19200, -5400}});
-    expectSeed(seed({20, 10, -200}), false, {1056, 513});
+    expectBaseline(baseline({20, 10, -200}), false, {1056, 513});
 }
 
 TEST(HardCase, InfiniteFarPlaneAt1e7) {
@@ -189,8 +189,8 @@ TEST(HardCase, InfiniteFarPlaneAt1e7) {
 
     // The baseline has no notion of an infinite far plane: inside for the exact matrix (z rounds to
     // w in float), outside and left at its image for the rounded one.
-    expectSeed(projectAndClipSeed({1e6f, 0, -1e7f}, infinite, kFullHd), true, {1056, 540});
-    expectSeed(projectAndClipSeed({1e6f, 0, -1e7f}, rounded, kFullHd), false, {1056, 540});
+    expectBaseline(projectAndClipBaseline({1e6f, 0, -1e7f}, infinite, kFullHd), true, {1056, 540});
+    expectBaseline(projectAndClipBaseline({1e6f, 0, -1e7f}, rounded, kFullHd), false, {1056, 540});
 }
 
 TEST(HardCase, ReversedZ) {
@@ -210,11 +210,11 @@ TEST(HardCase, ReversedZ) {
                {false, false, {1920, 270}, {19200, -5400}});
     // Reversed Z is a [0, w] range, so the baseline's depth rule happens to fit; its outside points
     // stay at their images.
-    const SeedResult s = projectAndClipSeed({0, 0, -10}, m, kFullHd);
-    expectSeed(s, true, {960, 540});
+    const BaselineResult s = projectAndClipBaseline({0, 0, -10}, m, kFullHd);
+    expectBaseline(s, true, {960, 540});
     EXPECT_NEAR(s.depth, z / 10.0, 1e-6);
-    expectSeed(projectAndClipSeed({0.02f, 0.01f, -0.05f}, m, kFullHd), false, {1344, 432});
-    expectSeed(projectAndClipSeed({20, 10, -200}, m, kFullHd), false, {1056, 513});
+    expectBaseline(projectAndClipBaseline({0.02f, 0.01f, -0.05f}, m, kFullHd), false, {1344, 432});
+    expectBaseline(projectAndClipBaseline({20, 10, -200}, m, kFullHd), false, {1056, 513});
 }
 
 TEST(HardCase, OpenGlMidDepth) {
@@ -225,8 +225,8 @@ TEST(HardCase, OpenGlMidDepth) {
     EXPECT_NEAR(r.depth, glDepth(glUnit(), 0.15), 1e-6);
     EXPECT_NEAR(r.depth, 1.0 / 3.0, 1e-3);
     // The baseline's [0, w] depth rule clamps z: reported outside although it is visible.
-    const SeedResult s = seed({0.03f, 0, -0.15f});
-    expectSeed(s, false, {1152, 540});
+    const BaselineResult s = baseline({0.03f, 0, -0.15f});
+    expectBaseline(s, false, {1152, 540});
     EXPECT_EQ(s.depth, 0.0f);
 }
 
@@ -281,7 +281,7 @@ TEST(HardCase, CameraAt1e7) {
     EXPECT_GT(pixelError(plain, ref), 5.0);
 
     // The baseline takes the same float inputs and is off by the same amount.
-    const SeedResult s = projectAndClipSeed(roundedTarget, roundedViewProj, kFullHd);
+    const BaselineResult s = projectAndClipBaseline(roundedTarget, roundedViewProj, kFullHd);
     EXPECT_TRUE(s.wasInside);
     EXPECT_GT(std::hypot(s.screen.x - double(ref.screenX), s.screen.y - double(ref.screenY)), 5.0);
 }
@@ -294,17 +294,17 @@ TEST(HardCase, MillimetrePerFrameAt1e6) {
     const glm::mat4 floatViewProj(viewProj);
 
     double relativeWorst = 0, relativeStepWorst = 0, floatWorst = 0, floatStepWorst = 0;
-    double seedStepWorst = 0;
+    double baselineStepWorst = 0;
     ReferenceResult previousRef;
     ClipResult previousRelative, previousFloat;
-    SeedResult previousSeed{};
+    BaselineResult previousBaseline{};
     for (int frame = 0; frame < 200; ++frame) {
         const glm::dvec3 target =
             eye + 10.0 * cam.forward + (2.0 + 0.001 * frame) * cam.right + 0.5 * cam.up;
         const ReferenceResult ref = referenceProject(target, viewProj, kFullHd);
         const ClipResult relative = projectAndClipCameraRelative(target, eye, atOrigin, kFullHd);
         const ClipResult plain = projectAndClip(glm::vec3(target), floatViewProj, kFullHd);
-        const SeedResult s = projectAndClipSeed(glm::vec3(target), floatViewProj, kFullHd);
+        const BaselineResult s = projectAndClipBaseline(glm::vec3(target), floatViewProj, kFullHd);
         ASSERT_TRUE(ref.wasInside && relative.wasInside && plain.wasInside);
         relativeWorst = std::max(relativeWorst, pixelError(relative, ref));
         floatWorst = std::max(floatWorst, pixelError(plain, ref));
@@ -317,43 +317,44 @@ TEST(HardCase, MillimetrePerFrameAt1e6) {
             floatStepWorst =
                 std::max(floatStepWorst,
                          std::fabs(double(plain.screen.x - previousFloat.screen.x) - refStep));
-            seedStepWorst = std::max(
-                seedStepWorst, std::fabs(double(s.screen.x - previousSeed.screen.x) - refStep));
+            baselineStepWorst =
+                std::max(baselineStepWorst,
+                         std::fabs(double(s.screen.x - previousBaseline.screen.x) - refStep));
         }
-        previousRef = ref, previousRelative = relative, previousFloat = plain, previousSeed = s;
+        previousRef = ref, previousRelative = relative, previousFloat = plain, previousBaseline = s;
     }
     EXPECT_LT(relativeWorst, 0.5);
     EXPECT_LT(relativeStepWorst, 0.01); // no jitter
     // Float positions at 1e6 move in 1/16 m steps: the marker sits still, then jumps ~5 px.
     EXPECT_GT(floatWorst, 0.5);
     EXPECT_GT(floatStepWorst, 0.5);
-    EXPECT_GT(seedStepWorst, 0.5);
+    EXPECT_GT(baselineStepWorst, 0.5);
 }
 
 TEST(HardCase, TenthPixelOscillationHysteresis) {
     // Target alternating 0.1 px inside and 0.1 px outside the right edge (pixel 1920 -/+ 0.1).
     auto at = [](double px) { return glm::vec3(float(5.0 * (px - 960.0) / 960.0), 0.0f, -5.0f); };
     MarkerHysteresis state;
-    int rawToggles = 0, stableToggles = 0, seedToggles = 0;
-    bool lastRaw = true, lastStable = true, lastSeed = true;
+    int rawToggles = 0, stableToggles = 0, baselineToggles = 0;
+    bool lastRaw = true, lastStable = true, lastBaseline = true;
     for (int frame = 0; frame < 20; ++frame) {
         const glm::vec3 p = at(frame % 2 == 0 ? 1919.9 : 1920.1);
         const ClipResult raw = clip(p);
         const ClipResult stable = projectAndClipStable(state, p, glUnit(), kFullHd);
-        const SeedResult s = seed(p);
+        const BaselineResult s = baseline(p);
         EXPECT_EQ(raw.wasInside, frame % 2 == 0);
         EXPECT_TRUE(stable.wasInside);
         EXPECT_NEAR(stable.screen.x, frame % 2 == 0 ? 1919.9 : 1920.1, 1e-2);
         if (frame > 0) {
             rawToggles += raw.wasInside != lastRaw;
             stableToggles += stable.wasInside != lastStable;
-            seedToggles += s.wasInside != lastSeed;
+            baselineToggles += s.wasInside != lastBaseline;
         }
-        lastRaw = raw.wasInside, lastStable = stable.wasInside, lastSeed = s.wasInside;
+        lastRaw = raw.wasInside, lastStable = stable.wasInside, lastBaseline = s.wasInside;
     }
     EXPECT_EQ(rawToggles, 19);
     EXPECT_EQ(stableToggles, 0);
-    EXPECT_EQ(seedToggles, 19); // the baseline flickers like any memoryless test
+    EXPECT_EQ(baselineToggles, 19); // the baseline flickers like any memoryless test
 
     // Beyond the 1 px threshold it does leave, and re-enters only 1 px inside.
     EXPECT_FALSE(projectAndClipStable(state, at(1921.5), glUnit(), kFullHd).wasInside);
@@ -386,7 +387,7 @@ TEST(HardCase, NearlyBehindTinyRotations) {
         const ClipResult stable = projectAndClipStable(state, target, viewProj, kFullHd);
         expectClip(stable, {false, true, {960, 1080}, {0, 1}});
         // The baseline: top-right corner whatever the rotation.
-        expectSeed(projectAndClipSeed(target, viewProj, kFullHd), false, {1920, 0});
+        expectBaseline(projectAndClipBaseline(target, viewProj, kFullHd), false, {1920, 0});
     }
 }
 
@@ -408,7 +409,7 @@ TEST(HardCase, AsymmetricSafeArea) {
     expectClip(clip({0, 0, -5}, kFullHd, o), {true, false, {960, 540}, {-40, 75}});
     expectClip(clip({4.95f, 0, -5}, kFullHd, o), {true, false, {1910.4f, 540}, {910.4, 75}});
     // The baseline knows no safe area.
-    expectSeed(seed({15, 2.5f, -5}), false, {1920, 270});
+    expectBaseline(baseline({15, 2.5f, -5}), false, {1920, 270});
 }
 
 TEST(HardCase, SplitScreenViewportOffset) {
@@ -422,9 +423,9 @@ TEST(HardCase, SplitScreenViewportOffset) {
     expectClip(clip({0, 0, -5}, bottomHalf), {true, false, {960, 810}, {0, 1}});
     expectClip(clip({0, 0, 5}, bottomHalf), {false, true, {960, 1080}, {0, 1}});
     // The baseline applies the offset to what it computes.
-    expectSeed(seed({0, 0, -5}, rightHalf), true, {1440, 540});
-    expectSeed(seed({15, 2.5f, -5}, rightHalf), false, {1920, 270});
-    expectSeed(seed({-3, 0, 5}, rightHalf), false, {1920, 0});
+    expectBaseline(baseline({0, 0, -5}, rightHalf), true, {1440, 540});
+    expectBaseline(baseline({15, 2.5f, -5}, rightHalf), false, {1920, 270});
+    expectBaseline(baseline({-3, 0, 5}, rightHalf), false, {1920, 0});
 }
 
 TEST(HardCase, NanInput) {
@@ -433,7 +434,7 @@ TEST(HardCase, NanInput) {
     expectInvalid(clip({0, 0, nan}), {960, 540});
     // The baseline: every comparison with NaN is false, so nothing is clamped and it reports the
     // point inside, at NaN.
-    const SeedResult s = seed({nan, 0, -5});
+    const BaselineResult s = baseline({nan, 0, -5});
     EXPECT_TRUE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
 }
@@ -443,7 +444,7 @@ TEST(HardCase, InfInput) {
     expectInvalid(clip({inf, 0, -5}), {960, 540});
     expectInvalid(clip({0, -inf, -5}), {960, 540});
     // The baseline: 0 * Inf makes w NaN, so again nothing is clamped: "inside", at NaN.
-    const SeedResult s = seed({inf, 0, -5});
+    const BaselineResult s = baseline({inf, 0, -5});
     EXPECT_TRUE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
 }
@@ -452,7 +453,7 @@ TEST(HardCase, NonFiniteMatrix) {
     glm::mat4 m = glUnit();
     m[1][0] = std::numeric_limits<float>::quiet_NaN();
     expectInvalid(projectAndClip({0, 0, -5}, m, kFullHd), {960, 540});
-    const SeedResult s = projectAndClipSeed({0, 1, -5}, m, kFullHd);
+    const BaselineResult s = projectAndClipBaseline({0, 1, -5}, m, kFullHd);
     EXPECT_TRUE(std::isnan(s.screen.x));
 }
 
@@ -466,10 +467,10 @@ TEST(HardCase, DegenerateMatrix) {
     expectClip(projectAndClip({15, 2.5f, -5}, flat, kFullHd),
                {false, true, {1920, 450}, {15 * 960, -2.5 * 540}});
     // The baseline divides 0 by 0 and calls it inside.
-    const SeedResult s = projectAndClipSeed({1, 2, -5}, zero, kFullHd);
+    const BaselineResult s = projectAndClipBaseline({1, 2, -5}, zero, kFullHd);
     EXPECT_TRUE(s.wasInside);
     EXPECT_TRUE(std::isnan(s.screen.x));
-    EXPECT_TRUE(std::isnan(projectAndClipSeed({15, 2.5f, -5}, flat, kFullHd).screen.x));
+    EXPECT_TRUE(std::isnan(projectAndClipBaseline({15, 2.5f, -5}, flat, kFullHd).screen.x));
 }
 
 TEST(HardCase, CameraRoll90) {
@@ -486,9 +487,9 @@ TEST(HardCase, CameraRoll90) {
     expectClip(projectAndClip({0, 15, -5}, m, kFullHd), {false, false, {0, 540}, {-1, 0}});
     // World +x in front appears above the centre: NDC (0, 0.6).
     expectClip(projectAndClip({3, 0, -5}, m, kFullHd), {true, false, {960, 216}, {0, -1}});
-    expectSeed(projectAndClipSeed({0, 3, 5}, m, kFullHd), false, {1920, 0});
-    expectSeed(projectAndClipSeed({0, 15, -5}, m, kFullHd), false, {0, 540});
-    expectSeed(projectAndClipSeed({3, 0, -5}, m, kFullHd), true, {960, 216});
+    expectBaseline(projectAndClipBaseline({0, 3, 5}, m, kFullHd), false, {1920, 0});
+    expectBaseline(projectAndClipBaseline({0, 15, -5}, m, kFullHd), false, {0, 540});
+    expectBaseline(projectAndClipBaseline({3, 0, -5}, m, kFullHd), true, {960, 216});
 }
 
 TEST(HardCase, ZeroSizeViewport) {
@@ -497,7 +498,7 @@ TEST(HardCase, ZeroSizeViewport) {
     expectInvalid(clip({0, 0, -5}, empty), {10, 20});
     expectInvalid(clip({15, 2.5f, -5}, empty), {10, 20});
     // The baseline maps everything to (x, y) and calls the centre inside.
-    expectSeed(seed({0, 0, -5}, empty), true, {10, 20});
+    expectBaseline(baseline({0, 0, -5}, empty), true, {10, 20});
 }
 
 } // namespace

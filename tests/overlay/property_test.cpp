@@ -16,7 +16,7 @@
 
 #include "overlay/projection.h"
 #include "overlay/projection_batch.h"
-#include "overlay/projection_seed.h"
+#include "overlay/projection_baseline.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
@@ -243,7 +243,7 @@ struct Tally {
     std::size_t positionMismatch = 0, depthMismatch = 0, directionMismatch = 0;
     std::size_t directionSkipped = 0, ambiguous = 0, batchMismatch = 0;
     std::size_t outside = 0, behind = 0, invalid = 0;
-    std::size_t seedNonFinite = 0, seedOffLine = 0;
+    std::size_t baselineNonFinite = 0, baselineOffLine = 0;
     double worstDirectionRad = 0, worstPositionPx = 0;
     std::vector<std::string> examples; // the first failures, printed when a check fails
 };
@@ -371,11 +371,11 @@ void checkPoint(const glm::vec3& p, const Scene& s, const ClipResult& r, Tally& 
     }
 
     // What the baseline does with the same point, for the record.
-    const SeedResult seed = projectAndClipSeed(p, s.viewProj, vp);
-    t.seedNonFinite += !(std::isfinite(seed.screen.x) && std::isfinite(seed.screen.y));
-    if (!ref.wasInside && unambiguous && wellConditioned && std::isfinite(seed.screen.x)) {
-        t.seedOffLine += std::hypot(seed.screen.x - double(ref.screenX),
-                                    seed.screen.y - double(ref.screenY)) > 1.0;
+    const BaselineResult baseline = projectAndClipBaseline(p, s.viewProj, vp);
+    t.baselineNonFinite += !(std::isfinite(baseline.screen.x) && std::isfinite(baseline.screen.y));
+    if (!ref.wasInside && unambiguous && wellConditioned && std::isfinite(baseline.screen.x)) {
+        t.baselineOffLine += std::hypot(baseline.screen.x - double(ref.screenX),
+                                        baseline.screen.y - double(ref.screenY)) > 1.0;
     }
 }
 
@@ -438,8 +438,8 @@ TEST(Property, MillionRandomAndAdversarialPoints) {
     EXPECT_GT(t.invalid, t.points / 100);
     EXPECT_LT(t.directionSkipped, t.points / 1000);
     EXPECT_LT(t.ambiguous, t.points / 10);
-    EXPECT_GT(t.seedNonFinite, 0u);
-    EXPECT_GT(t.seedOffLine, t.points / 20);
+    EXPECT_GT(t.baselineNonFinite, 0u);
+    EXPECT_GT(t.baselineOffLine, t.points / 20);
 
     RecordProperty("points", int(t.points));
     RecordProperty("widest_batch_isa", int(batchIsa()));
@@ -450,7 +450,7 @@ TEST(Property, MillionRandomAndAdversarialPoints) {
                 "line to the target\n",
                 t.points, scenes, t.outside, t.behind, t.invalid, t.ambiguous, t.directionSkipped,
                 t.worstDirectionRad * 180 / 3.14159265358979323846, t.worstPositionPx,
-                t.seedNonFinite, t.seedOffLine);
+                t.baselineNonFinite, t.baselineOffLine);
 }
 
 } // namespace

@@ -21,13 +21,14 @@
 
 namespace cliphud {
 
-struct SeedResult {
+struct BaselineResult {
     glm::vec2 screen; // the baseline's return value
     float depth;      // computed by the baseline but not returned by it
     bool wasInside;   // the baseline's pWasInsideScreen
 };
 
-SeedResult projectAndClipSeed(const glm::vec3& world, const glm::mat4& worldViewProjection,
-                              const Viewport& viewport, float minZ = 0.0f, float maxZ = 1.0f);
+BaselineResult projectAndClipBaseline(const glm::vec3& world, const glm::mat4& worldViewProjection,
+                                      const Viewport& viewport, float minZ = 0.0f,
+                                      float maxZ = 1.0f);
 
 } // namespace cliphud
