@@ -266,11 +266,8 @@ CameraPath parsePathJson(const std::string& text, const std::string& name) {
     Json root;
     try {
         root = Json::parse(text);
-    } catch (const Json::exception& e) { // parse_error, and out_of_range for 1e999
-        std::string what = e.what();
-        auto colon = what.find("] ");
-        throw BadInputError(name + ": not valid JSON: " +
-                            (colon == std::string::npos ? what : what.substr(colon + 2)));
+    } catch (const Json::exception&) { // parse_error, and out_of_range for 1e999
+        throw BadInputError(name + ": " + describeJsonError(text));
     }
     try {
         return parsePath(root);

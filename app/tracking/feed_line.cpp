@@ -1,7 +1,7 @@
 #include "app/tracking/feed_line.h"
 
+#include "app/io/file_bytes.h"
 #include "app/tracking/track_json.h"
-#include "render/printable.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,13 +22,9 @@ FeedLine parseFeedLine(std::string_view line) {
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(line.begin(), line.end());
-    } catch (const nlohmann::json::exception& e) {
-        // nlohmann's messages start with "[json.exception.parse_error.101] ".
-        std::string what = e.what();
-        std::size_t close = what.find("] ");
+    } catch (const nlohmann::json::exception&) {
         out.kind = FeedLine::Kind::Error;
-        out.error = "not valid JSON: " +
-                    printable(close == std::string::npos ? what : what.substr(close + 2), 300);
+        out.error = describeJsonError(line, JsonText::Line);
         return out;
     }
     if (!doc.is_object()) {

@@ -14,14 +14,6 @@ namespace {
 
 constexpr std::size_t kMaxTracksFileBytes = std::size_t(64) << 20;
 
-// nlohmann's messages start with "[json.exception.parse_error.101] "; the rest is for people.
-std::string withoutExceptionTag(const std::string& what) {
-    std::size_t close = what.find("] ");
-    return what.rfind("[json.exception.", 0) == 0 && close != std::string::npos
-               ? what.substr(close + 2)
-               : what;
-}
-
 } // namespace
 
 std::vector<TrackFileEntry> parseTracksFile(std::string_view text, const std::string& name) {
@@ -29,8 +21,8 @@ std::vector<TrackFileEntry> parseTracksFile(std::string_view text, const std::st
     json doc;
     try {
         doc = json::parse(text.begin(), text.end());
-    } catch (const json::exception& e) {
-        throw BadInputError(name + ": not valid JSON: " + withoutExceptionTag(e.what()));
+    } catch (const json::exception&) {
+        throw BadInputError(name + ": " + describeJsonError(text));
     }
     if (!doc.is_object()) {
         throw BadInputError(name + ": expected an object {\"objects\": [...]}");

@@ -81,10 +81,12 @@ TEST(PathFile, BadFieldsAreNamedInOneLine) {
         std::string message;
     };
     const Case cases[] = {
-        {"{", "p.json: not valid JSON: "},
+        {"{",
+         "p.json: not valid JSON at line 1, column 2: the file ends before the JSON is complete"},
         // Found by fuzz_path_file: nlohmann reports this as out_of_range, not parse_error.
         {R"({"keys": [{"t": 1e400, "eye": [0, 0, 0]}]})",
-         "p.json: not valid JSON: number overflow parsing '1e400'"},
+         "p.json: not valid JSON at line 1, column 17: the number 1e400 is too large (beyond "
+         "1.8e308)"},
         {"[1]", "p.json: expected a JSON object with \"keys\""},
         {"{}", "p.json: keys: expected a non-empty array of keys"},
         {R"({"keys": [], "lop": true})", "p.json: lop: unknown field"},

@@ -65,9 +65,10 @@ TEST(FeedLine, ErrorsNameTheFieldAndTheProblem) {
         const char* line;
         const char* error;
     } cases[] = {
-        {"{\"id\": ", "not valid JSON: "},
-        {"garbage", "not valid JSON: "},
-        {"{\"id\": \"a\"} trailing", "not valid JSON: "},
+        {"{\"id\": ", "not valid JSON at column 8: the line ends before the JSON is complete"},
+        {"garbage", "not valid JSON at column 1: expected a value"},
+        {"{\"id\": \"a\"} trailing",
+         "not valid JSON at column 13: more text after the end of the JSON value"},
         {"[1, 2, 3]", "expected a JSON object with an id"},
         {"42", "expected a JSON object with an id"},
         {"{}", "id: missing"},
@@ -82,9 +83,12 @@ TEST(FeedLine, ErrorsNameTheFieldAndTheProblem) {
         {R"({"id": "a", "position": [1, null, 3]})", "position: expected an array of 3 finite"},
         {R"({"id": "a", "position": [1e39, 0, 0]})", "position: expected an array of 3 finite"},
         {R"({"id": "a", "position": [-1e300, 0, 0]})", "position: expected an array of 3 finite"},
-        {R"({"id": "a", "position": [1e400, 0, 0]})", "not valid JSON: number overflow"},
-        {R"({"id": "a", "position": [NaN, 0, 0]})", "not valid JSON: "},
-        {R"({"id": "a", "position": [Infinity, 0, 0]})", "not valid JSON: "},
+        {R"({"id": "a", "position": [1e400, 0, 0]})",
+         "not valid JSON at column 26: the number 1e400 is too large"},
+        {R"({"id": "a", "position": [NaN, 0, 0]})",
+         "not valid JSON at column 26: expected a value (an object, array, string, number, true, "
+         "false or null), found the word 'NaN'"},
+        {R"({"id": "a", "position": [Infinity, 0, 0]})", "not valid JSON at column 26: "},
         {R"({"id": "a", "halfExtent": [1, -1, 1]})",
          "halfExtent: expected an array of 3 finite numbers >= 0"},
         {R"({"id": "a", "colour": [1, 1]})", "colour: expected an array of 3 or 4 finite"},

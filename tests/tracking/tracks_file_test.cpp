@@ -49,7 +49,8 @@ TEST(TracksFile, EveryBadFieldHasItsMessage) {
         const char* text;
         const char* error;
     } cases[] = {
-        {"{ not json", "tracks.json: not valid JSON: parse error at line 1, column 4"},
+        {"{ not json", "tracks.json: not valid JSON at line 1, column 3: expected a member name in "
+                       "double quotes, found the word 'not'"},
         {"[]", "tracks.json: expected an object {\"objects\": [...]}"},
         {"{}", "tracks.json: objects: expected an array of tracked objects"},
         {R"({"objects": {}})", "tracks.json: objects: expected an array of tracked objects"},
