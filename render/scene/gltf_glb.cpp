@@ -24,41 +24,52 @@ void checkGlbContainer(const ImportContext& ctx, const std::vector<unsigned char
     }
     std::uint32_t version = read32(bytes, 4);
     if (version != 2) {
-        ctx.fail("GLB version is " + std::to_string(version) + "; only glTF 2.0 is supported");
+        ctx.fail("GLB header at byte offset 4: version " + std::to_string(version) +
+                 "; only glTF 2.0 is supported");
     }
     std::size_t length = read32(bytes, 8);
     if (length > bytes.size() || length < 20) {
-        ctx.fail("GLB header says the file is " + std::to_string(length) + " bytes but it has " +
-                 std::to_string(bytes.size()));
+        ctx.fail("GLB header at byte offset 8: says the file is " + std::to_string(length) +
+                 " bytes but it has " + std::to_string(bytes.size()));
     }
     std::size_t jsonLength = read32(bytes, 12);
     if (read32(bytes, 16) != kChunkJson) {
-        ctx.fail("GLB file does not start with a JSON chunk");
+        ctx.fail("GLB header at byte offset 16: the first chunk is not a JSON chunk");
     }
     if (jsonLength == 0 || jsonLength > length - 20) {
-        ctx.fail("GLB JSON chunk of " + std::to_string(jsonLength) + " bytes runs past the end");
+        ctx.fail("GLB header at byte offset 12: a JSON chunk of " + std::to_string(jsonLength) +
+                 " bytes runs past the end");
     }
     std::size_t binAt = 20 + jsonLength;
     // Chunks are 4-byte aligned; tinygltf finds the BIN chunk right after the JSON one.
     if (binAt < length) {
         if (length - binAt < 8) {
-            ctx.fail("GLB file ends inside a chunk header");
+            ctx.fail("GLB file ends inside the chunk header at byte offset " +
+                     std::to_string(binAt));
         }
         std::size_t binLength = read32(bytes, binAt);
         if (read32(bytes, binAt + 4) != kChunkBin) {
-            ctx.fail("GLB second chunk is not a BIN chunk");
+            ctx.fail("GLB chunk at byte offset " + std::to_string(binAt) + " is not a BIN chunk");
         }
         if (binLength > length - binAt - 8) {
-            ctx.fail("GLB BIN chunk of " + std::to_string(binLength) +
-                     " bytes runs past the end of the file");
+            ctx.fail("GLB BIN chunk at byte offset " + std::to_string(binAt) + ": its " +
+                     std::to_string(binLength) + " bytes run past the end of the file");
         }
     }
 
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + std::ptrdiff_t(binAt));
+    } catch (const nlohmann::json::parse_error& e) {
+        // The parser counts lines in the chunk; the byte offset in the file is what a hex
+        // viewer shows. ImportContext::fail puts the parser's words into ours.
+        std::string what = e.what();
+        std::size_t colon = what.find(": ", what.find("parse error"));
+        ctx.fail("GLB JSON chunk: " + what.substr(0, what.find("parse error")) +
+                 "parse error at byte offset " + std::to_string(20 + e.byte - 1) +
+                 (colon == std::string::npos ? std::string() : what.substr(colon)));
     } catch (const nlohmann::json::exception& e) {
-        ctx.fail(std::string("GLB JSON chunk is not valid JSON: ") + e.what());
+        ctx.fail(std::string("GLB JSON chunk: ") + e.what());
     }
     if (!doc.is_object()) {
         ctx.fail("GLB JSON chunk is not a JSON object");

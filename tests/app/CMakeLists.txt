@@ -1,5 +1,6 @@
 # The cliphud binary end to end: command line, headless rendering, and the viewer under Xvfb.
 add_executable(test_app
+    bad_file_messages_test.cpp
     bench_metrics_test.cpp
     cli_test.cpp
     hud_render_test.cpp

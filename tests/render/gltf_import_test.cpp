@@ -756,7 +756,8 @@ TEST(GltfImport, UnparsableJson) {
         importGltf(sourceOf("{\"asset\": {\"version\": \"2.0\"", "broken.gltf"));
         FAIL();
     } catch (const SceneError& e) {
-        expectOneLineNamingFile(e.what(), "parse error");
+        EXPECT_STREQ(e.what(), "broken.gltf: not valid JSON at line 1, column 28: the file ends "
+                               "before the JSON is complete");
     }
 }
 
