@@ -105,7 +105,14 @@ test)
     ctest --test-dir build/release -j"$jobs" --output-on-failure || status=1
     log "tests, AddressSanitizer + UndefinedBehaviorSanitizer build"
     # keep_libraries_loaded: see tests/support/keep_libraries_loaded.c (no false leak reports).
-    LD_PRELOAD=$(pwd)/build/asan/tests/libkeep_libraries_loaded.so \
+    # LD_PRELOAD splits at spaces and colons, and every process of the run loads it, those a
+    # test runs as another user too: so the library is loaded from a copy on a path without
+    # either, that anyone may read, wherever the checkout lies and whatever its parents allow.
+    preload=$(mktemp -d /tmp/cliphud-asan.XXXXXX)
+    trap 'rm -rf "$preload"' EXIT
+    chmod 755 "$preload"
+    install -m 644 build/asan/tests/libkeep_libraries_loaded.so "$preload/"
+    LD_PRELOAD=$preload/libkeep_libraries_loaded.so \
         ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir build/asan -j"$jobs" --output-on-failure -LE benchmark || status=1

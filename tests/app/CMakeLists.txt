@@ -23,3 +23,13 @@ add_executable(test_hud hud_draw_test.cpp)
 target_link_libraries(test_hud PRIVATE cliphud_hud GTest::gtest_main)
 cliphud_warnings(test_hud)
 gtest_discover_tests(test_hud DISCOVERY_TIMEOUT 60)
+
+# The checkout may lie anywhere: under a 0700 folder, on a path with spaces.
+add_test(NAME CheckoutAnywhere.UnreadablePreload
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unreadable_preload_test.sh $<TARGET_FILE:test_app>
+                 $<TARGET_FILE:hide_library>)
+set_tests_properties(CheckoutAnywhere.UnreadablePreload PROPERTIES LABELS "app" SKIP_RETURN_CODE 77)
+add_test(NAME CheckoutAnywhere.PrivateFolderWithSpaces
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkout_anywhere_test.sh $<TARGET_FILE:cliphud>
+                 ${PROJECT_SOURCE_DIR}/assets/paths/default_drive.json)
+set_tests_properties(CheckoutAnywhere.PrivateFolderWithSpaces PROPERTIES LABELS "app")

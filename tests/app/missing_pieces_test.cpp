@@ -46,9 +46,12 @@ std::set<std::string> filesIn(const std::string& dir) {
 
 TEST(MissingPieces, NoEglLibrary) {
     std::string dir = freshDir("missing_egl");
+    // LD_PRELOAD splits at spaces, which the checkout's path may have.
+    SharedTempDir shared;
+    std::string hide = shared.copyIn(CLIPHUD_HIDE_LIBRARY_SO, "libhide_library.so");
     CommandResult r = runCliphud("render --frames 1 --out " + dir + "/out",
                                  kNoDisplay + " CLIPHUD_TEST_HIDE_LIBRARY=libEGL.so LD_PRELOAD=\"" +
-                                     CLIPHUD_HIDE_LIBRARY_SO + "${LD_PRELOAD:+ $LD_PRELOAD}\"");
+                                     hide + "${LD_PRELOAD:+ $LD_PRELOAD}\"");
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_NE(r.err.find("cannot load libEGL.so.1 (install libegl1"), std::string::npos) << r.err;
     expectOneLine(r);
@@ -99,9 +102,16 @@ TEST(MissingPieces, FoldersGivenAsInputFiles) {
     }
 }
 
+// Files the user may not read, as cliphud reports them. As root, which reads anything, cliphud
+// runs as nobody (setpriv, from util-linux), who cannot enter a checkout under a private folder
+// (a home folder is often 0700; mktemp -d makes one) nor load a library preloaded from there.
+// So cliphud, the preloaded libraries and the files are copies in a folder anyone may enter:
+// the same binary and libraries run, and stderr holds cliphud's words only.
 TEST(MissingPieces, FilesWithoutReadPermission) {
-    std::string dir = freshDir("unreadable_inputs");
-    fs::permissions(dir, fs::perms::all); // the unprivileged user below must reach the files
+    SharedTempDir shared;
+    std::string exe = shared.copyIn(CLIPHUD_EXE, "cliphud");
+    std::string preload = preloadCopiedTo(shared);
+    std::string dir = shared.path();
     std::string path = dir + "/path.json";
     std::string tracks = dir + "/tracks.json";
     std::string scene = dir + "/scene.gltf";
@@ -111,7 +121,6 @@ TEST(MissingPieces, FilesWithoutReadPermission) {
     for (const std::string& f : {path, tracks, scene}) {
         fs::permissions(f, fs::perms::none);
     }
-    // Root reads anything, so as root the command runs as nobody (setpriv, from util-linux).
     std::string as = geteuid() == 0 ? " setpriv --reuid=65534 --regid=65534 --clear-groups" : "";
     const struct {
         std::string args;
@@ -122,7 +131,7 @@ TEST(MissingPieces, FilesWithoutReadPermission) {
         {"render --frames 1 --out " + dir + "/o --tracks " + tracks, tracks},
     };
     for (const auto& c : cases) {
-        CommandResult r = runCliphud(c.args, kNoDisplay + as);
+        CommandResult r = runShell(kNoDisplay + " " + preload + as + " " + exe + " " + c.args);
         EXPECT_EQ(r.exitCode, 3) << c.args << ": " << r.err;
         EXPECT_NE(r.err.find(c.file + ": cannot "), std::string::npos) << r.err;
         EXPECT_NE(r.err.find("Permission denied"), std::string::npos) << r.err;
@@ -154,10 +163,10 @@ struct SmallDisk {
     // Exit code 99: the namespace or the mount was refused.
     CommandResult run(int kib, const std::string& args) const {
         std::string script = "mount -t tmpfs -o size=" + std::to_string(kib) + "k tmpfs " + full +
-                             " || exit 99; " + std::string(CLIPHUD_EXE) + " " + args +
+                             " || exit 99; " + shellQuote(CLIPHUD_EXE) + " " + args +
                              "; rc=$?; cp -a " + full + "/. " + copy + "/; exit $rc";
-        return runShell(kNoDisplay + " unshare --user --map-root-user --mount sh -c '" + script +
-                        "'");
+        return runShell(kNoDisplay + " unshare --user --map-root-user --mount sh -c " +
+                        shellQuote(script));
     }
     std::string dir, full, copy;
 };
