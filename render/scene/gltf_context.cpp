@@ -119,8 +119,10 @@ std::string loaderLine(const std::string& line, bool glbName) {
             return glbName && tag == 0 ? "not a GLB file: the first 4 bytes are not 'glTF'"
                                        : line.substr(0, tag) + jsonParseProblem(body);
         }
-        if (startsWith(body, "number overflow parsing '")) {
-            return line.substr(0, tag) + "not valid JSON: the number " + body.substr(24) +
+        const std::string overflow = "number overflow parsing '";
+        if (startsWith(body, overflow) && endsWith(body, "'")) {
+            return line.substr(0, tag) + "not valid JSON: the number " +
+                   body.substr(overflow.size(), body.size() - overflow.size() - 1) +
                    " is too large (beyond 1.8e308)";
         }
         return line.substr(0, tag) + "not a valid glTF file: a JSON value has the wrong type";
@@ -139,8 +141,9 @@ std::string loaderLine(const std::string& line, bool glbName) {
                    (in == std::string::npos ? "" : " in " + rest.substr(in + 4));
         }
         if (startsWith(rest, "not ")) {
-            return "property " + property + " is " + rest.substr(0, rest.rfind(" type")) +
-                   (endsWith(rest, " type") ? " value" : "");
+            // "not a bool type" and its kin: the type is the point.
+            return "property " + property + " is " +
+                   (endsWith(rest, " type") ? rest.substr(0, rest.size() - 5) : rest);
         }
     }
     return {};
@@ -160,7 +163,7 @@ std::string inOurWords(const std::string& problem, const std::string& name) {
         std::size_t end = std::min(problem.find('\n', start), problem.size());
         std::string line = problem.substr(start, end - start);
         start = end + 1;
-        if (line.empty()) {
+        if (line.empty() || line == "'") { // one of its messages ends with a stray quote
             continue;
         }
         std::string ours = loaderLine(line, glbName);

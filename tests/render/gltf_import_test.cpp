@@ -770,6 +770,47 @@ TEST(GltfImport, EmptyFile) {
     }
 }
 
+// The loader's and its JSON parser's own wording never reaches the user: each message is ours,
+// names the file, and gives the position where the parser knows one.
+TEST(GltfImport, LoaderErrorsAreInOurWords) {
+    json noComponentType = triangleGltf();
+    noComponentType["accessors"][0].erase("componentType");
+    const struct {
+        std::string text;
+        std::string message;
+    } cases[] = {
+        {"{}", "broken.gltf: not a glTF file: under 4 bytes, too short for glTF JSON"},
+        {"[1, 2, 3]", "broken.gltf: not a glTF file: the JSON is not an object"},
+        {R"({"asset": {"version": "2.0"}, "x": 1e999})",
+         "broken.gltf: not valid JSON: the number 1e999 is too large (beyond 1.8e308)"},
+        {"{\n  \"asset\": {\"version\": \"2.0\"}\n  \"nodes\": []\n}",
+         "broken.gltf: not valid JSON at line 3, column 9: expected ',' or '}' after an object "
+         "member"},
+        {noComponentType.dump(), "broken.gltf: required property 'componentType' is missing"},
+    };
+    for (const auto& c : cases) {
+        std::string message = errorOf(sourceOf(c.text, "broken.gltf"));
+        EXPECT_EQ(message.rfind(c.message, 0), 0u) << message;
+        EXPECT_EQ(message.find("json.exception"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
+TEST(GltfImport, GlbHeaderAndChunkErrorsGiveTheByteOffset) {
+    std::vector<unsigned char> glb = makeGlb(R"({"asset": {"version": "2.0"}})", {});
+    std::vector<unsigned char> magic = glb;
+    magic[3] = 'X';
+    EXPECT_EQ(glbError(magic), "broken.glb: not a GLB file: the first 4 bytes are not 'glTF'");
+    std::vector<unsigned char> length = glb;
+    length[8] = 0xff;
+    EXPECT_EQ(
+        glbError(length).rfind("broken.glb: GLB header at byte offset 8: says the file is ", 0), 0u)
+        << glbError(length);
+    EXPECT_EQ(glbError(makeGlb(R"({"asset": {"version": "2.0"}, "nodes": [1 2]})", {})),
+              "broken.glb: GLB JSON chunk: not valid JSON at byte offset 62: expected ',' or ']' "
+              "after an array element");
+}
+
 TEST(GltfImport, MissingExternalBuffer) {
     json doc = triangleGltf();
     doc["buffers"][0]["uri"] = "missing.bin";
