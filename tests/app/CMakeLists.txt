@@ -1,5 +1,6 @@
 # The cliphud binary end to end: command line, headless rendering, and the viewer under Xvfb.
 add_executable(test_app
+    bad_file_messages_test.cpp
     bench_metrics_test.cpp
     cli_test.cpp
     hud_render_test.cpp
@@ -38,3 +39,13 @@ add_executable(test_hotkeys hotkeys_test.cpp)
 target_link_libraries(test_hotkeys PRIVATE cliphud_viewer_input GTest::gtest_main)
 cliphud_warnings(test_hotkeys)
 gtest_discover_tests(test_hotkeys DISCOVERY_TIMEOUT 60)
+
+# The checkout may lie anywhere: under a 0700 folder, on a path with spaces.
+add_test(NAME CheckoutAnywhere.UnreadablePreload
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unreadable_preload_test.sh $<TARGET_FILE:test_app>
+                 $<TARGET_FILE:hide_library>)
+set_tests_properties(CheckoutAnywhere.UnreadablePreload PROPERTIES LABELS "app" SKIP_RETURN_CODE 77)
+add_test(NAME CheckoutAnywhere.PrivateFolderWithSpaces
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/checkout_anywhere_test.sh $<TARGET_FILE:cliphud>
+                 ${PROJECT_SOURCE_DIR}/assets/paths/default_drive.json)
+set_tests_properties(CheckoutAnywhere.PrivateFolderWithSpaces PROPERTIES LABELS "app")
