@@ -208,8 +208,9 @@ TEST(Cli, StatsFileRecordsTheSettingsAndTheirChanges) {
                                            {"t": 1, "eye": [0.5, 2, -2], "target": [0, 0.3, 24]}],
                     "events": [{"t": 0.5, "set": {"ssr.enabled": false, "ssr.maxSteps": 16}}]})";
     }
-    CommandResult r = runCliphud("render --size 64x36 --fps 4 --set render.msaa=2 --path '" + dir +
-                                     "/toggle.json' --stats '" + dir + "/stats.json'",
+    CommandResult r = runCliphud("render --size 64x36 --fps 4 --set render.msaa=2 --path " +
+                                     shellQuote(dir + "/toggle.json") + " --stats " +
+                                     shellQuote(dir + "/stats.json"),
                                  kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     std::ifstream in(dir + "/stats.json");

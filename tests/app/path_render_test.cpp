@@ -16,7 +16,9 @@
 namespace cliphud::test {
 namespace {
 
-const std::string kToggle = std::string(CLIPHUD_GOLDEN_DIR) + "/../../assets/paths/ssr_toggle.json";
+// Quoted: the checkout may lie on a path with spaces.
+const std::string kToggle =
+    shellQuote(std::string(CLIPHUD_GOLDEN_DIR) + "/../../assets/paths/ssr_toggle.json");
 
 std::string bytesOf(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

@@ -18,9 +18,8 @@ namespace {
 Image viewWithKeys(const std::string& dir, const std::string& name, const std::string& keys,
                    const std::string& options = "") {
     std::string shot = dir + "/" + name + ".png";
-    std::string script = std::string(CLIPHUD_EXE) +
-                         " view --size 640x360 --frames 40 --step 0.05 " + options +
-                         " --screenshot " + shot + " & pid=$!; " +
+    std::string script = shellQuote(CLIPHUD_EXE) + " view --size 640x360 --frames 40 --step 0.05 " +
+                         options + " --screenshot " + shot + " & pid=$!; " +
                          "xdotool search --sync --onlyvisible --name '^cliphud$' windowfocus "
                          "--sync key --delay 0 " +
                          keys + "; wait $pid";

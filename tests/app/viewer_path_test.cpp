@@ -143,10 +143,10 @@ TEST(ViewerPath, EventTurnsSsrOffOnTheRoadAndNothingElse) {
     std::string path = std::string(CLIPHUD_GOLDEN_DIR) + "/../../assets/paths/ssr_toggle.json";
     // Fixed steps of 0.3 s: frame 3 shows t = 0.9 (SSR on), frame 4 t = 1.2 (the event at t = 1
     // has turned it off); the camera holds still from 0 to 2 s.
-    CommandResult r =
-        runShell(std::string("xvfb-run -a -s '-screen 0 1280x720x24' ") + CLIPHUD_EXE +
-                 " view --size 800x450 --path " + path + " --step 0.3 --frames 4 --shot 3=" + dir +
-                 "/before.png --shot 4=" + dir + "/after.png");
+    CommandResult r = runShell(std::string("xvfb-run -a -s '-screen 0 1280x720x24' ") +
+                               shellQuote(CLIPHUD_EXE) + " view --size 800x450 --path " +
+                               shellQuote(path) + " --step 0.3 --frames 4 --shot 3=" + dir +
+                               "/before.png --shot 4=" + dir + "/after.png");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     Image before = readPng(dir + "/before.png");
     Image after = readPng(dir + "/after.png");

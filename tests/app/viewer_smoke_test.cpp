@@ -16,7 +16,7 @@ TEST(ViewerSmoke, FiveFramesUnderXvfbGiveAPicture) {
     std::string dir = freshDir("viewer_smoke");
     std::string shot = dir + "/viewer.png";
     CommandResult r =
-        runShell(std::string("xvfb-run -a -s '-screen 0 1280x720x24' ") + CLIPHUD_EXE +
+        runShell(std::string("xvfb-run -a -s '-screen 0 1280x720x24' ") + shellQuote(CLIPHUD_EXE) +
                  " view --size 640x360 --frames 5 --screenshot " + shot);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     Image img = readPng(shot);

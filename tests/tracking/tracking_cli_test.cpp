@@ -72,10 +72,11 @@ TEST(TrackingCli, BadFeedIsAUsageError) {
 
 TEST(TrackingCli, GoodTracksFileAndAFeedThatEndsAtOnceRender) {
     std::string dir = freshDir("tracking_cli_good");
-    CommandResult r = runCliphud("render --out " + dir + " --size 64x36 --frames 2 --tracks " +
-                                     std::string(CLIPHUD_SOURCE_DIR) +
-                                     "/assets/tracks/road_extra.json --feed stdin",
-                                 kNoDisplay);
+    CommandResult r = runCliphud(
+        "render --out " + dir + " --size 64x36 --frames 2 --tracks " +
+            shellQuote(std::string(CLIPHUD_SOURCE_DIR) + "/assets/tracks/road_extra.json") +
+            " --feed stdin",
+        kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("wrote 2 frames"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
@@ -86,9 +87,10 @@ TEST(TrackingCli, ViewerRunsWithATracksFileAndAStdinFeed) {
     std::string feed = "{\"id\": \"buoy\", \"kind\": \"waypoint\", \"position\": [0, 0, -80]}\n"
                        "not json\n{\"id\": \"buoy\", \"remove\": true}\n";
     CommandResult r =
-        runShell("printf '" + feed + "' | xvfb-run -a -s '-screen 0 640x360x24' " + CLIPHUD_EXE +
-                 " view --size 160x90 --frames 5 --tracks " + std::string(CLIPHUD_SOURCE_DIR) +
-                 "/assets/tracks/road_extra.json --feed stdin");
+        runShell("printf '" + feed + "' | xvfb-run -a -s '-screen 0 640x360x24' " +
+                 shellQuote(CLIPHUD_EXE) + " view --size 160x90 --frames 5 --tracks " +
+                 shellQuote(std::string(CLIPHUD_SOURCE_DIR) + "/assets/tracks/road_extra.json") +
+                 " --feed stdin");
     EXPECT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.err.find("feed stdin: listening"), std::string::npos) << r.err;
 }
