@@ -1,7 +1,7 @@
-// Issue 8's missing pieces, one by one, as a user meets them: no libEGL, no GL driver behind it,
-// no display for the viewer, files that are missing or cannot be read, and a disk that fills up
-// while frames are written. Each must end with one clear line and a non-zero exit, and leave no
-// partial file that looks complete.
+// What a machine or a user's files can lack, one by one, as a user meets them: no libEGL, no GL
+// driver behind it, no display for the viewer, files that are missing or cannot be read, and a disk
+// that fills up while frames are written. Each must end with one clear line and a non-zero exit,
+// and leave no partial file that looks complete.
 
 #include "app/io/png_file.h"
 #include "tests/support/run_command.h"
