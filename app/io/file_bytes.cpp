@@ -190,6 +190,11 @@ std::string describeJsonError(std::string_view text, JsonText kind) {
     std::size_t at = last;
     std::string problem;
     ParserMessage m = splitMessage(error.what);
+    // The parser may stop past the last byte (a UTF-8 sequence or a word cut off by the end).
+    auto byteAt = [&](std::size_t i) {
+        return i < text.size() ? byteWords(static_cast<unsigned char>(text[i]))
+                               : "the end of the " + unit;
+    };
     // What belongs where the parser stopped, from where in the JSON it was.
     std::string expected = m.context == "object"  ? "expected ',' or '}' after an object member"
                            : m.context == "array" ? "expected ',' or ']' after an array element"
@@ -233,7 +238,7 @@ std::string describeJsonError(std::string_view text, JsonText kind) {
             problem = expected + ", found the word '" +
                       std::string(text.substr(begin, std::min<std::size_t>(end - begin, 24))) + "'";
         } else {
-            problem = expected + ", found " + byteWords(static_cast<unsigned char>(text[last]));
+            problem = expected + ", found " + byteAt(last);
         }
     } else if (m.problem.rfind("invalid number", 0) == 0) {
         std::size_t begin = last;
@@ -252,8 +257,9 @@ std::string describeJsonError(std::string_view text, JsonText kind) {
                       c);
         problem = buffer;
     } else if (m.problem == "invalid string: ill-formed UTF-8 byte") {
-        problem = "a string holds " + byteWords(static_cast<unsigned char>(text[last])) +
-                  ", which is not UTF-8 there";
+        problem = last < text.size()
+                      ? "a string holds " + byteAt(last) + ", which is not UTF-8 there"
+                      : "the " + unit + " ends inside a UTF-8 sequence";
     } else if (m.problem == "invalid string: forbidden character after backslash") {
         problem = "a string has an unknown escape; after '\\' come \", \\, /, b, f, n, r, t or u";
     } else if (m.problem.rfind("invalid string:", 0) == 0) {

@@ -67,6 +67,9 @@ TEST(FeedLine, ErrorsNameTheFieldAndTheProblem) {
     } cases[] = {
         {"{\"id\": ", "not valid JSON at column 8: the line ends before the JSON is complete"},
         {"garbage", "not valid JSON at column 1: expected a value"},
+        // A UTF-8 sequence cut off by the end of the line (found by fuzz_feed_line).
+        {"\"#ar7\xe8", "not valid JSON at column 7: the line ends inside a UTF-8 sequence"},
+        {"{\"id\": \"a\xe8", "not valid JSON at column 11: the line ends inside a UTF-8 sequence"},
         {"{\"id\": \"a\"} trailing",
          "not valid JSON at column 13: more text after the end of the JSON value"},
         {"[1, 2, 3]", "expected a JSON object with an id"},
