@@ -36,11 +36,12 @@ uniform bool uHasTangents;
 // weight instead, and the SSR composite adds the reflection (or the sky where rays miss).
 uniform bool uDeferReflections;
 
-// Texture slots: 0 base colour, 1 metallic-roughness, 2 normal, 3 occlusion, 4 emissive.
-layout(binding = 0) uniform sampler2D uTextures[5];
-uniform bool uHasTexture[5];
-uniform int uTexCoord[5];
-uniform mat3 uTexTransform[5];
+#include "forward_interface.h"
+// Texture slots (forward_interface.h): unit N is element N.
+layout(binding = 0) uniform sampler2D uTextures[FORWARD_SLOTS];
+uniform bool uHasTexture[FORWARD_SLOTS];
+uniform int uTexCoord[FORWARD_SLOTS];
+uniform mat3 uTexTransform[FORWARD_SLOTS];
 
 layout(location = 0) out vec4 oColour;
 layout(location = 1) out vec4 oNormalRoughness;
@@ -84,7 +85,7 @@ vec3 shadingNormal() {
         b = cross(n, t) * vTangent.w;
     } else {
         // No tangents in the file: build the frame from screen-space derivatives (Schüler 2006).
-        vec2 uv = texUv(2);
+        vec2 uv = texUv(FORWARD_SLOT_NORMAL);
         vec3 dp1 = dFdx(vWorldPos);
         vec3 dp2 = dFdy(vWorldPos);
         vec2 duv1 = dFdx(uv);
@@ -97,7 +98,7 @@ vec3 shadingNormal() {
         t *= invmax;
         b *= invmax;
     }
-    vec3 m = texture(uTextures[2], texUv(2)).xyz * 2.0 - 1.0;
+    vec3 m = texture(uTextures[FORWARD_SLOT_NORMAL], texUv(FORWARD_SLOT_NORMAL)).xyz * 2.0 - 1.0;
     m.xy *= uNormalScale;
     vec3 result = mat3(t, b, n) * m;
     float len = length(result);
@@ -105,15 +106,15 @@ vec3 shadingNormal() {
 }
 
 void main() {
-    vec4 base = uBaseColour * sampleSlot(0, vec4(1.0));
+    vec4 base = uBaseColour * sampleSlot(FORWARD_SLOT_BASE_COLOUR, vec4(1.0));
     if (uAlphaMode == 1 && base.a < uAlphaCutoff) {
         discard;
     }
-    vec4 mr = sampleSlot(1, vec4(1.0));
+    vec4 mr = sampleSlot(FORWARD_SLOT_METALLIC_ROUGHNESS, vec4(1.0));
     float roughness = clamp(uRoughness * mr.g, 0.045, 1.0);
     float metallic = clamp(uMetallic * mr.b, 0.0, 1.0);
-    float occlusion = mix(1.0, sampleSlot(3, vec4(1.0)).r, uOcclusionStrength);
-    vec3 emissive = uEmissive * sampleSlot(4, vec4(1.0)).rgb;
+    float occlusion = mix(1.0, sampleSlot(FORWARD_SLOT_OCCLUSION, vec4(1.0)).r, uOcclusionStrength);
+    vec3 emissive = uEmissive * sampleSlot(FORWARD_SLOT_EMISSIVE, vec4(1.0)).rgb;
 
     vec3 n = shadingNormal();
     vec3 v = normalize(uEye - vWorldPos);

@@ -2,6 +2,7 @@
 
 #include "render/frame_plan.h"
 #include "render/frustum.h"
+#include "shaders/forward_interface.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -124,7 +125,7 @@ void endPass(bool withNormals) {
     if (withNormals) {
         glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
-    for (GLuint slot = 0; slot < 5; ++slot) {
+    for (GLuint slot = 0; slot < FORWARD_SLOTS; ++slot) {
         glBindTextureUnit(slot, 0);
         glBindSampler(slot, 0);
     }
@@ -205,12 +206,13 @@ std::vector<DrawItem> sortedItems(const Scene& scene, const GpuScene& gpu, const
     return items;
 }
 
-constexpr const char* kHas[5] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
-                                 "uHasTexture[3]", "uHasTexture[4]"};
-constexpr const char* kCoord[5] = {"uTexCoord[0]", "uTexCoord[1]", "uTexCoord[2]", "uTexCoord[3]",
-                                   "uTexCoord[4]"};
-constexpr const char* kXform[5] = {"uTexTransform[0]", "uTexTransform[1]", "uTexTransform[2]",
-                                   "uTexTransform[3]", "uTexTransform[4]"};
+constexpr const char* kHas[FORWARD_SLOTS] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
+                                             "uHasTexture[3]", "uHasTexture[4]"};
+constexpr const char* kCoord[FORWARD_SLOTS] = {"uTexCoord[0]", "uTexCoord[1]", "uTexCoord[2]",
+                                               "uTexCoord[3]", "uTexCoord[4]"};
+constexpr const char* kXform[FORWARD_SLOTS] = {"uTexTransform[0]", "uTexTransform[1]",
+                                               "uTexTransform[2]", "uTexTransform[3]",
+                                               "uTexTransform[4]"};
 
 void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
                          const GpuPrimitive& prim, const glm::mat4& model, float roughnessCutoff) {
@@ -226,11 +228,15 @@ void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
     p.set("uAlphaCutoff", m.alphaCutoff);
     p.set("uReflective", materialReflects(m, roughnessCutoff) ? 1.0f : 0.0f);
     p.set("uHasTangents", prim.hasTangents ? 1 : 0);
-    const TextureRef* refs[5] = {&m.baseColorTexture, &m.metallicRoughnessTexture, &m.normalTexture,
-                                 &m.occlusionTexture, &m.emissiveTexture};
-    for (int slot = 0; slot < 5; ++slot) {
+    const TextureRef* refs[FORWARD_SLOTS] = {};
+    refs[FORWARD_SLOT_BASE_COLOUR] = &m.baseColorTexture;
+    refs[FORWARD_SLOT_METALLIC_ROUGHNESS] = &m.metallicRoughnessTexture;
+    refs[FORWARD_SLOT_NORMAL] = &m.normalTexture;
+    refs[FORWARD_SLOT_OCCLUSION] = &m.occlusionTexture;
+    refs[FORWARD_SLOT_EMISSIVE] = &m.emissiveTexture;
+    for (int slot = 0; slot < FORWARD_SLOTS; ++slot) {
         const TextureRef& t = *refs[slot];
-        bool srgb = slot == 0 || slot == 4;
+        bool srgb = slot == FORWARD_SLOT_BASE_COLOUR || slot == FORWARD_SLOT_EMISSIVE;
         GLuint tex = t.valid() ? gpu.texture(t.image, srgb) : 0;
         p.set(kHas[slot], tex != 0 ? 1 : 0);
         p.set(kCoord[slot], t.texCoord);

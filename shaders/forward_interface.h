@@ -1,0 +1,14 @@
+// The material texture slots of the forward pass, as render/passes/forward_pass.cpp binds them
+// and forward.frag samples them: slot N is texture unit N and element N of uTextures.
+// Only #define lines and comments, so it is valid C, C++ and GLSL alike.
+#ifndef CLIPHUD_FORWARD_INTERFACE_H
+#define CLIPHUD_FORWARD_INTERFACE_H
+
+#define FORWARD_SLOT_BASE_COLOUR 0 // sRGB
+#define FORWARD_SLOT_METALLIC_ROUGHNESS 1
+#define FORWARD_SLOT_NORMAL 2
+#define FORWARD_SLOT_OCCLUSION 3
+#define FORWARD_SLOT_EMISSIVE 4 // sRGB
+#define FORWARD_SLOTS 5
+
+#endif
