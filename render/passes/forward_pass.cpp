@@ -260,14 +260,19 @@ void drawItems(const gl::Program& p, const ForwardFrame& f,
             continue;
         }
         const Material& m = materialOf(scene, d);
-        setMaterialUniforms(p, gpu, m, prim, scene.nodes[std::size_t(d.node)].world,
-                            f.roughnessCutoff);
+        const glm::mat4& world = scene.nodes[std::size_t(d.node)].world;
+        setMaterialUniforms(p, gpu, m, prim, world, f.roughnessCutoff);
         if (m.doubleSided) {
             glDisable(GL_CULL_FACE);
         } else {
             glEnable(GL_CULL_FACE);
             glCullFace(GL_BACK);
         }
+        // A mirrored node (negative determinant) turns its triangles' winding over, and so does
+        // the planar reflection's mirror: the front face follows both, for culling and for
+        // gl_FrontFacing (a double-sided back face's normal).
+        const bool flipped = (glm::determinant(glm::mat3(world)) < 0.0f) != f.mirrored;
+        glFrontFace(flipped ? GL_CW : GL_CCW);
         glBindVertexArray(prim.vao.get());
         if (prim.indexed) {
             glDrawElements(GL_TRIANGLES, prim.count, GL_UNSIGNED_INT, nullptr);
@@ -275,6 +280,7 @@ void drawItems(const gl::Program& p, const ForwardFrame& f,
             glDrawArrays(GL_TRIANGLES, 0, prim.count);
         }
     }
+    glFrontFace(f.mirrored ? GL_CW : GL_CCW); // the pass's own, as beginPass set it
 }
 
 } // namespace
