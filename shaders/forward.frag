@@ -9,6 +9,7 @@ in vec3 vNormal;
 in vec4 vTangent;
 in vec2 vUv0;
 in vec2 vUv1;
+in vec4 vColour; // COLOR_0, white without one
 
 const int kMaxLights = 16;
 uniform int uLightCount;
@@ -106,7 +107,7 @@ vec3 shadingNormal() {
 }
 
 void main() {
-    vec4 base = uBaseColour * sampleSlot(FORWARD_SLOT_BASE_COLOUR, vec4(1.0));
+    vec4 base = uBaseColour * vColour * sampleSlot(FORWARD_SLOT_BASE_COLOUR, vec4(1.0));
     if (uAlphaMode == 1 && base.a < uAlphaCutoff) {
         discard;
     }

@@ -1,10 +1,12 @@
 #version 450 core
-// Forward pass: world-space position, normal, tangent frame and both uv sets for lighting.
+// Forward pass: world-space position, normal, tangent frame, both uv sets and the vertex
+// colour (COLOR_0; white without one) for lighting.
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec4 aTangent;
 layout(location = 3) in vec2 aUv0;
 layout(location = 4) in vec2 aUv1;
+layout(location = 5) in vec4 aColour;
 
 uniform mat4 uModel;
 uniform mat3 uNormalMatrix;
@@ -16,6 +18,7 @@ out vec3 vNormal;
 out vec4 vTangent;
 out vec2 vUv0;
 out vec2 vUv1;
+out vec4 vColour;
 
 void main() {
     vec4 world = uModel * vec4(aPosition, 1.0);
@@ -24,6 +27,7 @@ void main() {
     vTangent = vec4(mat3(uModel) * aTangent.xyz, aTangent.w);
     vUv0 = aUv0;
     vUv1 = aUv1;
+    vColour = aColour;
     gl_ClipDistance[0] = dot(vec4(world.xyz, 1.0), uClipPlane);
     gl_Position = uViewProj * world;
 }

@@ -221,6 +221,22 @@ std::vector<glm::vec4> readVec4(ImportContext& ctx, const tinygltf::Model& model
     return readFloats<glm::vec4, 4>(ctx, model, index, what, kFloatOnly);
 }
 
+std::vector<glm::vec4> readColours(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                   const char* what) {
+    const bool rgb = index >= 0 && std::size_t(index) < model.accessors.size() &&
+                     model.accessors[std::size_t(index)].type == TINYGLTF_TYPE_VEC3;
+    if (!rgb) {
+        return readFloats<glm::vec4, 4>(ctx, model, index, what, kUnsignedNormalized);
+    }
+    std::vector<glm::vec3> colours =
+        readFloats<glm::vec3, 3>(ctx, model, index, what, kUnsignedNormalized);
+    std::vector<glm::vec4> out(colours.size());
+    for (std::size_t i = 0; i < colours.size(); ++i) {
+        out[i] = glm::vec4(colours[i], 1.0f);
+    }
+    return out;
+}
+
 std::vector<glm::vec2> readTexCoords(ImportContext& ctx, const tinygltf::Model& model, int index,
                                      const char* what) {
     return readFloats<glm::vec2, 2>(ctx, model, index, what, kUnsignedNormalized);

@@ -39,6 +39,10 @@ std::vector<glm::vec3> readVec3(ImportContext& ctx, const tinygltf::Model& model
 std::vector<glm::vec4> readVec4(ImportContext& ctx, const tinygltf::Model& model, int index,
                                 const char* what);
 
+// COLOR_n: RGB or RGBA (alpha 1 for RGB); floats, or normalised unsigned bytes or shorts.
+std::vector<glm::vec4> readColours(ImportContext& ctx, const tinygltf::Model& model, int index,
+                                   const char* what);
+
 // TEXCOORD_n: floats, or normalised unsigned bytes or shorts.
 std::vector<glm::vec2> readTexCoords(ImportContext& ctx, const tinygltf::Model& model, int index,
                                      const char* what);

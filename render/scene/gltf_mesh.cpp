@@ -196,8 +196,12 @@ Primitive importPrimitive(ImportContext& ctx, const tinygltf::Model& model,
             prim.vertices[i].uv1 = uv[i];
         }
     }
-    if (sp.attributes.count("COLOR_0") != 0) {
-        ctx.warnOnce("color", where + " has vertex colours (COLOR_0), which are ignored");
+    std::vector<glm::vec4> colours;
+    if (readAttribute(ctx, model, sp, "COLOR_0", positions.size(), where, readColours, colours)) {
+        for (std::size_t i = 0; i < colours.size(); ++i) {
+            // Clamped: the glTF range is [0, 1], and a float accessor may hold anything.
+            prim.vertices[i].colour = glm::clamp(colours[i], glm::vec4(0.0f), glm::vec4(1.0f));
+        }
     }
     if (!sp.targets.empty()) {
         ctx.warnOnce("morph", where + " has morph targets, which are ignored");

@@ -55,11 +55,9 @@ GpuScene::GpuScene(const Scene& scene) : mScene(scene) {
                 GLuint location;
                 GLint size;
                 std::size_t offset;
-            } attributes[] = {{0, 3, offsetof(Vertex, position)},
-                              {1, 3, offsetof(Vertex, normal)},
-                              {2, 4, offsetof(Vertex, tangent)},
-                              {3, 2, offsetof(Vertex, uv0)},
-                              {4, 2, offsetof(Vertex, uv1)}};
+            } attributes[] = {{0, 3, offsetof(Vertex, position)}, {1, 3, offsetof(Vertex, normal)},
+                              {2, 4, offsetof(Vertex, tangent)},  {3, 2, offsetof(Vertex, uv0)},
+                              {4, 2, offsetof(Vertex, uv1)},      {5, 4, offsetof(Vertex, colour)}};
             for (const Attribute& a : attributes) {
                 glEnableVertexArrayAttrib(vao, a.location);
                 glVertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE,

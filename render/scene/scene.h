@@ -23,6 +23,7 @@ struct Vertex {
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f}; // xyz tangent, w bitangent sign (glTF)
     glm::vec2 uv0{0.0f};
     glm::vec2 uv1{0.0f};
+    glm::vec4 colour{1.0f}; // COLOR_0, linear RGBA, multiplied into the base colour
 };
 
 struct Bounds {

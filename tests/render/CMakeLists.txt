@@ -16,6 +16,7 @@ add_executable(test_render
     settings_test.cpp
     ssr_stability_test.cpp
     ssr_trace_test.cpp
+    vertex_colour_test.cpp
 )
 target_link_libraries(test_render PRIVATE cliphud_test_support GTest::gtest_main)
 cliphud_warnings(test_render)

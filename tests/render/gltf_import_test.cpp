@@ -564,6 +564,48 @@ TEST(GltfImport, NormalizedIntegerTexCoords) {
     EXPECT_NEAR(v[2].uv1.y, 32768.0f / 65535.0f, 1e-6f);
 }
 
+// COLOR_0 as RGB floats, RGBA normalised bytes and RGBA normalised shorts; a primitive without
+// one is white.
+TEST(GltfImport, VertexColoursInEveryEncoding) {
+    GltfBuilder b;
+    int pos = b.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    int rgb = b.addFloats({1, 0, 0, 0, 0.5f, 0, 2, -1, 0.25f}, "VEC3");
+    const std::uint8_t rgba8[12] = {255, 0, 0, 255, 0, 51, 0, 102, 0, 0, 255, 0};
+    const std::uint16_t rgba16[12] = {65535, 0, 0, 65535, 0, 0, 13107, 32768, 0, 0, 0, 0};
+    int c8 = b.addAccessor(rgba8, sizeof rgba8, kUnsignedByte, "VEC4", 3, true);
+    int c16 = b.addAccessor(rgba16, sizeof rgba16, kUnsignedShort, "VEC4", 3, true);
+    for (int colours : {rgb, c8, c16}) {
+        b.addRootNode(
+            {{"mesh", b.addMesh({{"attributes", {{"POSITION", pos}, {"COLOR_0", colours}}}})}});
+    }
+    b.addRootNode({{"mesh", b.addMesh({{"attributes", {{"POSITION", pos}}}})}});
+    Scene s = importDoc(b.gltf());
+    ASSERT_EQ(s.meshes.size(), 4u);
+    const auto& f = s.meshes[0].primitives[0].vertices;
+    EXPECT_EQ(f[0].colour, glm::vec4(1, 0, 0, 1));
+    EXPECT_EQ(f[1].colour, glm::vec4(0, 0.5f, 0, 1));
+    EXPECT_EQ(f[2].colour, glm::vec4(1, 0, 0.25f, 1)) << "clamped to [0, 1]";
+    const auto& u8 = s.meshes[1].primitives[0].vertices;
+    EXPECT_EQ(u8[0].colour, glm::vec4(1, 0, 0, 1));
+    EXPECT_NEAR(u8[1].colour.y, 0.2f, 1e-6f);
+    EXPECT_NEAR(u8[1].colour.w, 0.4f, 1e-6f);
+    EXPECT_EQ(u8[2].colour, glm::vec4(0, 0, 1, 0));
+    const auto& u16 = s.meshes[2].primitives[0].vertices;
+    EXPECT_EQ(u16[0].colour, glm::vec4(1, 0, 0, 1));
+    EXPECT_NEAR(u16[1].colour.z, 0.2f, 1e-6f);
+    EXPECT_NEAR(u16[1].colour.w, 32768.0f / 65535.0f, 1e-6f);
+    EXPECT_EQ(s.meshes[3].primitives[0].vertices[0].colour, glm::vec4(1.0f));
+}
+
+TEST(GltfImport, VertexColoursMustMatchThePositions) {
+    GltfBuilder b;
+    int pos = b.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
+    int two = b.addFloats({1, 0, 0, 0, 1, 0}, "VEC3");
+    b.addRootNode({{"mesh", b.addMesh({{"attributes", {{"POSITION", pos}, {"COLOR_0", two}}}})}});
+    const std::string e = importError(b.gltf());
+    EXPECT_NE(e.find("2 COLOR_0 elements for 3 positions"), std::string::npos) << e;
+}
+
 TEST(GltfImport, FloatTexCoordsAndGivenNormalsAndTangents) {
     GltfBuilder b;
     int pos = b.addFloats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3");
