@@ -125,8 +125,7 @@ std::vector<SettingSpec> makeTable() {
         row("render.msaa", &O::render, &R::msaa, 1, 8,
             "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory",
             {"1", "2", "4", "8"}),
-        comparison(choice("render.msaaDepth", &O::render, &R::msaaDepth,
-                          kMsaaDepthWords,
+        comparison(choice("render.msaaDepth", &O::render, &R::msaaDepth, kMsaaDepthWords,
                           "MSAA depth resolve for SSR: closest sample (no halos), sample 0, or "
                           "the average (wrong: a depth where no surface is; it shows the halos "
                           "that makes)")),
@@ -143,34 +142,29 @@ std::vector<SettingSpec> makeTable() {
             "march steps per ray: more reach and fewer misses, linear cost per pixel"),
         row("ssr.stepSize", &O::ssr, &S::stepSize, 0.01, 10.0,
             "view-space metres per step: longer reaches further but skips thin objects"),
-        choice("ssr.method", &O::ssr, &S::method,
-               kMethodWords,
+        choice("ssr.method", &O::ssr, &S::method, kMethodWords,
                "linear: the fixed-step march; refine: + binary search; dda: per-pixel screen "
                "DDA; hiz: depth-pyramid traversal; planar: exact mirror render (a second scene "
                "pass)"),
-        comparison(choice("ssr.stage", &O::ssr, &S::stage,
-                          kStageWords,
+        comparison(choice("ssr.stage", &O::ssr, &S::stage, kStageWords,
                           "run the march as a compute or a fragment shader (same code; the "
                           "fragment stage is there to measure what it costs)")),
         row("ssr.stride", &O::ssr, &S::stride, 1.0, 32.0,
             "dda: pixels per step; larger reaches further for the same steps, misses thin objects"),
         row("ssr.jitter", &O::ssr, &S::jitter, 0.0, 1.0,
             "per-pixel random start offset: trades banding for noise"),
-        choice("ssr.resolution", &O::ssr, &S::resolution,
-               kResolutionWords,
+        choice("ssr.resolution", &O::ssr, &S::resolution, kResolutionWords,
                "trace one ray per 2x2 pixels (half) and give each pixel its own hit from its "
                "neighbours', or one ray per pixel (full): half is cheaper, misses more thin "
                "things"),
-        comparison(choice("ssr.source", &O::ssr, &S::source,
-                          kSourceWords,
+        comparison(choice("ssr.source", &O::ssr, &S::source, kSourceWords,
                           "current: this frame's colour and depth; previous: last frame's "
                           "copies (the previous-frame source, a frame late, at the cost of two "
                           "copies)")),
         comparison(toggle("ssr.reprojection", &S::reprojection, &O::ssr,
                           "with source=previous: reproject rays into last frame's view (off: "
                           "reflections lag the camera by a frame)")),
-        choice("ssr.debug", &O::ssr, &S::debug,
-               kDebugWords,
+        choice("ssr.debug", &O::ssr, &S::debug, kDebugWords,
                "show the reflection only, the hit mask, steps per pixel, or |result - planar "
                "reference|"),
         row("ssr.thickness", &O::ssr, &S::thickness, 0.01, 10.0,
@@ -194,8 +188,7 @@ std::vector<SettingSpec> makeTable() {
                "leave out a label that would overlap a better-ranked marker's label"),
         toggle("overlay.stacking", &V::stacking, &O::overlay,
                "spread arrows that would overlap along the border (off: they may pile up)"),
-        choice("overlay.occlusion", &O::overlay, &V::occlusion,
-               kOcclusionWords,
+        choice("overlay.occlusion", &O::overlay, &V::occlusion, kOcclusionWords,
                "on-screen markers behind scene geometry (depth test): hide, dim or show them"),
         row("overlay.occludedAlpha", &O::overlay, &V::occludedAlpha, 0.0, 1.0,
             "opacity of occluded markers with occlusion=dim"),
@@ -234,12 +227,26 @@ const std::vector<SettingSpec>& settingSpecs() {
     return table;
 }
 
-template <> const char* settingWord(MsaaDepth v) { return wordIn(kMsaaDepthWords, v); }
-template <> const char* settingWord(SsrMethod v) { return wordIn(kMethodWords, v); }
-template <> const char* settingWord(SsrStage v) { return wordIn(kStageWords, v); }
-template <> const char* settingWord(SsrResolution v) { return wordIn(kResolutionWords, v); }
-template <> const char* settingWord(SsrSource v) { return wordIn(kSourceWords, v); }
-template <> const char* settingWord(SsrDebug v) { return wordIn(kDebugWords, v); }
-template <> const char* settingWord(OcclusionMode v) { return wordIn(kOcclusionWords, v); }
+template <> const char* settingWord(MsaaDepth v) {
+    return wordIn(kMsaaDepthWords, v);
+}
+template <> const char* settingWord(SsrMethod v) {
+    return wordIn(kMethodWords, v);
+}
+template <> const char* settingWord(SsrStage v) {
+    return wordIn(kStageWords, v);
+}
+template <> const char* settingWord(SsrResolution v) {
+    return wordIn(kResolutionWords, v);
+}
+template <> const char* settingWord(SsrSource v) {
+    return wordIn(kSourceWords, v);
+}
+template <> const char* settingWord(SsrDebug v) {
+    return wordIn(kDebugWords, v);
+}
+template <> const char* settingWord(OcclusionMode v) {
+    return wordIn(kOcclusionWords, v);
+}
 
 } // namespace cliphud
