@@ -9,39 +9,8 @@ namespace {
 
 class VertexColour : public GlTest {};
 
-constexpr int kSize = 32;
-
 glm::vec3 centreOfQuad(const glm::vec4& colour) {
-    Scene s;
-    Primitive p;
-    for (glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
-        Vertex v;
-        v.position = {c.x, c.y, 0.0f};
-        v.normal = {0.0f, 0.0f, 1.0f};
-        v.colour = colour;
-        p.vertices.push_back(v);
-    }
-    p.indices = {0, 1, 2, 0, 2, 3};
-    p.updateBounds();
-    Mesh mesh;
-    mesh.primitives.push_back(p);
-    s.meshes.push_back(mesh);
-    Node n;
-    n.mesh = 0;
-    s.nodes.push_back(n);
-    s.updateWorldTransforms();
-
-    sharedContext().resize(kSize, kSize);
-    auto session = testSession(std::move(s));
-    Camera c;
-    c.eye = {0.0f, 0.0f, 3.0f};
-    c.target = {0.0f, 0.0f, 0.0f};
-    Settings settings;
-    std::map<std::string, std::vector<float>> rb{{"hdr colour", {}}};
-    session->draw({c, sharedContext().target(), &settings.options(), {}, &rb});
-    const std::vector<float>& px = rb["hdr colour"];
-    const std::size_t i = (std::size_t(kSize / 2) * kSize + kSize / 2) * 4;
-    return px.size() > i + 2 ? glm::vec3(px[i], px[i + 1], px[i + 2]) : glm::vec3(-1.0f);
+    return glm::vec3(centreColour(quadScene(glm::vec3(1.0f), colour)));
 }
 
 TEST_F(VertexColour, MultipliesTheBaseColour) {

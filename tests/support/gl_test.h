@@ -23,6 +23,16 @@ std::unique_ptr<FrameSession> testSession(Scene scene);
 // context, with `settings` (kept by pointer: it must outlive the draw) and nothing else set.
 FrameView defaultView(const FrameSession& session, const Settings& settings);
 
+// A 2 x 2 m quad in the z = 0 plane, counter-clockwise (front) seen from +z, normal +z, every
+// vertex coloured `colour`, on one node scaled by `scale`, with `material` (none: the glTF
+// default, single-sided).
+Scene quadScene(const glm::vec3& scale = glm::vec3(1.0f), const glm::vec4& colour = glm::vec4(1.0f),
+                const Material* material = nullptr);
+
+// The HDR colour (forward pass output) at the centre of a size x size view of `scene` from
+// (0, 0, 3) looking at the origin, default settings.
+glm::vec4 centreColour(Scene scene, int size = 32);
+
 class GlTest : public ::testing::Test {
 protected:
     void SetUp() override;
