@@ -36,7 +36,7 @@ void StatsFile::add(const FrameStats& frame, const Settings& settings) {
     mFrames.push_back(frame);
     std::vector<double> values;
     for (const SettingSpec& spec : settingSpecs()) {
-        values.push_back(settings.number(spec.key));
+        values.push_back(spec.read(settings.options())); // no look-up by key
     }
     mSettings.push_back(std::move(values));
 }
