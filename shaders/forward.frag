@@ -24,12 +24,11 @@ uniform vec3 uEye;
 uniform bool uOrthographic;
 uniform vec3 uTowardEye;
 uniform mat4 uView;
-uniform vec3 uSkyZenith;
-uniform vec3 uSkyHorizon;
 
 uniform vec4 uBaseColour;
 uniform float uMetallic;
 uniform float uRoughness;
+uniform float uIor; // KHR_materials_ior: the dielectric F0 is ((ior - 1) / (ior + 1))^2
 uniform vec3 uEmissive;
 uniform float uNormalScale;
 uniform float uOcclusionStrength;
@@ -53,7 +52,8 @@ uniform mat3 uTexTransform[FORWARD_SLOTS];
 layout(location = 0) out vec4 oColour;
 layout(location = 1) out vec4 oNormalRoughness;
 
-const float PI = 3.14159265358979;
+#include "brdf.glsl"
+#include "environment.glsl"
 
 vec2 texUv(int slot) {
     vec2 uv = uTexCoord[slot] == 1 ? vUv1 : vUv0;
@@ -62,19 +62,6 @@ vec2 texUv(int slot) {
 
 vec4 sampleSlot(int slot, vec4 fallback) {
     return uHasTexture[slot] ? texture(uTextures[slot], texUv(slot)) : fallback;
-}
-
-float distributionGgx(float nDotH, float alpha) {
-    float a2 = alpha * alpha;
-    float d = nDotH * nDotH * (a2 - 1.0) + 1.0;
-    return a2 / (PI * d * d);
-}
-
-float visibilitySmith(float nDotV, float nDotL, float alpha) {
-    float a2 = alpha * alpha;
-    float gv = nDotL * sqrt(nDotV * nDotV * (1.0 - a2) + a2);
-    float gl = nDotV * sqrt(nDotL * nDotL * (1.0 - a2) + a2);
-    return 0.5 / max(gv + gl, 1e-5);
 }
 
 vec3 shadingNormal() {
@@ -119,7 +106,8 @@ void main() {
     vec3 v = uOrthographic ? uTowardEye : normalize(uEye - vWorldPos);
     float nDotV = max(dot(n, v), 1e-4);
     float alpha = roughness * roughness;
-    vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+    float dielectricF0 = pow((uIor - 1.0) / (uIor + 1.0), 2.0);
+    vec3 f0 = mix(vec3(dielectricF0), base.rgb, metallic);
     vec3 diffuseColour = (1.0 - metallic) * base.rgb;
 
     vec3 direct = vec3(0.0);
@@ -153,21 +141,17 @@ void main() {
         vec3 h = normalize(v + l);
         float nDotH = max(dot(n, h), 0.0);
         float vDotH = max(dot(v, h), 0.0);
-        vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - vDotH, 5.0);
+        vec3 fresnel = fresnelSchlick(f0, vec3(1.0), vDotH);
         vec3 specular = fresnel * distributionGgx(nDotH, alpha) * visibilitySmith(nDotV, nDotL, alpha);
         vec3 diffuse = (1.0 - fresnel) * diffuseColour / PI;
         direct += (diffuse + specular) * uLightRadiance[i] * nDotL * attenuation;
     }
 
-    // Hemisphere ambient: the sky above, dim ground bounce below.
-    float up = n.y * 0.5 + 0.5;
-    vec3 ambientLight = mix(uSkyHorizon * 0.15, mix(uSkyHorizon, uSkyZenith, 0.5), up);
-    vec3 ambientSpecular = mix(uSkyHorizon, uSkyZenith, clamp(reflect(-v, n).y, 0.0, 1.0));
-    vec3 fresnelAmbient = f0 + (1.0 - f0) * pow(1.0 - nDotV, 5.0) * (1.0 - roughness);
-    vec3 specularWeight = fresnelAmbient * (1.0 - 0.7 * roughness) * occlusion;
+    vec3 reflected = reflect(-v, n);
+    vec3 specularWeight = environmentSpecularWeight(f0, nDotV, roughness) * occlusion;
     bool deferred = uDeferReflections && uReflective > 0.5 && uAlphaMode != 2;
-    vec3 ambient = diffuseColour * ambientLight * occlusion +
-                   (deferred ? vec3(0.0) : specularWeight * ambientSpecular);
+    vec3 ambient = diffuseColour * environmentDiffuse(n) * occlusion +
+                   (deferred ? vec3(0.0) : specularWeight * environmentSpecular(reflected, roughness));
 
     oColour = vec4(direct + ambient + emissive, outAlpha);
     // View-space normal, octahedral-encoded (Cigolle et al. 2014) to leave room for the weight.

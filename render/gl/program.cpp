@@ -5,6 +5,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
+
 #include <vector>
 
 namespace cliphud::gl {
@@ -72,8 +74,10 @@ ShaderHandle compileShader(GLenum stage, std::string_view source, const std::str
 }
 
 // GLSL has no #include: a line `#include "NAME"` is replaced by the embedded file NAME (the
-// *_interface.h headers that C++ and GLSL share). One level deep, which is all they need.
-std::string expandIncludes(std::string_view source) {
+// *_interface.h headers that C++ and GLSL share, and the .glsl pieces shaders share). Included
+// files may include others; each file is pasted once per shader, so two pieces can both include
+// the interface header they need (and a cycle ends instead of recursing).
+std::string expandIncludes(std::string_view source, std::vector<std::string>& included) {
     std::string text;
     std::size_t pos = 0;
     while (pos < source.size()) {
@@ -83,15 +87,23 @@ std::string expandIncludes(std::string_view source) {
         constexpr std::string_view kInclude = "#include \"";
         if (line.substr(0, kInclude.size()) == kInclude) {
             std::size_t close = line.find('"', kInclude.size());
-            std::string_view name = line.substr(kInclude.size(), close - kInclude.size());
-            text += requireShader(name);
-            text += '\n';
+            std::string name(line.substr(kInclude.size(), close - kInclude.size()));
+            if (std::find(included.begin(), included.end(), name) == included.end()) {
+                included.push_back(name);
+                text += expandIncludes(requireShader(name), included);
+                text += '\n';
+            }
         } else {
             text += line;
         }
         pos = end;
     }
     return text;
+}
+
+std::string expandIncludes(std::string_view source) {
+    std::vector<std::string> included;
+    return expandIncludes(source, included);
 }
 
 std::string withDefines(std::string_view source, const std::string& defines) {

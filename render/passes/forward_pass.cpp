@@ -232,6 +232,7 @@ void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
     p.set("uBaseColour", m.baseColor);
     p.set("uMetallic", m.metallic);
     p.set("uRoughness", m.roughness);
+    p.set("uIor", m.ior);
     p.set("uEmissive", m.emissive * m.emissiveStrength);
     p.set("uNormalScale", m.normalScale);
     p.set("uOcclusionStrength", m.occlusionStrength);

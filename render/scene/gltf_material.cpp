@@ -163,6 +163,18 @@ Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::s
             mat.emissiveStrength = float(s);
         }
     }
+    auto ior = m.extensions.find("KHR_materials_ior");
+    if (ior != m.extensions.end() && ior->second.IsObject()) {
+        double value = 1.5;
+        if (numberMember(ctx, ior->second, "ior", where + " KHR_materials_ior", value)) {
+            // The extension allows 0 (F0 of 1: a mirror) or anything from 1 up.
+            if (value != 0.0 && value < 1.0) {
+                ctx.fail(where + " has ior " + std::to_string(value) +
+                         "; KHR_materials_ior allows 0 or a value of at least 1");
+            }
+            mat.ior = float(value);
+        }
+    }
 
     mat.baseColorTexture =
         textureRef(ctx, model, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,

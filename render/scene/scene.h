@@ -153,6 +153,7 @@ struct Material {
     float roughness = 1.0f;
     glm::vec3 emissive{0.0f};
     float emissiveStrength = 1.0f; // KHR_materials_emissive_strength
+    float ior = 1.5f;              // KHR_materials_ior: sets the dielectric F0, (ior-1)^2/(ior+1)^2
     TextureRef baseColorTexture;   // sRGB
     TextureRef metallicRoughnessTexture;
     TextureRef normalTexture;

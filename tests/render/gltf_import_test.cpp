@@ -4,6 +4,7 @@
 #include "app/io/scene_file.h"
 #include "render/log.h"
 #include "render/scene/gltf_import.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/gltf_samples.h"
 
 #include <gtest/gtest.h>
@@ -70,19 +71,6 @@ void expectOneLineNamingFile(const std::string& message, const std::string& ment
 }
 
 // Collects warnings for the duration of a test.
-class LogCapture {
-public:
-    LogCapture() {
-        setLogSink([this](LogLevel level, std::string_view m) {
-            if (level == LogLevel::Warning) {
-                warnings.emplace_back(m);
-            }
-        });
-    }
-    ~LogCapture() { setLogSink({}); }
-    std::vector<std::string> warnings;
-};
-
 // Four distinct pixels, rows top to bottom: red, green / blue, white at half alpha.
 const std::vector<std::uint8_t> kPixels2x2 = {255, 0, 0,   255, 0,   255, 0,   255,
                                               0,   0, 255, 255, 255, 255, 255, 128};
@@ -301,11 +289,25 @@ TEST(GltfImport, MaterialDefaultsAreGltfs) {
     EXPECT_FLOAT_EQ(m.roughness, 1.0f);
     EXPECT_EQ(m.emissive, glm::vec3(0.0f));
     EXPECT_FLOAT_EQ(m.emissiveStrength, 1.0f);
+    EXPECT_FLOAT_EQ(m.ior, 1.5f);
     EXPECT_FALSE(m.baseColorTexture.valid());
     EXPECT_EQ(m.alphaMode, AlphaMode::Opaque);
     EXPECT_FLOAT_EQ(m.alphaCutoff, 0.5f);
     EXPECT_FALSE(m.doubleSided);
     EXPECT_FALSE(m.reflective.has_value());
+}
+
+TEST(GltfImport, IorIsReadAndAnImpossibleOneRefused) {
+    GltfBuilder b;
+    b.add("materials", {{"extensions", {{"KHR_materials_ior", {{"ior", 1.33}}}}}});
+    b.add("materials", {{"extensions", {{"KHR_materials_ior", {{"ior", 0.0}}}}}});
+    Scene s = importDoc(b.gltf());
+    EXPECT_FLOAT_EQ(s.materials[0].ior, 1.33f);
+    EXPECT_FLOAT_EQ(s.materials[1].ior, 0.0f); // allowed: F0 of 1
+    GltfBuilder bad;
+    bad.add("materials", {{"extensions", {{"KHR_materials_ior", {{"ior", 0.5}}}}}});
+    const std::string e = importError(bad.gltf());
+    EXPECT_NE(e.find("ior 0.5"), std::string::npos) << e;
 }
 
 TEST(GltfImport, TextureTransformIsRead) {

@@ -4,6 +4,7 @@
 
 #include "render/log.h"
 #include "render/scene/gltf_import.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/deform_samples.h"
 
 #include <gtest/gtest.h>
@@ -35,19 +36,6 @@ void expectOneLine(const std::string& message, const std::string& mentions) {
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     EXPECT_NE(message.find(mentions), std::string::npos) << message;
 }
-
-class LogCapture {
-public:
-    LogCapture() {
-        setLogSink([this](LogLevel level, std::string_view m) {
-            if (level == LogLevel::Warning) {
-                warnings.emplace_back(m);
-            }
-        });
-    }
-    ~LogCapture() { setLogSink({}); }
-    std::vector<std::string> warnings;
-};
 
 json& primitiveOf(GltfBuilder& b) {
     return b.doc()["meshes"][0]["primitives"][0];

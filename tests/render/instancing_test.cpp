@@ -7,6 +7,7 @@
 #include "render/log.h"
 #include "render/scene/gltf_import.h"
 #include "render/scene/gpu_scene.h"
+#include "tests/support/log_capture.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/gltf_samples.h"
 
@@ -42,19 +43,6 @@ std::string importError(const json& doc) {
     ADD_FAILURE() << "import succeeded";
     return {};
 }
-
-class LogCapture {
-public:
-    LogCapture() {
-        setLogSink([this](LogLevel level, std::string_view m) {
-            if (level == LogLevel::Warning) {
-                warnings.emplace_back(m);
-            }
-        });
-    }
-    ~LogCapture() { setLogSink({}); }
-    std::vector<std::string> warnings;
-};
 
 // One triangle mesh on node 0 ("trees") with EXT_mesh_gpu_instancing `attributes`.
 json instancedDoc(GltfBuilder& b, const json& attributes) {
