@@ -33,6 +33,7 @@ add_library(cliphud_render STATIC
     path/scene_camera_path.cpp
     path/spline.cpp
     passes/screen_passes.cpp
+    passes/transmission_copy_pass.cpp
     passes/ssr_pass.cpp
     scene/animation.cpp
     scene/default_scene.cpp
@@ -50,6 +51,7 @@ add_library(cliphud_render STATIC
     scene/gltf_light.cpp
     scene/gltf_loader_prepass.cpp
     scene/gltf_material.cpp
+    scene/gltf_transmission.cpp
     scene/gltf_instancing.cpp
     scene/gltf_mesh.cpp
     scene/gltf_morph.cpp

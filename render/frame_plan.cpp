@@ -10,6 +10,23 @@
 namespace cliphud {
 namespace {
 
+// The material indices a frame draws: the visible ones, or every one some node uses.
+std::set<int> usedMaterials(const Scene& scene, const std::vector<int>* visible) {
+    std::set<int> used;
+    if (visible) {
+        used.insert(visible->begin(), visible->end());
+        return used;
+    }
+    for (const Node& n : scene.nodes) {
+        if (n.mesh >= 0) {
+            for (const Primitive& p : scene.meshes[std::size_t(n.mesh)].primitives) {
+                used.insert(p.material);
+            }
+        }
+    }
+    return used;
+}
+
 // The visible (or used) reflective materials, named for the reason line: "'road' (roughness
 // 0.05), ..." with at most three names.
 struct Reflective {
@@ -18,20 +35,8 @@ struct Reflective {
 };
 
 Reflective reflectiveMaterials(const Scene& scene, const std::vector<int>* visible, float cutoff) {
-    std::set<int> used;
-    if (visible) {
-        used.insert(visible->begin(), visible->end());
-    } else {
-        for (const Node& n : scene.nodes) {
-            if (n.mesh >= 0) {
-                for (const Primitive& p : scene.meshes[std::size_t(n.mesh)].primitives) {
-                    used.insert(p.material);
-                }
-            }
-        }
-    }
     Reflective r;
-    for (int index : used) {
+    for (int index : usedMaterials(scene, visible)) {
         if (index < 0 || std::size_t(index) >= scene.materials.size()) {
             continue; // the default material is fully rough
         }
@@ -46,6 +51,30 @@ Reflective reflectiveMaterials(const Scene& scene, const std::vector<int>* visib
                 m.reflective ? "marked reflective in extras"
                              : ("roughness " + std::to_string(m.roughness).substr(0, 4)).c_str());
             r.names += buf;
+        }
+    }
+    return r;
+}
+
+// The transmissive materials among them, named for the reason line as the reflective ones are.
+Reflective transmissiveMaterials(const Scene& scene, const std::vector<int>* visible) {
+    Reflective r;
+    for (int index : usedMaterials(scene, visible)) {
+        if (index < 0 || std::size_t(index) >= scene.materials.size() ||
+            !scene.materials[std::size_t(index)].transmission.transmits()) {
+            continue; // the default material is opaque
+        }
+        const Material& m = scene.materials[std::size_t(index)];
+        if (++r.count <= 3) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "%s'%s' (transmission %.2f, ",
+                          r.names.empty() ? "" : ", ", m.name.c_str(),
+                          double(m.transmission.factor));
+            r.names += buf +
+                       (m.transmission.thickness > 0.0f
+                            ? "thickness " + formatSettingNumber(double(m.transmission.thickness))
+                            : std::string("thin-walled")) +
+                       ")";
         }
     }
     return r;
@@ -66,6 +95,9 @@ private:
 } // namespace
 
 bool materialReflects(const Material& m, float roughnessCutoff) {
+    if (m.transmission.transmits()) {
+        return false;
+    }
     if (m.reflective) {
         return *m.reflective;
     }
@@ -119,6 +151,22 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                     " vertices): moved once for every pass that draws them");
     }
     add.add("forward", true, "draws the scene into HDR colour and depth");
+    const Reflective glass = transmissiveMaterials(scene, view.visibleMaterials);
+    plan.transmission = glass.count > 0;
+    if (glass.count == 0) {
+        const std::string none = std::string("no ") + (view.visibleMaterials ? "visible" : "used") +
+                                 " material is transmissive";
+        add.add("transmission-copy", false, none);
+        add.add("transmission", false, none);
+    } else {
+        const std::string which = std::to_string(glass.count) + " " +
+                                  (view.visibleMaterials ? "visible" : "used") +
+                                  " transmissive material" + (glass.count > 1 ? "s" : "") + ": " +
+                                  glass.names + (glass.count > 3 ? ", ..." : "");
+        add.add("transmission-copy", true,
+                which + "; the opaque scene's colour copied with mips for them to refract");
+        add.add("transmission", true, which + "; drawn over the copy, then the blended draws");
+    }
     if (plan.samples > 1) {
         std::string lowered = plan.samples < asked ? " (render.msaa=" + std::to_string(asked) +
                                                          " asked; this GPU allows " +

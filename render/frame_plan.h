@@ -5,6 +5,9 @@
 //   deform             the scene has skinned or morphed draws: their vertices moved once for
 //                      every pass that draws them
 //   forward            always: draws the scene
+//   transmission-copy  a visible transmissive material (KHR_materials_transmission): the opaque
+//                      scene's colour copied into a mip chain for the refraction to read
+//   transmission       the same: the transmissive draws (then the blended ones) over the copy
 //   msaa-resolve       render.msaa > 1
 //   forward-planar     SSR runs with ssr.method=planar or ssr.debug=difference: the scene mirrored
 //   hiz-build          SSR runs with ssr.method=hiz: the closest-depth pyramid
@@ -33,7 +36,8 @@ struct PassDecision {
 
 struct FramePlan {
     int samples = 1;
-    bool ssr = false; // the SSR passes run (ssr-composite and what feeds it)
+    bool ssr = false;          // the SSR passes run (ssr-composite and what feeds it)
+    bool transmission = false; // transmission-copy and transmission run
     bool overlay = false;
     bool overlayOcclusion = false;
     std::vector<PassDecision> decisions; // every pass the renderer knows, in order
@@ -41,7 +45,8 @@ struct FramePlan {
     std::string reason(const std::string& pass) const;
 };
 
-// A material reflects when extras force it, else when its roughness factor is under the cut-off.
+// A material reflects when extras force it, else when its roughness factor is under the cut-off;
+// a transmissive one never does (its pixels show the refraction, drawn after the copy).
 bool materialReflects(const Material& material, float roughnessCutoff);
 
 // What the plan knows of the view; without one (`cliphud info`) every used material counts.

@@ -44,6 +44,14 @@ Renderer::Renderer() {
 Renderer::Lit Renderer::addScene(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
                                  const CullResult& cull) {
     ForwardOutputs fwd = mForward.add(graph, ff, cull, mPlan.reason("forward"));
+    if (mPlan.runs("transmission-copy")) {
+        if (!mTransmissionCopy) {
+            mTransmissionCopy = std::make_unique<TransmissionCopyPass>();
+        }
+        const ResourceId copy =
+            mTransmissionCopy->add(graph, fwd.colour, mPlan.reason("transmission-copy"));
+        mForward.addTransmission(graph, ff, cull, fwd, copy, mPlan.reason("transmission"));
+    }
     Lit lit{fwd.colour, fwd.depth, fwd.normalRoughness};
     if (mPlan.runs("msaa-resolve")) {
         ResolvedTargets r =
@@ -136,6 +144,7 @@ void Renderer::render(const FrameInput& in) {
     ff.samples = mPlan.samples;
     ff.culling = culling;
     ff.writeNormals = mPlan.ssr;
+    ff.transmission = mPlan.runs("transmission");
     ff.roughnessCutoff = options.ssr.roughnessCutoff;
     ff.pointSize = std::max(1.0f, options.render.pointSize * float(target.height) / 720.0f);
     if (mPlan.runs("deform")) {

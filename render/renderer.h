@@ -15,6 +15,7 @@
 #include "render/passes/occlusion_pass.h"
 #include "render/passes/screen_passes.h"
 #include "render/passes/ssr_pass.h"
+#include "render/passes/transmission_copy_pass.h"
 #include "render/render_target.h"
 #include "render/scene/gpu_scene.h"
 #include "render/options.h"
@@ -78,6 +79,7 @@ private:
                      bool timing);
 
     std::unique_ptr<DeformPass> mDeform; // made on the first frame that plans it
+    std::unique_ptr<TransmissionCopyPass> mTransmissionCopy; // likewise
     ForwardPass mForward;
     MsaaResolvePass mResolve;
     OcclusionPass mOcclusion;

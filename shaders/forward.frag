@@ -1,7 +1,7 @@
 #version 450 core
 // Forward pass: glTF metallic-roughness (GGX, height-correlated Smith, Schlick) with all five
-// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and a
-// sky/ground hemisphere. Writes linear HDR radiance, and for the screen-space passes the
+// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual), a
+// sky/ground hemisphere and transmission (transmission.glsl). Writes linear HDR radiance, and for the screen-space passes the
 // view-space normal (octahedral), the roughness (2.0 marks a pixel that must not reflect) and
 // the weight of its environment specular.
 in vec3 vWorldPos;
@@ -64,6 +64,8 @@ vec4 sampleSlot(int slot, vec4 fallback) {
     return uHasTexture[slot] ? texture(uTextures[slot], texUv(slot)) : fallback;
 }
 
+#include "transmission.glsl"
+
 vec3 shadingNormal() {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) {
@@ -108,7 +110,8 @@ void main() {
     float alpha = roughness * roughness;
     float dielectricF0 = pow((uIor - 1.0) / (uIor + 1.0), 2.0);
     vec3 f0 = mix(vec3(dielectricF0), base.rgb, metallic);
-    vec3 diffuseColour = (1.0 - metallic) * base.rgb;
+    float transmission = transmissionFactor(); // what of the diffuse is let through instead
+    vec3 diffuseColour = (1.0 - metallic) * (1.0 - transmission) * base.rgb;
 
     vec3 direct = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
@@ -154,6 +157,11 @@ void main() {
                    (deferred ? vec3(0.0) : specularWeight * environmentSpecular(reflected, roughness));
 
     oColour = vec4(direct + ambient + emissive, outAlpha);
+    if (transmission > 0.0) {
+        oColour = transmissionOutput(oColour.rgb, outAlpha, transmission * (1.0 - metallic), n, v,
+                                     roughness, base.rgb,
+                                     environmentSpecularWeight(f0, nDotV, roughness));
+    }
     // View-space normal, octahedral-encoded (Cigolle et al. 2014) to leave room for the weight.
     vec3 vn = normalize(mat3(uView) * n);
     vn /= abs(vn.x) + abs(vn.y) + abs(vn.z);

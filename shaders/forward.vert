@@ -32,6 +32,8 @@ out vec4 vTangent;
 out vec2 vUv0;
 out vec2 vUv1;
 out vec4 vColour;
+// The model matrix's scale on each axis: KHR_materials_volume's thickness is in mesh units.
+out vec3 vModelScale;
 
 void main() {
     mat4 model = uModel;
@@ -48,6 +50,7 @@ void main() {
     vUv0 = aUv0;
     vUv1 = aUv1;
     vColour = aColour;
+    vModelScale = vec3(length(model[0].xyz), length(model[1].xyz), length(model[2].xyz));
     gl_ClipDistance[0] = dot(vec4(world.xyz, 1.0), uClipPlane);
     gl_Position = uViewProj * world;
 }

@@ -10,7 +10,15 @@
 #define FORWARD_SLOT_NORMAL 2
 #define FORWARD_SLOT_OCCLUSION 3
 #define FORWARD_SLOT_EMISSIVE 4 // sRGB
-#define FORWARD_SLOTS 5
+
+// KHR_materials_transmission's factor (R) and KHR_materials_volume's thickness (G).
+#define FORWARD_SLOT_TRANSMISSION 5
+#define FORWARD_SLOT_THICKNESS 6
+#define FORWARD_SLOTS 7
+
+// The transmission stage's copy of the opaque scene colour (mipmapped), on the unit after the
+// slots.
+#define FORWARD_UNIT_SCENE_COLOUR FORWARD_SLOTS
 
 // Storage buffer binding of the EXT_mesh_gpu_instancing instances (GpuInstance, gpu_scene.h)
 // that forward.vert reads at uFirstInstance + gl_InstanceID.

@@ -32,4 +32,8 @@
 #define OCCLUSION_PROBES 0
 #define OCCLUSION_RESULTS 1
 
+// transmission-copy (transmission_copy.comp): the colour or the level below, the level written.
+#define TRANSMISSION_COPY_IN 0
+#define TRANSMISSION_COPY_OUT 0
+
 #endif

@@ -12,11 +12,34 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
 namespace cliphud {
 namespace {
+
+// ", transmission 1.00 (thickness 0.5, ior 1.50, attenuation to (0.90 0.50 0.20) in 0.8)" for a
+// transmissive material (KHR_materials_transmission, _volume), empty for others.
+std::string transmissionNote(const Material& m) {
+    const Transmission& t = m.transmission;
+    if (!t.transmits()) {
+        return {};
+    }
+    char buf[200];
+    const std::string volume = t.thickness > 0.0f
+                                   ? "thickness " + formatSettingNumber(double(t.thickness))
+                                   : "thin-walled";
+    int n = std::snprintf(buf, sizeof buf, ", transmission %.2f (%s, ior %.2f", double(t.factor),
+                          volume.c_str(), double(m.ior));
+    if (std::isfinite(t.attenuationDistance) && n > 0 && std::size_t(n) < sizeof buf) {
+        n += std::snprintf(buf + n, sizeof buf - std::size_t(n),
+                           ", attenuation to (%.2f %.2f %.2f) in %g", double(t.attenuationColour.r),
+                           double(t.attenuationColour.g), double(t.attenuationColour.b),
+                           double(t.attenuationDistance));
+    }
+    return std::string(buf) + ")";
+}
 
 // The skins (joints, nodes skinned) and morph targets (targets per mesh, what they move).
 void printSkinsAndMorphs(const Scene& scene) {
@@ -169,9 +192,10 @@ int runInfo(const std::vector<std::string>& args) {
     std::printf("compression: %s\n", compression.empty() ? "none" : compression.c_str());
     std::printf("materials: %zu\n", scene.materials.size());
     for (const Material& m : scene.materials) {
-        std::printf("  %-16s base (%.2f %.2f %.2f %.2f) metallic %.2f roughness %.2f\n",
+        std::printf("  %-16s base (%.2f %.2f %.2f %.2f) metallic %.2f roughness %.2f%s\n",
                     m.name.empty() ? "(unnamed)" : m.name.c_str(), m.baseColor.r, m.baseColor.g,
-                    m.baseColor.b, m.baseColor.a, m.metallic, m.roughness);
+                    m.baseColor.b, m.baseColor.a, m.metallic, m.roughness,
+                    transmissionNote(m).c_str());
     }
     std::printf("cameras: %zu\n", scene.cameras.size());
     for (const CameraInfo& c : scene.cameras) {

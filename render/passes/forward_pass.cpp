@@ -126,6 +126,7 @@ void endPass(bool withNormals) {
         glBindTextureUnit(slot, 0);
         glBindSampler(slot, 0);
     }
+    glBindTextureUnit(FORWARD_UNIT_SCENE_COLOUR, 0);
     glBindVertexArray(0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, 0);
     glPointSize(1.0f);
@@ -174,6 +175,7 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     p.set("uSkyZenith", scene.skyZenith);
     p.set("uSkyHorizon", scene.skyHorizon);
     p.set("uDeferReflections", withNormals ? 1 : 0);
+    p.set("uHasSceneColour", 0); // the transmission stage sets it after binding the copy
     setLights(p, scene);
 }
 
@@ -182,18 +184,23 @@ const Material& materialOf(const Scene& scene, const GpuDraw& d) {
     return d.material >= 0 ? scene.materials[std::size_t(d.material)] : fallback;
 }
 
+// Opaque and masked draws first, then (in a frame with the scene colour's copy) transmissive
+// ones, then blended ones.
+enum class DrawStage { Opaque, Transmissive, Blended };
+
 struct DrawItem {
     int draw;
     float distance;
-    bool blend;
+    DrawStage stage;
 };
 
-// Opaque and masked first (sorted front to back for early depth rejection), blended last (back
-// to front, so each blends over what is behind it).
+// Opaque and masked first (sorted front to back for early depth rejection), the others back to
+// front (so each blends over, or refracts, what is behind it). Without the copy (`withCopy`
+// false) transmissive draws are blended ones.
 // Orthographic: by depth along the view instead of distance, since every ray is parallel (a
 // near object off to the side can be further from the eye than a far one straight ahead).
 std::vector<DrawItem> sortedItems(const Scene& scene, const GpuScene& gpu, const CullResult& cull,
-                                  const FrameView& v) {
+                                  const FrameView& v, bool withCopy) {
     std::vector<DrawItem> items;
     for (int i : cull.visibleDraws) {
         const GpuDraw& d = gpu.draws()[std::size_t(i)];
@@ -206,24 +213,45 @@ std::vector<DrawItem> sortedItems(const Scene& scene, const GpuScene& gpu, const
                 : glm::vec3(scene.nodes[std::size_t(d.node)].world[3]);
         const float distance =
             v.orthographic ? glm::dot(v.eye - centre, v.towardEye) : glm::distance(centre, v.eye);
-        items.push_back({i, distance, m.alphaMode == AlphaMode::Blend});
+        const DrawStage stage = m.alphaMode == AlphaMode::Blend ? DrawStage::Blended
+                                : !m.transmission.transmits()   ? DrawStage::Opaque
+                                : withCopy                      ? DrawStage::Transmissive
+                                                                : DrawStage::Blended;
+        items.push_back({i, distance, stage});
     }
     std::stable_sort(items.begin(), items.end(), [](const DrawItem& a, const DrawItem& b) {
-        if (a.blend != b.blend) {
-            return !a.blend;
+        if (a.stage != b.stage) {
+            return a.stage < b.stage;
         }
-        return a.blend ? a.distance > b.distance : a.distance < b.distance;
+        return a.stage != DrawStage::Opaque ? a.distance > b.distance : a.distance < b.distance;
     });
     return items;
 }
 
+// The first item of `stage` or a later one.
+std::vector<DrawItem>::const_iterator firstOf(const std::vector<DrawItem>& items, DrawStage stage) {
+    return std::find_if(items.begin(), items.end(),
+                        [stage](const DrawItem& item) { return item.stage >= stage; });
+}
+
 constexpr const char* kHas[FORWARD_SLOTS] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
-                                             "uHasTexture[3]", "uHasTexture[4]"};
+                                             "uHasTexture[3]", "uHasTexture[4]", "uHasTexture[5]",
+                                             "uHasTexture[6]"};
 constexpr const char* kCoord[FORWARD_SLOTS] = {"uTexCoord[0]", "uTexCoord[1]", "uTexCoord[2]",
-                                               "uTexCoord[3]", "uTexCoord[4]"};
-constexpr const char* kXform[FORWARD_SLOTS] = {"uTexTransform[0]", "uTexTransform[1]",
-                                               "uTexTransform[2]", "uTexTransform[3]",
-                                               "uTexTransform[4]"};
+                                               "uTexCoord[3]", "uTexCoord[4]", "uTexCoord[5]",
+                                               "uTexCoord[6]"};
+constexpr const char* kXform[FORWARD_SLOTS] = {
+    "uTexTransform[0]", "uTexTransform[1]", "uTexTransform[2]", "uTexTransform[3]",
+    "uTexTransform[4]", "uTexTransform[5]", "uTexTransform[6]"};
+
+// KHR_materials_transmission and KHR_materials_volume (transmission.glsl).
+void setTransmissionUniforms(const gl::Program& p, const Transmission& t) {
+    p.set("uTransmission", t.factor);
+    p.set("uThickness", t.thickness);
+    p.set("uAttenuationDistance",
+          std::isfinite(t.attenuationDistance) ? t.attenuationDistance : 0.0f);
+    p.set("uAttenuationColour", t.attenuationColour);
+}
 
 void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
                          const GpuPrimitive& prim, const glm::mat4& model, float roughnessCutoff) {
@@ -241,12 +269,15 @@ void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
     p.set("uReflective", materialReflects(m, roughnessCutoff) ? 1.0f : 0.0f);
     p.set("uHasTangents", prim.hasTangents ? 1 : 0);
     p.set("uUnlit", prim.unlit ? 1 : 0);
+    setTransmissionUniforms(p, m.transmission);
     const TextureRef* refs[FORWARD_SLOTS] = {};
     refs[FORWARD_SLOT_BASE_COLOUR] = &m.baseColorTexture;
     refs[FORWARD_SLOT_METALLIC_ROUGHNESS] = &m.metallicRoughnessTexture;
     refs[FORWARD_SLOT_NORMAL] = &m.normalTexture;
     refs[FORWARD_SLOT_OCCLUSION] = &m.occlusionTexture;
     refs[FORWARD_SLOT_EMISSIVE] = &m.emissiveTexture;
+    refs[FORWARD_SLOT_TRANSMISSION] = &m.transmission.texture;
+    refs[FORWARD_SLOT_THICKNESS] = &m.transmission.thicknessTexture;
     for (int slot = 0; slot < FORWARD_SLOTS; ++slot) {
         const TextureRef& t = *refs[slot];
         bool srgb = slot == FORWARD_SLOT_BASE_COLOUR || slot == FORWARD_SLOT_EMISSIVE;
@@ -274,12 +305,15 @@ void drawInstances(const GpuPrimitive& prim, bool flipped, int instances) {
     }
 }
 
-// Draws [first, last) with the material program, in order; the blend state is the caller's.
+// Draws [first, last) with the material program, in order; whether they blend is the caller's.
+// A transmissive draw among blended ones without the copy blends premultiplied
+// (transmission.glsl's fallback).
 void drawItems(const gl::Program& p, const ForwardFrame& f,
                std::vector<DrawItem>::const_iterator first,
                std::vector<DrawItem>::const_iterator last) {
     const Scene& scene = *f.scene;
     GpuScene& gpu = *f.gpu;
+    bool premultiplied = false;
     for (auto item = first; item != last; ++item) {
         const GpuDraw& d = gpu.draws()[std::size_t(item->draw)];
         const GpuPrimitive& prim = gpu.primitives()[std::size_t(d.primitive)];
@@ -287,6 +321,13 @@ void drawItems(const gl::Program& p, const ForwardFrame& f,
             continue;
         }
         const Material& m = materialOf(scene, d);
+        const bool fallback = m.transmission.transmits() && item->stage == DrawStage::Blended &&
+                              !(f.transmission && !f.mirrored);
+        if (fallback != premultiplied) {
+            premultiplied = fallback;
+            glBlendFuncSeparate(fallback ? GL_ONE : GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                GL_ONE_MINUS_SRC_ALPHA);
+        }
         // Skinned vertices come out of the deform pass in world space already.
         static const glm::mat4 kIdentity(1.0f);
         const glm::mat4& world = d.worldSpace ? kIdentity : scene.nodes[std::size_t(d.node)].world;
@@ -314,6 +355,9 @@ void drawItems(const gl::Program& p, const ForwardFrame& f,
         }
     }
     glFrontFace(f.mirrored ? GL_CW : GL_CCW); // the pass's own, as beginPass set it
+    if (premultiplied) {
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    }
 }
 
 } // namespace
@@ -411,14 +455,59 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
 void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint framebuffer,
                        bool withNormals) {
     const FrameView v = frameView(f);
+    const bool withCopy = f.transmission && !f.mirrored;
     beginPass(f, framebuffer);
     setFrameUniforms(mMaterial, f, v, withNormals);
-    const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v);
+    const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v, withCopy);
     // The sky fills what the opaque draws left, before the blended draws can cover it.
-    const auto firstBlended =
-        std::find_if(items.begin(), items.end(), [](const DrawItem& item) { return item.blend; });
-    drawItems(mMaterial, f, items.begin(), firstBlended);
+    const auto firstOther = firstOf(items, DrawStage::Transmissive);
+    drawItems(mMaterial, f, items.begin(), firstOther);
     drawSky(mSky, mMaterial, mEmptyVao.get(), *f.scene, v, withNormals);
+    // With the copy, the rest waits for the transmission stage; without, it is all blended.
+    if (!withCopy && firstOther != items.end()) {
+        beginBlending(withNormals);
+        drawItems(mMaterial, f, firstOther, items.end());
+    }
+    endPass(withNormals);
+}
+
+void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
+                                  const CullResult& cull, const ForwardOutputs& targets,
+                                  ResourceId sceneColour, const std::string& reason) {
+    graph.addPass("transmission", reason, [&](PassBuilder& b) {
+        b.read(sceneColour);
+        b.write(targets.colour);
+        b.write(targets.depth);
+        if (targets.normalRoughness >= 0) {
+            b.write(targets.normalRoughness);
+        }
+        const ForwardOutputs ids = targets;
+        const ForwardFrame f = frame;
+        const CullResult* c = &cull;
+        return [this, ids, f, c, sceneColour](PassContext& ctx) {
+            std::vector<ResourceId> colours{ids.colour};
+            if (ids.normalRoughness >= 0) {
+                colours.push_back(ids.normalRoughness);
+            }
+            drawTransmission(f, *c, ctx.framebuffer(colours, ids.depth), ids.normalRoughness >= 0,
+                             ctx.texture(sceneColour));
+        };
+    });
+}
+
+void ForwardPass::drawTransmission(const ForwardFrame& f, const CullResult& cull,
+                                   GLuint framebuffer, bool withNormals, GLuint sceneColour) {
+    const FrameView v = frameView(f);
+    beginPass(f, framebuffer);
+    setFrameUniforms(mMaterial, f, v, withNormals);
+    mMaterial.set("uHasSceneColour", 1);
+    glBindTextureUnit(FORWARD_UNIT_SCENE_COLOUR, sceneColour);
+    const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v, true);
+    // Transmissive draws write depth (a double-sided glass keeps its nearest face) and, with
+    // roughness 2, mark their pixels as not reflecting; blended ones after them, over both.
+    const auto first = firstOf(items, DrawStage::Transmissive);
+    const auto firstBlended = firstOf(items, DrawStage::Blended);
+    drawItems(mMaterial, f, first, firstBlended);
     if (firstBlended != items.end()) {
         beginBlending(withNormals);
         drawItems(mMaterial, f, firstBlended, items.end());

@@ -2,6 +2,10 @@
 // The forward pass: opaque and alpha-masked draws front to back, the sky where nothing was
 // drawn, then alpha-blended draws back to front, into HDR colour + depth (+ view-space
 // normal/roughness when a screen-space pass will read it), multisampled when MSAA is on.
+// With transmission (a visible KHR_materials_transmission material), the forward pass stops
+// after the sky; the transmission stage (addTransmission) draws the transmissive primitives
+// back to front into the same targets, refracting the copy of the opaque colour, then the
+// blended ones. Without the copy (the mirrored pass), transmissive primitives are blended.
 // Nodes outside the view frustum are skipped when culling is on. Triangles, lines and points;
 // an EXT_mesh_gpu_instancing node is one instanced draw per primitive (two when some of its
 // instances are mirrored).
@@ -35,6 +39,8 @@ struct ForwardFrame {
     // Planar reflection: the scene mirrored about y = mirrorHeight, clipped below the plane.
     bool mirrored = false;
     float mirrorHeight = 0.0f;
+    // The transmission stage runs: transmissive and blended draws are left to it.
+    bool transmission = false;
 };
 
 struct CullResult {
@@ -65,10 +71,17 @@ public:
     ForwardPass();
     ForwardOutputs add(FrameGraph& graph, const ForwardFrame& frame, const CullResult& cull,
                        const std::string& reason, const std::string& passName = "forward");
+    // The transmission stage ("transmission"): into `targets` (add's, frame.transmission on),
+    // reading `sceneColour`, the copy of their colour (TransmissionCopyPass).
+    void addTransmission(FrameGraph& graph, const ForwardFrame& frame, const CullResult& cull,
+                         const ForwardOutputs& targets, ResourceId sceneColour,
+                         const std::string& reason);
 
 private:
     void draw(const ForwardFrame& frame, const CullResult& cull, GLuint framebuffer,
               bool withNormals);
+    void drawTransmission(const ForwardFrame& frame, const CullResult& cull, GLuint framebuffer,
+                          bool withNormals, GLuint sceneColour);
     gl::Program mMaterial;
     gl::Program mSky;
     gl::VertexArrayHandle mEmptyVao;

@@ -122,7 +122,8 @@ void checkExtensions(gltf::ImportContext& ctx, const tinygltf::Model& model) {
     static const char* const kSupported[] = {
         "KHR_lights_punctual",        "KHR_texture_transform",   "KHR_materials_emissive_strength",
         "KHR_materials_ior",          "EXT_mesh_gpu_instancing", "KHR_materials_variants",
-        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization"};
+        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization",
+        "KHR_materials_transmission", "KHR_materials_volume"};
     auto supported = [](const std::string& name) {
         for (const char* s : kSupported) {
             if (name == s) {

@@ -1,6 +1,7 @@
 #include "render/scene/gltf_material.h"
 
 #include "render/scene/gltf_extras.h"
+#include "render/scene/gltf_transmission.h"
 
 #include <algorithm>
 #include <array>
@@ -212,6 +213,7 @@ Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::s
     mat.alphaCutoff = float(m.alphaCutoff);
     mat.doubleSided = m.doubleSided;
     mat.reflective = readMaterialReflective(ctx, m.extras_json_string, where);
+    mat.transmission = importTransmission(ctx, model, m, where);
     return mat;
 }
 
@@ -219,18 +221,65 @@ bool oneOf(int value, std::initializer_list<int> allowed) {
     return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
 }
 
-// The textures of a material, for the sweeps that visit each.
-constexpr std::array<TextureRef Material::*, 5> kTextureMembers = {
-    &Material::baseColorTexture, &Material::metallicRoughnessTexture, &Material::normalTexture,
-    &Material::occlusionTexture, &Material::emissiveTexture};
+// The textures of a material (const or not), for the sweeps that visit each.
+template <typename M> auto materialTextures(M& m) {
+    return std::array<decltype(&m.baseColorTexture), 7>{&m.baseColorTexture,
+                                                        &m.metallicRoughnessTexture,
+                                                        &m.normalTexture,
+                                                        &m.occlusionTexture,
+                                                        &m.emissiveTexture,
+                                                        &m.transmission.texture,
+                                                        &m.transmission.thicknessTexture};
+}
 
 } // namespace
+
+bool extensionNumber(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                     const std::string& where, double& out) {
+    return numberMember(ctx, object, key, where, out);
+}
+
+float extensionFactor(ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                      const std::string& where, float otherwise) {
+    double value = otherwise;
+    return numberMember(ctx, object, key, where, value) ? clampedFactor(ctx, value, where, key)
+                                                        : otherwise;
+}
+
+TextureRef extensionTexture(ImportContext& ctx, const tinygltf::Model& model,
+                            const tinygltf::Value& object, const char* key,
+                            const std::string& where) {
+    if (!object.Has(key)) {
+        return {};
+    }
+    const tinygltf::Value& info = object.Get(key);
+    const std::string what = where + " " + key;
+    double index = -1.0;
+    if (!info.IsObject() || !numberMember(ctx, info, "index", what, index) || index < 0.0 ||
+        index != std::floor(index)) {
+        ctx.fail(what + " must be an object with a texture index");
+    }
+    double texCoord = 0.0;
+    if (numberMember(ctx, info, "texCoord", what, texCoord) &&
+        (texCoord < 0.0 || texCoord != std::floor(texCoord))) {
+        ctx.fail(what + " texCoord must be a non-negative integer");
+    }
+    tinygltf::ExtensionMap extensions;
+    if (info.Has("extensions") && info.Get("extensions").IsObject()) {
+        const tinygltf::Value& e = info.Get("extensions");
+        for (const std::string& name : e.Keys()) {
+            extensions[name] = e.Get(name);
+        }
+    }
+    return textureRef(ctx, model, int(std::min(index, 1e9)), int(std::min(texCoord, 1e6)),
+                      extensions, what);
+}
 
 std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t imageCount) {
     std::vector<bool> used(imageCount, false);
     for (const Material& m : materials) {
-        for (TextureRef Material::*t : kTextureMembers) {
-            int image = (m.*t).image;
+        for (const TextureRef* t : materialTextures(m)) {
+            int image = t->image;
             if (image >= 0 && std::size_t(image) < imageCount) {
                 used[std::size_t(image)] = true;
             }
@@ -242,11 +291,11 @@ std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t
 void dropTexturesWithoutPixels(std::vector<Material>& materials,
                                const std::vector<ImageData>& images) {
     for (Material& m : materials) {
-        for (TextureRef Material::*t : kTextureMembers) {
-            int image = (m.*t).image;
+        for (TextureRef* t : materialTextures(m)) {
+            int image = t->image;
             if (image >= 0 &&
                 (std::size_t(image) >= images.size() || images[std::size_t(image)].rgba.empty())) {
-                m.*t = TextureRef{};
+                *t = TextureRef{};
             }
         }
     }

@@ -27,6 +27,17 @@ std::vector<SamplerInfo> importSamplers(const ImportContext& ctx, const tinygltf
 
 std::vector<Material> importMaterials(ImportContext& ctx, const tinygltf::Model& model);
 
+// Members of a material extension's object, for the extensions' own decoders: a finite
+// number (false when absent); a factor glTF bounds to [0, 1] (clamped with a warning,
+// `otherwise` when absent); a textureInfo {index, texCoord, extensions} (none when absent).
+bool extensionNumber(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                     const std::string& where, double& out);
+float extensionFactor(ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                      const std::string& where, float otherwise);
+TextureRef extensionTexture(ImportContext& ctx, const tinygltf::Model& model,
+                            const tinygltf::Value& object, const char* key,
+                            const std::string& where);
+
 // Which images some material's texture reads (so only those are decoded).
 std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t imageCount);
 

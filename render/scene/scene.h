@@ -15,6 +15,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -145,6 +146,20 @@ struct TextureRef {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
+// KHR_materials_transmission with KHR_materials_volume: light let through the surface (glass),
+// refracted through a volume `thickness` deep (mesh units, along the normal; 0: thin-walled, no
+// offset) and absorbed on the way (Beer-Lambert: attenuationColour is what is left after
+// attenuationDistance, world units).
+struct Transmission {
+    float factor = 0.0f; // 0: opaque; the share of the dielectric's diffuse it replaces
+    TextureRef texture;  // R times factor
+    float thickness = 0.0f;
+    TextureRef thicknessTexture; // G times thickness
+    float attenuationDistance = std::numeric_limits<float>::infinity();
+    glm::vec3 attenuationColour{1.0f};
+    bool transmits() const { return factor > 0.0f; }
+};
+
 // glTF metallic-roughness material, with the extensions we read.
 struct Material {
     std::string name;
@@ -167,6 +182,7 @@ struct Material {
     // From extras {"cliphud": {"reflective": true|false}}: forces screen-space reflections on
     // or off for this material regardless of its roughness. Empty: decided by roughness.
     std::optional<bool> reflective;
+    Transmission transmission;
 };
 
 struct CameraInfo {

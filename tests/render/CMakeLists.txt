@@ -28,6 +28,9 @@ add_executable(test_render
     points_lines_test.cpp
     renderer_test.cpp
     settings_test.cpp
+    transmission_golden_test.cpp
+    transmission_import_test.cpp
+    transmission_test.cpp
     ssr_stability_test.cpp
     ssr_trace_test.cpp
     vertex_colour_test.cpp

@@ -51,7 +51,7 @@ TEST(FramePlan, MatteSceneRunsNoSsr) {
     EXPECT_FALSE(plan.ssr);
     EXPECT_NE(plan.reason("ssr-composite").find("no used material is reflective"),
               std::string::npos);
-    EXPECT_EQ(plan.decisions.size(), 13u) << "every pass is named, running or not";
+    EXPECT_EQ(plan.decisions.size(), 15u) << "every pass is named, running or not";
 }
 
 TEST(FramePlan, WetSceneRunsSsrAndSaysWhy) {
