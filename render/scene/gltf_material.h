@@ -5,7 +5,8 @@
 // and Scene::samplers (glTF image i is Scene image i, sampler j is Scene sampler j), with their
 // texCoord set and KHR_texture_transform (offset, rotation, scale, and the texCoord override).
 // KHR_materials_emissive_strength, alpha modes, double-sidedness and our extras
-// {"cliphud": {"reflective": bool}} are read too. Factors must be finite; those that glTF
+// {"cliphud": {"reflective": bool}} are read too; KHR_materials_transmission and _volume by
+// gltf_transmission.h, with the extension helpers below. Factors must be finite; those that glTF
 // bounds to [0, 1] are clamped there with a warning. Only TEXCOORD_0 and TEXCOORD_1 exist in
 // Vertex, so a texture on any other set is an error.
 //

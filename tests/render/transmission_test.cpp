@@ -340,16 +340,39 @@ TEST_F(TransmissionRender, WorksWithMsaa) {
     EXPECT_LT(f.centre().g, 0.1f * f.centre().r);
 }
 
-TEST_F(TransmissionRender, TheGraphRunsThePlannedPassesWithGlassAndReflections) {
-    // A wet floor below the glass: SSR and transmission in one frame, the mirrored planar pass
-    // (which draws the glass blended, having no copy) and MSAA among the cases.
-    Scene s;
-    addBackdrop(s, kRed, kGreen);
+// A wet floor at y = -1 below the glass: SSR calls for it.
+void addWetFloor(Scene& s) {
     Material wet = emissive("wet floor", glm::vec3(0.0f));
     wet.baseColor = glm::vec4(0.3f, 0.3f, 0.3f, 1.0f);
     wet.roughness = 0.05f;
     addQuad(s, wet, {0.0f, -1.0f, 0.0f}, {4.0f, 4.0f, 1.0f},
             glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+}
+
+TEST_F(TransmissionRender, MirroredPassBlendsGlassOverWhatIsBehind) {
+    // The planar reflection has no copy to refract: its glass is blended over the mirrored red
+    // wall, which shows through it; an opaque pane there shows itself.
+    Scene s;
+    addBackdrop(s, kRed, kRed);
+    addWetFloor(s);
+    addQuad(s, glass(), {0, 0, 0}, {1, 1, 1});
+    Settings planar;
+    planar.set("ssr.method", "planar");
+    // (0, -0.8, 0) on the pane, mirrored to (0, -1.2, 0): row 10 of 64 seen from (0, 0, 3).
+    const glm::vec4 through = render(s, planar, "planar hdr colour").at(kSize / 2, 10);
+    EXPECT_GT(through.r, 0.5f * kRed.r) << through.r;
+    EXPECT_LT(through.g, 0.2f * through.r);
+    s.materials.back().transmission.factor = 0.0f;
+    const glm::vec4 opaque = render(s, planar, "planar hdr colour").at(kSize / 2, 10);
+    EXPECT_LT(opaque.r, 1.5f * opaque.g) << opaque.r << " " << opaque.g;
+}
+
+TEST_F(TransmissionRender, TheGraphRunsThePlannedPassesWithGlassAndReflections) {
+    // A wet floor below the glass: SSR and transmission in one frame, the mirrored planar pass
+    // (which draws the glass blended, having no copy) and MSAA among the cases.
+    Scene s;
+    addBackdrop(s, kRed, kGreen);
+    addWetFloor(s);
     addQuad(s, glass(0.5f), {0, 0, 0}, {1, 1, 1});
     for (const char* assignment :
          {"ssr.method=hiz", "ssr.method=planar", "render.msaa=4", "ssr.debug=difference"}) {
