@@ -1,7 +1,7 @@
 #version 450 core
 // Forward pass: glTF metallic-roughness (GGX, height-correlated Smith, Schlick) with all five
-// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual), a
-// sky/ground hemisphere and transmission (transmission.glsl). Writes linear HDR radiance, and for the screen-space passes the
+// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and a
+// sky/ground hemisphere. Writes linear HDR radiance, and for the screen-space passes the
 // view-space normal (octahedral), the roughness (2.0 marks a pixel that must not reflect) and
 // the weight of its environment specular.
 in vec3 vWorldPos;
@@ -64,6 +64,7 @@ vec4 sampleSlot(int slot, vec4 fallback) {
     return uHasTexture[slot] ? texture(uTextures[slot], texUv(slot)) : fallback;
 }
 
+// KHR_materials_transmission (glass); it samples its textures through sampleSlot.
 #include "transmission.glsl"
 
 vec3 shadingNormal() {
