@@ -20,10 +20,12 @@ add_library(cliphud_appcore STATIC
     bench/image_metrics.cpp
     bench/pareto.cpp
     cli/command_line.cpp
+    cli/environment_choice.cpp
     cli/progress_bar.cpp
     cli/scene_choice.cpp
     cli/setting_overrides.cpp
     io/file_bytes.cpp
+    io/hdr_file.cpp
     io/markers_file.cpp
     io/path_file.cpp
     io/png_file.cpp

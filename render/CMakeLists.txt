@@ -8,10 +8,16 @@ add_library(cliphud_render STATIC
     printable.cpp
     frame_plan.cpp
     frustum.cpp
+    environment/brdf_lut.cpp
+    environment/brdf_reference.cpp
+    environment/environment_lighting.cpp
+    environment/environment_prefilter.cpp
+    environment/environment_request.cpp
     renderer.cpp
     settings.cpp
     settings_table.cpp
     gl/buffer.cpp
+    gl/cube_texture.cpp
     gl/debug_output.cpp
     gl/framebuffer.cpp
     gl/program.cpp

@@ -118,6 +118,18 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                 what + " (" + std::to_string(deformed.vertices) +
                     " vertices): moved once for every pass that draws them");
     }
+    plan.environment = environmentRequest(options.env, scene, view.environmentFile);
+    const EnvironmentRequest& env = plan.environment;
+    if (!env.present()) {
+        add.add("env-prefilter", false,
+                env.noneReason + ": no environment (ambient is zero; only the scene's lights)");
+    } else if (view.environmentHeld && view.environmentHeld->sameAs(env)) {
+        add.add("env-prefilter", false, "environment " + env.name() + " unchanged");
+    } else {
+        add.add("env-prefilter", true,
+                "environment " + env.name() + " changed: " + describePrefilter(env.knobs) +
+                    " (once)");
+    }
     add.add("forward", true, "draws the scene into HDR colour and depth");
     if (plan.samples > 1) {
         std::string lowered = plan.samples < asked ? " (render.msaa=" + std::to_string(asked) +

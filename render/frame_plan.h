@@ -4,6 +4,8 @@
 // marks as running (renderer.cpp walks it), and `cliphud info` and the stats file print it.
 //   deform             the scene has skinned or morphed draws: their vertices moved once for
 //                      every pass that draws them
+//   env-prefilter      the environment (env.source, its image, the prefilter knobs) differs
+//                      from the one the renderer holds: prefiltered once, on that frame only
 //   forward            always: draws the scene
 //   msaa-resolve       render.msaa > 1
 //   forward-planar     SSR runs with ssr.method=planar or ssr.debug=difference: the scene mirrored
@@ -17,6 +19,7 @@
 //                      screen: the markers' depth test
 //   overlay            overlay.enabled and at least one tracked object
 
+#include "render/environment/environment_request.h"
 #include "render/options.h"
 #include "render/scene/scene.h"
 
@@ -36,6 +39,7 @@ struct FramePlan {
     bool ssr = false; // the SSR passes run (ssr-composite and what feeds it)
     bool overlay = false;
     bool overlayOcclusion = false;
+    EnvironmentRequest environment;      // what this frame lights with (no source: none)
     std::vector<PassDecision> decisions; // every pass the renderer knows, in order
     bool runs(const std::string& pass) const;
     std::string reason(const std::string& pass) const;
@@ -52,6 +56,10 @@ struct PlanView {
     // On-screen markers the depth test would probe; negative when unknown (no camera).
     long occlusionProbes = -1;
     int deviceMaxSamples = 8; // render.msaa above it is lowered to it
+    // The --env image (env.source=file), and the environment the renderer has prefiltered
+    // (null: none yet, as on a first frame or in `cliphud info`).
+    std::shared_ptr<const FloatImage> environmentFile;
+    const EnvironmentRequest* environmentHeld = nullptr;
 };
 
 FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& view);

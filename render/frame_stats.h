@@ -21,6 +21,8 @@ struct FrameStats {
     std::size_t transientPeakBytes = 0;
     std::size_t poolBytes = 0;    // render-target memory held after the frame
     std::size_t textureBytes = 0; // scene textures
+    // The prefiltered environment's textures (0 with env.source=none); the BRDF table apart.
+    std::size_t environmentBytes = 0;
     int drawsVisible = 0;
     int drawsCulled = 0;
     // EXT_mesh_gpu_instancing: copies the visible instanced draws drew, and the instance

@@ -1,7 +1,7 @@
 #pragma once
 // The typed value of every run-time setting: one struct per group of the settings table
-// (render.*, view.*, ssr.*, overlay.*, stats.*, scene.*), one member per row. Code reads these
-// members; only the settings room (settings.h, settings_table.cpp) knows the dotted keys. The
+// (render.*, view.*, ssr.*, env.*, overlay.*, stats.*, scene.*), one member per row. Code reads
+// these members; only the settings room (settings.h, settings_table.cpp) knows the dotted keys. The
 // defaults here are the settings' defaults, and the reasons for them sit beside them.
 
 #include "overlay/overlay_options.h"
@@ -81,6 +81,30 @@ struct SsrOptions {
     float intensity = 1.0f;
 };
 
+// Where the image-based lighting comes from (render/environment/).
+enum class EnvironmentSource {
+    Sky,  // the procedural sky of the scene (sky_radiance.glsl) without its sun disc
+    File, // the --env FILE.hdr image; without one, nothing (as none)
+    None, // no environment: no textures, no prefilter, only the scene's lights
+};
+// How the diffuse irradiance is kept: 9 spherical-harmonic coefficients or a small cubemap.
+enum class IrradianceMethod { Sh, Map };
+
+struct EnvironmentOptions {
+    EnvironmentSource source = EnvironmentSource::Sky;
+    float intensity = 1.0f; // times the environment's radiance, lighting and background alike
+    float rotation = 0.0f;  // degrees about +Y; applied at lookup, so turning it re-filters nothing
+    bool background = true; // false: a flat dark background instead of the environment
+    // Prefilter knobs. Provisional: chosen as the usual real-time sizes (a 128^2 GGX chain of
+    // 6 mips down to 4^2, 64 filtered importance samples, SH9) until `cliphud bench ibl`
+    // measures error against time and picks them.
+    int specularSamples = 64; // GGX importance samples per texel of every mip but the sharp one
+    int faceSize = 128;       // texels per side of the specular cubemap's mip 0
+    int mipCount = 6;         // specular mips (roughness = mip / (mipCount - 1)), at most
+                              // log2(faceSize) + 1
+    IrradianceMethod irradiance = IrradianceMethod::Sh;
+};
+
 struct StatsOptions {
     bool timing = false; // time every pass (costs a stall per pass)
 };
@@ -97,6 +121,7 @@ struct Options {
     RenderOptions render;
     ViewOptions view;
     SsrOptions ssr;
+    EnvironmentOptions env;
     OverlayOptions overlay;
     StatsOptions stats;
     SceneOptions scene;

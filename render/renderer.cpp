@@ -68,6 +68,8 @@ ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, con
     sf.frameIndex = mFrame;
     sf.planeHeight = reflectionPlaneHeight(*in.scene, sf.options.roughnessCutoff);
     sf.scene = in.scene;
+    sf.environment = &mEnvironment;
+    sf.env = in.options->env;
     mSsr.beginFrame(sf);
 
     SsrTargets t;
@@ -121,7 +123,12 @@ void Renderer::render(const FrameInput& in) {
     view.occlusionProbes =
         in.occlusionProbes && in.occlusionResults ? long(in.occlusionProbes->size()) : 0;
     view.deviceMaxSamples = mMaxSamples;
+    view.environmentFile = in.environmentFile;
+    view.environmentHeld = mEnvironment.held();
     mPlan = planFrame(*in.scene, options, view);
+    if (!mPlan.environment.present()) {
+        mEnvironment.release(); // env.source=none: no environment textures at all
+    }
 
     FrameGraph graph;
     ResourceId output = graph.importTarget("output", {GL_RGBA8, target.width, target.height, 1, 1},
@@ -138,11 +145,20 @@ void Renderer::render(const FrameInput& in) {
     ff.writeNormals = mPlan.ssr;
     ff.roughnessCutoff = options.ssr.roughnessCutoff;
     ff.pointSize = std::max(1.0f, options.render.pointSize * float(target.height) / 720.0f);
+    ff.environment = &mEnvironment;
+    ff.env = options.env;
     if (mPlan.runs("deform")) {
         if (!mDeform) {
             mDeform = std::make_unique<DeformPass>();
         }
         mDeform->add(graph, *in.scene, *in.gpu, mPlan.reason("deform"));
+    }
+    if (mPlan.runs("env-prefilter")) {
+        graph.addPass("env-prefilter", mPlan.reason("env-prefilter"), [&](PassBuilder& b) {
+            b.markOutput(); // its textures live outside the graph, for every later frame
+            EnvironmentRequest request = mPlan.environment;
+            return [this, request](PassContext&) { mEnvironment.update(request); };
+        });
     }
     const Lit lit = addScene(graph, in, ff, cull);
 
@@ -242,6 +258,7 @@ void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const 
     mPool.endFrame();
     mStats.poolBytes = mPool.byteSize() + mSsr.historyBytes();
     mStats.textureBytes = in.gpu->textureBytes();
+    mStats.environmentBytes = mEnvironment.byteSize();
     mStats.drawsVisible = int(cull.visibleDraws.size());
     mStats.drawsCulled = cull.culled;
     mStats.instanceBytes = in.gpu->instanceBytes();

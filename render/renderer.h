@@ -6,6 +6,7 @@
 // for its whole life.
 
 #include "render/camera.h"
+#include "render/environment/environment_lighting.h"
 #include "render/frame_plan.h"
 #include "render/frame_stats.h"
 #include "render/graph/pass_timer.h"
@@ -48,6 +49,8 @@ struct FrameInput {
     // "ssr reflection", "hdr + reflections", "planar depth"); depth formats come back with the
     // depth in r. A name the frame did not create, or a multisampled target, stays empty.
     std::map<std::string, std::vector<float>>* readback = nullptr;
+    // The --env image that env.source=file lights with; null: none loaded.
+    std::shared_ptr<const FloatImage> environmentFile;
 };
 
 // Height of the horizontal plane that planar reflections mirror about: the largest flat
@@ -61,6 +64,8 @@ public:
 
     const FrameStats& stats() const { return mStats; }
     const FramePlan& plan() const { return mPlan; }
+    // The prefiltered environment (tests and benchmarks read its textures back).
+    const EnvironmentLighting& environment() const { return mEnvironment; }
 
 private:
     // The lit frame's single-sample targets, as the passes after the forward pass read them.
@@ -78,6 +83,7 @@ private:
                      bool timing);
 
     std::unique_ptr<DeformPass> mDeform; // made on the first frame that plans it
+    EnvironmentLighting mEnvironment;
     ForwardPass mForward;
     MsaaResolvePass mResolve;
     OcclusionPass mOcclusion;

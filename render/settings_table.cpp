@@ -32,6 +32,11 @@ constexpr Words<SsrDebug> kDebugWords = {{"none", SsrDebug::None},
                                          {"confidence", SsrDebug::Confidence},
                                          {"steps", SsrDebug::Steps},
                                          {"difference", SsrDebug::Difference}};
+constexpr Words<EnvironmentSource> kEnvSourceWords = {{"sky", EnvironmentSource::Sky},
+                                                      {"file", EnvironmentSource::File},
+                                                      {"none", EnvironmentSource::None}};
+constexpr Words<IrradianceMethod> kIrradianceWords = {{"sh", IrradianceMethod::Sh},
+                                                      {"map", IrradianceMethod::Map}};
 constexpr Words<OcclusionMode> kOcclusionWords = {
     {"hide", OcclusionMode::Hide}, {"dim", OcclusionMode::Dim}, {"show", OcclusionMode::Show}};
 
@@ -122,6 +127,7 @@ std::vector<SettingSpec> makeTable() {
     using S = SsrOptions;
     using V = OverlayOptions;
     using W = ViewOptions;
+    using E = EnvironmentOptions;
     std::vector<SettingSpec> t = {
         row("render.msaa", &O::render, &R::msaa, 1, 8,
             "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory",
@@ -193,6 +199,29 @@ std::vector<SettingSpec> makeTable() {
         row("ssr.facingFade", &O::ssr, &S::facingFade, 0.0, 1.0,
             "fade for rays turning back toward the camera, which the screen cannot contain"),
         row("ssr.intensity", &O::ssr, &S::intensity, 0.0, 4.0, "strength of the reflection"),
+        // env.*: image-based lighting (render/environment/); the knobs re-filter once.
+        choice("env.source", &O::env, &E::source, kEnvSourceWords,
+               "environment light: the built-in sky (no sun disc: the sun is a light), the --env "
+               "FILE.hdr image, or none (only the scene's lights, no environment textures)"),
+        row("env.intensity", &O::env, &E::intensity, 0.0, 64.0,
+            "times the environment's light, and its background"),
+        row("env.rotation", &O::env, &E::rotation, -360.0, 360.0,
+            "degrees the environment turns about +Y (applied at lookup: no re-filter)"),
+        toggle("env.background", &E::background, &O::env,
+               "the background shows the environment (off: flat dark)"),
+        row("env.specularSamples", &O::env, &E::specularSamples, 1, 4096,
+            "GGX importance samples per texel of the specular prefilter: fewer is a faster "
+            "re-filter, noisier glossy reflections"),
+        row("env.faceSize", &O::env, &E::faceSize, 8, 1024,
+            "texels per side of the specular cubemap: sharper mirror reflections for 4x the "
+            "memory and filter time per doubling",
+            {"16", "32", "64", "128", "256", "512", "1024"}),
+        row("env.mipCount", &O::env, &E::mipCount, 1, 11,
+            "specular mips from mirror to roughness 1 (at most log2(env.faceSize) + 1): more "
+            "steps between roughnesses"),
+        choice("env.irradiance", &O::env, &E::irradiance, kIrradianceWords,
+               "diffuse light: 9 spherical-harmonic coefficients (sh) or a 32^2 irradiance "
+               "cubemap (map: keeps sharper light changes, costs a texture)"),
         toggle("overlay.enabled", &V::enabled, &O::overlay,
                "draw the HUD markers for tracked objects"),
         toggle("overlay.arrows", &V::arrows, &O::overlay,
@@ -267,6 +296,12 @@ template <> const char* settingWord(SsrSource v) {
 }
 template <> const char* settingWord(SsrDebug v) {
     return wordIn(kDebugWords, v);
+}
+template <> const char* settingWord(EnvironmentSource v) {
+    return wordIn(kEnvSourceWords, v);
+}
+template <> const char* settingWord(IrradianceMethod v) {
+    return wordIn(kIrradianceWords, v);
 }
 template <> const char* settingWord(OcclusionMode v) {
     return wordIn(kOcclusionWords, v);

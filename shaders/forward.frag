@@ -1,9 +1,9 @@
 #version 450 core
 // Forward pass: glTF metallic-roughness (GGX, height-correlated Smith, Schlick) with all five
-// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and a
-// sky/ground hemisphere. Writes linear HDR radiance, and for the screen-space passes the
-// view-space normal (octahedral), the roughness (2.0 marks a pixel that must not reflect) and
-// the weight of its environment specular.
+// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and
+// image-based lighting (environment.glsl). Writes linear HDR radiance, and for the screen-space
+// passes the view-space normal (octahedral), the roughness (2.0 marks a pixel that must not
+// reflect) and the weight of its environment specular.
 in vec3 vWorldPos;
 in vec3 vNormal;
 in vec4 vTangent;
@@ -39,7 +39,7 @@ uniform bool uHasTangents;
 // Points and lines without normals (glTF 3.9.2): base colour + emissive, no light, no reflection.
 uniform bool uUnlit;
 // SSR is on: reflective pixels leave their environment specular out of the colour and write its
-// weight instead, and the SSR composite adds the reflection (or the sky where rays miss).
+// weight instead, and the SSR composite adds the reflection (or the environment where rays miss).
 uniform bool uDeferReflections;
 
 #include "forward_interface.h"
@@ -148,9 +148,13 @@ void main() {
     }
 
     vec3 reflected = reflect(-v, n);
-    vec3 specularWeight = environmentSpecularWeight(f0, nDotV, roughness) * occlusion;
+    // Image-based lighting: what the specular lobe reflects of the environment the diffuse lobe
+    // does not get (energy conserving: white in a white environment stays white).
+    vec3 environmentReflectance = environmentSpecularWeight(f0, nDotV, roughness);
+    vec3 specularWeight = environmentReflectance * occlusion;
     bool deferred = uDeferReflections && uReflective > 0.5 && uAlphaMode != 2;
-    vec3 ambient = diffuseColour * environmentDiffuse(n) * occlusion +
+    vec3 ambient = diffuseColour * (1.0 - environmentReflectance) * environmentDiffuse(n) *
+                       occlusion +
                    (deferred ? vec3(0.0) : specularWeight * environmentSpecular(reflected, roughness));
 
     oColour = vec4(direct + ambient + emissive, outAlpha);

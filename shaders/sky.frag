@@ -1,13 +1,21 @@
 #version 450 core
-// Sky behind the scene: a horizon-to-zenith gradient with a sun disc and glow, in linear HDR.
+// The background behind the scene, in linear HDR: the environment the scene is lit with
+// (environment.glsl's rotation and intensity), sharp. The built-in sky is drawn from its own
+// function, with the sun's disc and glow on top (the sun lights the scene as a light, so its
+// disc is in the background only); an image from the environment cubemap at mip 0.
 in vec2 vNdc;
 
 uniform mat4 uInvViewProj; // inverse of projection * rotation-only view
 uniform bool uOrthographic; // parallel rays: the direction from the near to the far plane
+uniform int uBackground;    // ENV_BACKGROUND_*
 uniform vec3 uSunDirection;
 uniform vec3 uSunRadiance;
 uniform vec3 uSkyZenith;
 uniform vec3 uSkyHorizon;
+
+#include "environment.glsl"
+#include "sky_radiance.glsl"
+layout(binding = ENV_UNIT_SOURCE) uniform samplerCube uEnvSource;
 
 layout(location = 0) out vec4 oColour;
 
@@ -17,11 +25,12 @@ void main() {
     if (uOrthographic) {
         dir = normalize(far.xyz - (uInvViewProj * vec4(vNdc, -1.0, 1.0)).xyz);
     }
-    float elevation = clamp(dir.y, -1.0, 1.0);
-    float t = pow(clamp(elevation, 0.0, 1.0), 0.45);
-    vec3 sky = mix(uSkyHorizon, uSkyZenith, t);
-    sky = mix(sky, uSkyHorizon * 0.25, clamp(-elevation * 4.0, 0.0, 1.0)); // below horizon
-    float sunCos = dot(dir, -normalize(uSunDirection));
-    sky += uSunRadiance * (pow(max(sunCos, 0.0), 2000.0) * 20.0 + pow(max(sunCos, 0.0), 24.0) * 0.12);
-    oColour = vec4(sky, 1.0);
+    vec3 colour;
+    if (uBackground == ENV_BACKGROUND_SKY) {
+        colour = skyRadiance(dir, uSkyZenith, uSkyHorizon) * uEnvIntensity +
+                 skySun(dir, uSunDirection, uSunRadiance);
+    } else {
+        colour = textureLod(uEnvSource, uEnvRotation * dir, 0.0).rgb * uEnvIntensity;
+    }
+    oColour = vec4(colour, 1.0);
 }

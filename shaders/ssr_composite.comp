@@ -1,6 +1,7 @@
 #version 450 core
 // Adds the reflected environment to reflective pixels: the traced reflection where the ray hit
-// (blended by its confidence), the sky along the reflected direction where it missed, or for
+// (blended by its confidence), where it missed the same prefiltered environment at the pixel's
+// roughness that the forward pass adds without SSR (environment.glsl), or for
 // the planar method the mirrored render on pixels of the mirror plane. Weighted by the
 // environment-specular weight the forward pass wrote (Fresnel, roughness, occlusion); or shows
 // a debug view.
@@ -24,10 +25,8 @@ uniform mat4 uInvProj;
 uniform bool uOrthographic; // view rays are parallel (-Z in view space), not from the origin
 uniform mat4 uInvView;
 uniform float uPlaneHeight;
-uniform vec3 uSkyZenith;
-uniform vec3 uSkyHorizon;
-uniform vec3 uSunDirection;
-uniform vec3 uSunRadiance;
+
+#include "environment.glsl"
 
 vec3 octDecode(vec2 e) {
     vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
@@ -35,17 +34,6 @@ vec3 octDecode(vec2 e) {
         v.xy = (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
     }
     return normalize(v);
-}
-
-// The same sky as sky.frag, so a ray that leaves the screen upward shows what the sky would.
-vec3 sky(vec3 dir) {
-    float elevation = clamp(dir.y, -1.0, 1.0);
-    float t = pow(clamp(elevation, 0.0, 1.0), 0.45);
-    vec3 c = mix(uSkyHorizon, uSkyZenith, t);
-    c = mix(c, uSkyHorizon * 0.25, clamp(-elevation * 4.0, 0.0, 1.0));
-    float sunCos = dot(dir, -normalize(uSunDirection));
-    c += uSunRadiance * (pow(max(sunCos, 0.0), 2000.0) * 20.0 + pow(max(sunCos, 0.0), 24.0) * 0.12);
-    return c;
 }
 
 vec3 heat(float t) {
@@ -71,7 +59,8 @@ void main() {
     vec3 v = uOrthographic ? vec3(0.0, 0.0, -1.0) : normalize(viewPos.xyz);
     vec3 n = octDecode(nr.xy);
     vec3 rWorld = normalize(mat3(uInvView) * reflect(v, n));
-    vec3 environment = sky(rWorld);
+    // The roughness the forward pass wrote for a reflective pixel (2 for the others: no weight).
+    vec3 environment = environmentSpecular(rWorld, clamp(nr.z, 0.0, 1.0));
     float weight = reflective ? nr.w : 0.0;
 
     // Pixels on the mirror plane: where the planar reference is exact.

@@ -1,6 +1,7 @@
 // `cliphud info [SCENE]`: what a scene holds, without needing a GPU.
 
 #include "app/cli/command_line.h"
+#include "app/cli/environment_choice.h"
 #include "app/cli/scene_choice.h"
 #include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
@@ -69,9 +70,9 @@ int runInfo(const std::vector<std::string>& args) {
         "variants, skins, morph targets, bounds) and the passes it calls for, and why. Without "
         "SCENE, describes the\n"
         "built-in road scene.",
-        withSceneChoiceOptions(
+        withEnvironmentOption(withSceneChoiceOptions(
             {{"set", "KEY=VALUE", "change a setting before planning the passes (repeatable)"},
-             {"settings", "", "list every setting: key, default, range, what it trades"}}),
+             {"settings", "", "list every setting: key, default, range, what it trades"}})),
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -104,6 +105,7 @@ int runInfo(const std::vector<std::string>& args) {
     Settings settings;
     applySettingOverrides(settings, cl.values("set"));
     applyAnimationOption(cl, settings);
+    const std::shared_ptr<const FloatImage> environment = applyEnvironmentOption(cl, settings);
     std::optional<std::string> path;
     if (!cl.positionals().empty()) {
         path = cl.positionals()[0];
@@ -223,7 +225,14 @@ int runInfo(const std::vector<std::string>& args) {
         }
     }
     printSkinsAndMorphs(scene);
-    FramePlan plan = planFrame(scene, settings.options(), nullptr, tracked);
+    if (environment) {
+        std::printf("environment: %s, %dx%d\n", environment->name.c_str(), environment->width,
+                    environment->height);
+    }
+    PlanView view;
+    view.trackedObjects = tracked;
+    view.environmentFile = environment;
+    FramePlan plan = planFrame(scene, settings.options(), view);
     std::printf("passes:\n");
     for (const PassDecision& d : plan.decisions) {
         std::printf("  %-3s %-17s %s\n", d.runs ? "yes" : "no", d.pass.c_str(), d.why.c_str());

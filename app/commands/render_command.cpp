@@ -1,6 +1,7 @@
 // `cliphud render [SCENE] --out DIR`: headless frames to numbered PNG files, no display needed.
 
 #include "app/cli/command_line.h"
+#include "app/cli/environment_choice.h"
 #include "app/cli/scene_choice.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/setting_overrides.h"
@@ -52,7 +53,7 @@ int runRender(const std::vector<std::string>& args) {
         "Without SCENE, renders the built-in road scene from its default camera.\n"
         "With --path, the camera follows a camera path (its events change settings on the\n"
         "way) on a fixed time step of 1/fps; --frames defaults to the whole path.",
-        withSceneChoiceOptions(
+        withEnvironmentOption(withSceneChoiceOptions(
             {{"out", "DIR",
               "folder for the PNG files (created if missing); without it, with --stats or "
               "--markers, "
@@ -74,7 +75,7 @@ int runRender(const std::vector<std::string>& args) {
               "tracked objects to add to the scene's (README: Tracked objects)"},
              {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"},
              {"markers", "FILE.jsonl",
-              "write every tracked object's HUD state per frame (README: HUD overlay)"}}),
+              "write every tracked object's HUD state per frame (README: HUD overlay)"}})),
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -108,6 +109,8 @@ int runRender(const std::vector<std::string>& args) {
     Settings settings;
     applySettingOverrides(settings, cl.values("set"));
     applyAnimationOption(cl, settings);
+    // Read before the scene, a window or a context: a bad image fails fast with exit code 3.
+    const std::shared_ptr<const FloatImage> environment = applyEnvironmentOption(cl, settings);
     std::optional<std::string> statsPath;
     if (cl.has("stats")) {
         statsPath = cl.value("stats");
@@ -175,6 +178,7 @@ int runRender(const std::vector<std::string>& args) {
 
     EglContext context(size.width, size.height);
     FrameSession session(std::move(scene), HudHook::Mode::Headless, std::move(tracking));
+    session.setEnvironmentFile(environment);
     std::optional<MarkersFile> markers;
     if (cl.has("markers")) {
         markers.emplace(cl.value("markers"));

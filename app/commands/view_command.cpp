@@ -2,6 +2,7 @@
 // frames and exits, saving the last one with --screenshot, so tests can drive it.
 
 #include "app/cli/command_line.h"
+#include "app/cli/environment_choice.h"
 #include "app/cli/scene_choice.h"
 #include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
@@ -96,7 +97,7 @@ int runView(const std::vector<std::string>& args) {
         std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
                     "road scene.\n\nhotkeys:\n") +
             hotkeysHelpText(),
-        withSceneChoiceOptions(
+        withEnvironmentOption(withSceneChoiceOptions(
             {{"size", "WxH", "initial window size (default 1280x720)"},
              {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
              {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
@@ -107,7 +108,7 @@ int runView(const std::vector<std::string>& args) {
              {"path", "PATH", "play a camera path: FILE.json, 'default', 'scene' or 'scene:N'"},
              {"step", "SECONDS",
               "advance the clocks by a fixed step per frame (tests, recordings)"},
-             {"shot", "N=FILE", "save frame N (1 = first) as a PNG (repeatable)"}}),
+             {"shot", "N=FILE", "save frame N (1 = first) as a PNG (repeatable)"}})),
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -130,6 +131,8 @@ int runView(const std::vector<std::string>& args) {
     Settings settings;
     applySettingOverrides(settings, cl.values("set"));
     applyAnimationOption(cl, settings);
+    // Read before the scene, a window or a context: a bad image fails fast with exit code 3.
+    const std::shared_ptr<const FloatImage> environment = applyEnvironmentOption(cl, settings);
     std::optional<double> fixedStep;
     if (cl.has("step")) {
         fixedStep = parseSeconds("step", cl.value("step"));
@@ -155,6 +158,7 @@ int runView(const std::vector<std::string>& args) {
     KeyEventQueue keyEvents(window.handle()); // before ImGui, whose key callback calls it
     ImGuiSession imgui(window.handle());
     FrameSession session(std::move(loaded), HudHook::Mode::ViewerFrame, std::move(tracking));
+    session.setEnvironmentFile(environment);
     const Scene& scene = session.scene();
 
     PanelState panel;

@@ -45,6 +45,7 @@ void FrameSession::draw(const FrameView& view) {
     input.options = view.options;
     input.sceneSeconds = mSeconds;
     input.readback = view.readback;
+    input.environmentFile = mEnvironmentFile;
     mHud.attach(input, tracked(), view.options->overlay, view.hudInsets);
     mRenderer->render(input);
     mLast = view;

@@ -54,6 +54,11 @@ public:
     std::string replaceScene(Scene next);
     // A fresh renderer: no history, no pooled targets (a benchmark's next configuration).
     void resetRenderer();
+    // The --env image that env.source=file lights with (null: none); kept across scenes.
+    void setEnvironmentFile(std::shared_ptr<const FloatImage> image) {
+        mEnvironmentFile = std::move(image);
+    }
+    const Renderer& renderer() const { return *mRenderer; }
 
     Scene& scene() { return mScene; }
     const Scene& scene() const { return mScene; }
@@ -78,6 +83,7 @@ private:
     int mAnimation = -1;
     std::vector<Node> mLoadedPose;
     FrameView mLast; // the last draw's view, for markers()
+    std::shared_ptr<const FloatImage> mEnvironmentFile;
 };
 
 } // namespace cliphud

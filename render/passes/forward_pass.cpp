@@ -2,6 +2,7 @@
 
 #include "render/frame_plan.h"
 #include "render/frustum.h"
+#include "shaders/environment_interface.h"
 #include "shaders/forward_interface.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -129,11 +130,18 @@ void endPass(bool withNormals) {
     glBindVertexArray(0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, 0);
     glPointSize(1.0f);
+    EnvironmentLighting::unbind();
 }
 
-// Where no opaque draw wrote depth; leaves the material program bound.
+// Where no opaque draw wrote depth, the background: the environment (the built-in sky drawn with
+// its sun disc, or the environment cubemap at mip 0), or nothing (the clear's flat black) with
+// env.background=false or no environment. Leaves the material program bound.
 void drawSky(const gl::Program& sky, const gl::Program& material, GLuint emptyVao,
-             const Scene& scene, const FrameView& v, bool withNormals) {
+             const ForwardFrame& f, const FrameView& v, bool withNormals) {
+    const EnvironmentRequest* env = f.environment ? f.environment->held() : nullptr;
+    if (!f.env.background || env == nullptr) {
+        return;
+    }
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
@@ -141,13 +149,16 @@ void drawSky(const gl::Program& sky, const gl::Program& material, GLuint emptyVa
         glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     }
     sky.use();
+    f.environment->bind(sky, f.env);
+    sky.set("uBackground",
+            env->source == EnvironmentSource::Sky ? ENV_BACKGROUND_SKY : ENV_BACKGROUND_CUBE);
     sky.set("uInvViewProj", glm::inverse(v.proj * glm::mat4(glm::mat3(v.view))));
     sky.set("uOrthographic", v.orthographic ? 1 : 0);
-    const SkyParameters parameters = skyParameters(scene);
+    const SkyParameters parameters = skyParameters(*f.scene);
     sky.set("uSunDirection", parameters.sunDirection);
     sky.set("uSunRadiance", parameters.sunRadiance);
-    sky.set("uSkyZenith", scene.skyZenith);
-    sky.set("uSkyHorizon", scene.skyHorizon);
+    sky.set("uSkyZenith", env->skyZenith);
+    sky.set("uSkyHorizon", env->skyHorizon);
     glBindVertexArray(emptyVao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
     if (withNormals) {
@@ -171,8 +182,11 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     // Keep only what is above the mirror plane (a hair below, so the plane's own edge is kept).
     p.set("uClipPlane", f.mirrored ? glm::vec4(0.0f, 1.0f, 0.0f, -f.mirrorHeight + 1e-3f)
                                    : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    p.set("uSkyZenith", scene.skyZenith);
-    p.set("uSkyHorizon", scene.skyHorizon);
+    if (f.environment) {
+        f.environment->bind(p, f.env);
+    } else {
+        p.set("uEnvIrradiance", ENV_IRRADIANCE_NONE);
+    }
     p.set("uDeferReflections", withNormals ? 1 : 0);
     setLights(p, scene);
 }
@@ -418,7 +432,7 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
     const auto firstBlended =
         std::find_if(items.begin(), items.end(), [](const DrawItem& item) { return item.blend; });
     drawItems(mMaterial, f, items.begin(), firstBlended);
-    drawSky(mSky, mMaterial, mEmptyVao.get(), *f.scene, v, withNormals);
+    drawSky(mSky, mMaterial, mEmptyVao.get(), f, v, withNormals);
     if (firstBlended != items.end()) {
         beginBlending(withNormals);
         drawItems(mMaterial, f, firstBlended, items.end());

@@ -7,6 +7,7 @@
 // instances are mirrored).
 
 #include "render/camera.h"
+#include "render/environment/environment_lighting.h"
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
 #include "render/scene/gpu_scene.h"
@@ -35,6 +36,9 @@ struct ForwardFrame {
     // Planar reflection: the scene mirrored about y = mirrorHeight, clipped below the plane.
     bool mirrored = false;
     float mirrorHeight = 0.0f;
+    // Image-based lighting and the background (null: none, as env.source=none).
+    const EnvironmentLighting* environment = nullptr;
+    EnvironmentOptions env;
 };
 
 struct CullResult {

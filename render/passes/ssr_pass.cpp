@@ -2,6 +2,7 @@
 
 #include "render/passes/compute_dispatch.h"
 #include "render/passes/forward_pass.h"
+#include "shaders/environment_interface.h"
 #include "shaders/screen_interface.h"
 
 #include <algorithm>
@@ -268,7 +269,6 @@ void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
         const gl::Program* program = &mComposite;
         const glm::mat4 proj = f.camera.projection(f.aspect);
         const glm::mat4 view = f.camera.view();
-        const SkyParameters sky = skyParameters(*f.scene);
         return [=](PassContext& ctx) {
             program->use();
             program->set("uIntensity", fr.options.intensity);
@@ -280,10 +280,11 @@ void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
             program->set("uOrthographic", fr.camera.orthographic ? 1 : 0);
             program->set("uInvView", glm::inverse(view));
             program->set("uPlaneHeight", fr.planeHeight);
-            program->set("uSkyZenith", sky.zenith);
-            program->set("uSkyHorizon", sky.horizon);
-            program->set("uSunDirection", sky.sunDirection);
-            program->set("uSunRadiance", sky.sunRadiance);
+            if (fr.environment) {
+                fr.environment->bind(*program, fr.env);
+            } else {
+                program->set("uEnvIrradiance", ENV_IRRADIANCE_NONE);
+            }
             glBindTextureUnit(SSR_COMPOSITE_COLOUR, ctx.texture(fr.colour));
             glBindTextureUnit(SSR_COMPOSITE_REFLECTION, refl >= 0 ? ctx.texture(refl) : 0);
             glBindTextureUnit(SSR_COMPOSITE_NORMAL_ROUGHNESS, ctx.texture(fr.normalRoughness));
@@ -294,6 +295,7 @@ void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
                                GL_WRITE_ONLY, GL_RGBA16F);
             dispatchOver(fr.width, fr.height);
             unbindUnits(SSR_COMPOSITE_UNITS);
+            EnvironmentLighting::unbind();
         };
     });
 }

@@ -11,6 +11,7 @@
 // the GLSL includes too.
 
 #include "render/camera.h"
+#include "render/environment/environment_lighting.h"
 #include "render/gl/program.h"
 #include "render/gl/texture.h"
 #include "render/graph/frame_graph.h"
@@ -34,8 +35,11 @@ struct SsrFrame {
     int width = 0;
     int height = 0;
     int frameIndex = 0;
-    float planeHeight = 0.0f;     // the road plane of the planar reference
-    const Scene* scene = nullptr; // for the sky that misses show
+    float planeHeight = 0.0f; // the road plane of the planar reference
+    const Scene* scene = nullptr;
+    // What misses show: the forward pass's prefiltered environment at the pixel's roughness.
+    const EnvironmentLighting* environment = nullptr;
+    EnvironmentOptions env;
 };
 
 // The targets the SSR passes hand on to each other; -1 where a pass did not run.

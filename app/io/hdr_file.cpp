@@ -1,0 +1,79 @@
+#include "app/io/hdr_file.h"
+
+#include "app/exit_codes.h"
+#include "app/io/file_bytes.h"
+
+#include <stb_image.h>
+
+#include <climits>
+#include <cmath>
+#include <memory>
+
+namespace cliphud {
+
+FloatImage decodeHdr(const std::vector<unsigned char>& bytes, const std::string& name) {
+    if (bytes.empty()) {
+        throw BadInputError(name + ": empty file (expected a Radiance .hdr image)");
+    }
+    if (bytes.size() > std::size_t(INT_MAX)) {
+        throw BadInputError(name + ": file too large for an environment image");
+    }
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes.data());
+    const int size = int(bytes.size());
+    if (!stbi_is_hdr_from_memory(data, size)) {
+        throw BadInputError(name + ": not a Radiance .hdr image (no #?RADIANCE or #?RGBE header)");
+    }
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+    if (!stbi_info_from_memory(data, size, &width, &height, &channels)) {
+        throw BadInputError(name +
+                            ": broken Radiance header (expected FORMAT=32-bit_rle_rgbe and a "
+                            "-Y H +X W size line)");
+    }
+    if (width != 2 * height) {
+        throw BadInputError(name + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                            " is not an equirectangular panorama (width must be twice the "
+                            "height)");
+    }
+    if (width < 8 || width > kMaxHdrWidth) {
+        throw BadInputError(name + ": " + std::to_string(width) + "x" + std::to_string(height) +
+                            " is outside the accepted sizes, 8x4 to " +
+                            std::to_string(kMaxHdrWidth) + "x" + std::to_string(kMaxHdrWidth / 2));
+    }
+    int w = 0;
+    int h = 0;
+    std::unique_ptr<float, void (*)(void*)> pixels(
+        stbi_loadf_from_memory(data, size, &w, &h, &channels, 3), stbi_image_free);
+    if (!pixels || w != width || h != height) {
+        throw BadInputError(name + ": broken pixel data (the scanlines do not decode to " +
+                            std::to_string(width) + "x" + std::to_string(height) + " texels)");
+    }
+    FloatImage image;
+    image.name = name;
+    image.width = width;
+    image.height = height;
+    const std::size_t count = std::size_t(width) * std::size_t(height) * 3;
+    image.rgb.assign(pixels.get(), pixels.get() + count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const float v = image.rgb[i];
+        if (!std::isfinite(v) || v < 0.0f) {
+            const std::size_t texel = i / 3;
+            throw BadInputError(name + ": texel (" + std::to_string(texel % std::size_t(width)) +
+                                ", " + std::to_string(texel / std::size_t(width)) + ") is " +
+                                (std::isfinite(v) ? "negative" : "not finite"));
+        }
+    }
+    return image;
+}
+
+FloatImage loadHdrFile(const std::string& path) {
+    std::vector<unsigned char> bytes;
+    std::string error;
+    if (!readFileBytes(path, kMaxHdrFileBytes, bytes, error)) {
+        throw BadInputError(path + ": " + error);
+    }
+    return decodeHdr(bytes, path);
+}
+
+} // namespace cliphud
