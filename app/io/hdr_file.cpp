@@ -8,6 +8,7 @@
 #include <climits>
 #include <cmath>
 #include <memory>
+#include <string_view>
 
 namespace cliphud {
 
@@ -40,6 +41,20 @@ FloatImage decodeHdr(const std::vector<unsigned char>& bytes, const std::string&
         throw BadInputError(name + ": " + std::to_string(width) + "x" + std::to_string(height) +
                             " is outside the accepted sizes, 8x4 to " +
                             std::to_string(kMaxHdrWidth) + "x" + std::to_string(kMaxHdrWidth / 2));
+    }
+    // stb_image reads missing scanline bytes as zeros: a header alone would decode to a black
+    // image of whatever size it claims. Every scanline takes at least 4 + 8 bytes per 127 texels
+    // (run-length encoded: a row header and two bytes per run of each channel; flat ones take 4
+    // a texel), so fewer bytes after the size line is a cut-off file.
+    const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    const std::size_t sizeLine = text.find("\n-Y ");
+    const std::size_t dataStart =
+        sizeLine == std::string_view::npos ? sizeLine : text.find('\n', sizeLine + 1);
+    const std::size_t needed = std::size_t(height) * (4 + 8 * ((std::size_t(width) + 126) / 127));
+    if (dataStart == std::string_view::npos || bytes.size() - dataStart - 1 < needed) {
+        throw BadInputError(name + ": cut off (" + std::to_string(width) + "x" +
+                            std::to_string(height) + " texels need at least " +
+                            std::to_string(needed) + " bytes of scanlines)");
     }
     int w = 0;
     int h = 0;

@@ -11,6 +11,7 @@ add_executable(test_app
     strict_test.cpp
     command_line_test.cpp
     deform_cli_test.cpp
+    env_file_test.cpp
     path_file_test.cpp
     path_render_test.cpp
     ssr_accuracy_test.cpp
@@ -19,7 +20,8 @@ add_executable(test_app
     viewer_path_test.cpp
     viewer_smoke_test.cpp
 )
-target_link_libraries(test_app PRIVATE cliphud_test_support cliphud_viewer GTest::gtest_main)
+target_link_libraries(test_app PRIVATE cliphud_test_support cliphud_viewer GTest::gtest_main
+                      PkgConfig::STB)
 add_dependencies(test_app cliphud hide_library)
 target_compile_definitions(test_app PRIVATE CLIPHUD_HIDE_LIBRARY_SO="$<TARGET_FILE:hide_library>")
 cliphud_warnings(test_app)

@@ -20,6 +20,8 @@ add_executable(test_render
     mikktspace_test.cpp
     mirrored_node_test.cpp
     hiz_pyramid_test.cpp
+    ibl_test.cpp
+    ssr_environment_test.cpp
     instancing_test.cpp
     msaa_resolve_test.cpp
     occlusion_pass_test.cpp
