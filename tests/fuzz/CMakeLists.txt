@@ -2,7 +2,7 @@
 # is built one of two ways: with libFuzzer in the clang fuzz build (CLIPHUD_FUZZ), or with
 # replay_main.cpp in the normal builds, where a CTest feeds it the corpus in corpus/<target>/
 # (seeds and every input that once crashed), so the GCC Release and ASan builds check those too.
-set(CLIPHUD_FUZZ_TARGETS gltf draco meshopt path_file tracks_file feed_line settings)
+set(CLIPHUD_FUZZ_TARGETS gltf draco meshopt path_file tracks_file feed_line settings hdr)
 set(CLIPHUD_FUZZ_LIBS_gltf cliphud_render)
 set(CLIPHUD_FUZZ_LIBS_draco cliphud_render)
 set(CLIPHUD_FUZZ_LIBS_meshopt cliphud_render)
@@ -10,6 +10,7 @@ set(CLIPHUD_FUZZ_LIBS_path_file cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_tracks_file cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_feed_line cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_settings cliphud_render)
+set(CLIPHUD_FUZZ_LIBS_hdr cliphud_appcore)
 
 if(CLIPHUD_FUZZ)
     add_custom_target(fuzz)

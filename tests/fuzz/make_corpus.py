@@ -205,9 +205,36 @@ def path_seeds():
     write('path_file', 'no_keys.json', '{"version": 1, "keys": []}')
 
 
+def hdr_header(width, height):
+    return b'#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y %d +X %d\n' % (height, width)
+
+
+def hdr_seeds():
+    # Flat RGBE texels (what stb reads when a row does not start with 2, 2), a run-length row
+    # per scanline as most tools write them, and the usual ways to get one wrong.
+    def texel(x, y):
+        return bytes([(x * 16) & 255, (y * 32) & 255, 128, 129 + (x + y) % 3])
+    w, h = 16, 8
+    flat = hdr_header(w, h) + b''.join(texel(x, y) for y in range(h) for x in range(w))
+    write('hdr', 'flat_16x8.hdr', flat)
+    rle = bytearray(hdr_header(w, h))
+    for y in range(h):
+        rle += bytes([2, 2, 0, w])
+        for channel in range(4):
+            values = [texel(x, y)[channel] for x in range(w)]
+            rle += bytes([128 + 8, values[0]])  # a run of 8 equal values
+            rle += bytes([8]) + bytes(values[8:])  # 8 literal values
+    write('hdr', 'rle_16x8.hdr', bytes(rle))
+    write('hdr', 'header_only.hdr', hdr_header(w, h))
+    write('hdr', 'square.hdr', hdr_header(8, 8) + bytes(4 * 64))
+    write('hdr', 'no_format.hdr', b'#?RADIANCE\n\n-Y 4 +X 8\n' + bytes(4 * 32))
+    write('hdr', 'huge_claim.hdr', hdr_header(16384, 8192) + bytes(64))
+
+
 gltf_seeds()
 skin_morph_seed()
 path_seeds()
 tracks_seeds()
 feed_seeds()
 settings_seeds()
+hdr_seeds()
