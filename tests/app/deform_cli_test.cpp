@@ -68,7 +68,9 @@ TEST(DeformCli, StatsShowTheDeformPassOnlyWhereItRuns) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     doc = nlohmann::json::parse(std::ifstream(dir + "/plain.json"));
     EXPECT_FALSE(doc["frames"][0].contains("deform"));
-    EXPECT_EQ(doc["frames"][0]["passes"][0]["name"], "forward");
+    // The first frame prefilters the environment, then draws; no deform pass before either.
+    EXPECT_EQ(doc["frames"][0]["passes"][0]["name"], "env-prefilter");
+    EXPECT_EQ(doc["frames"][0]["passes"][1]["name"], "forward");
 }
 
 } // namespace

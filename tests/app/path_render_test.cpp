@@ -7,6 +7,7 @@
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -82,21 +83,29 @@ TEST(RenderPath, EventTurnsSsrOffOnTheRoadOnly) {
     // The camera holds still from t = 0 to 2, looking back over the start where no traffic
     // drives; the path's event turns SSR off at t = 1 (frame 30 at 30 fps).
     std::string dir = freshDir("render_path_ssr_event");
-    CommandResult r =
-        runCliphud("render --path " + kToggle + " --frames 31 --size 320x180 --out " + dir);
+    CommandResult r = runCliphud("render --path " + kToggle + " --frames 31 --size 320x180 --out " +
+                                 dir + " --stats " + dir + "/stats.json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
+    // The event reached the renderer: SSR composited on frame 29, not on frame 30.
+    nlohmann::json stats = nlohmann::json::parse(std::ifstream(dir + "/stats.json"));
+    auto composited = [&](int frameIndex) {
+        for (const auto& p : stats["frames"][frameIndex]["passes"]) {
+            if (p["name"] == "ssr-composite") {
+                return p["ran"].get<bool>();
+            }
+        }
+        return false;
+    };
+    EXPECT_TRUE(composited(29));
+    EXPECT_FALSE(composited(30));
     Image before = readPng(frame(dir, 29));
     Image after = readPng(frame(dir, 30));
-    Image earlier = readPng(frame(dir, 28));
     writePng(dir + "/diff.png", diffImage(before, after));
-    // Frames 28 and 29 both have SSR: the camera holds still, so the pictures differ only by
-    // the reflections' per-frame jitter on the road.
-    EXPECT_LE(boxDifference(earlier, before, 0.0, 0.0, 1.0, 0.45).max, 1);
-    BoxDifference jitter = boxDifference(earlier, before, 0.3, 0.75, 0.7, 1.0);
-    // The road in front of the camera: reflections gone, far more change than the jitter's.
-    BoxDifference road = boxDifference(before, after, 0.3, 0.75, 0.7, 1.0);
-    EXPECT_GT(road.mean, 8.0);
-    EXPECT_GT(road.mean, 4.0 * jitter.mean) << jitter.mean;
+    // The road in front of the camera reflects only the sky here: where SSR rays miss, the
+    // composite shows the same prefiltered environment the forward pass adds without SSR
+    // (issue 15, item 2), so turning SSR off leaves it as it was, up to the reflections'
+    // per-frame jitter and half-float rounding.
+    EXPECT_LE(boxDifference(before, after, 0.3, 0.75, 0.7, 1.0).mean, 1.0);
     // Sky, lamp post, grass on both sides: the same.
     EXPECT_LE(boxDifference(before, after, 0.0, 0.0, 1.0, 0.45).max, 1);
     EXPECT_LE(boxDifference(before, after, 0.0, 0.52, 0.1, 0.8).max, 1);

@@ -152,11 +152,14 @@ TEST(ViewerPath, EventTurnsSsrOffOnTheRoadAndNothingElse) {
     Image after = readPng(dir + "/after.png");
     ASSERT_EQ(before.width, 800);
     writePng(dir + "/diff.png", diffImage(before, after));
-    // Right of the panel (330 px wide at x = 10): the wet road changes...
+    // Right of the panel (330 px wide at x = 10): the wet road reflects only the sky here, and
+    // SSR's misses show the environment the forward pass adds without SSR (issue 15, item 2),
+    // so it stays as it was (RenderPath.EventTurnsSsrOffOnTheRoadOnly checks the event in the
+    // stats)...
     double roadMean = 0.0;
     maxDifference(before, after, {0.55, 0.8, 0.9, 1.0}, &roadMean);
-    EXPECT_GT(roadMean, 8.0);
-    // ...the sky and the grass do not.
+    EXPECT_LE(roadMean, 1.0);
+    // ...and so do the sky and the grass.
     EXPECT_LE(maxDifference(before, after, {0.45, 0.0, 1.0, 0.45}), 1);
     EXPECT_LE(maxDifference(before, after, {0.93, 0.52, 1.0, 0.7}), 1);
 }

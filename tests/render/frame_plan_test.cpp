@@ -40,7 +40,8 @@ Scene sceneWithRoughness(float roughness) {
     return s;
 }
 
-const std::set<std::string> kBase{"forward", "tonemap", "present"};
+// A first frame (no environment prefiltered yet) filters the built-in sky once.
+const std::set<std::string> kBase{"env-prefilter", "forward", "tonemap", "present"};
 // The default SSR: Hi-Z at half resolution.
 const std::set<std::string> kDefaultSsr{"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"};
 
@@ -51,7 +52,7 @@ TEST(FramePlan, MatteSceneRunsNoSsr) {
     EXPECT_FALSE(plan.ssr);
     EXPECT_NE(plan.reason("ssr-composite").find("no used material is reflective"),
               std::string::npos);
-    EXPECT_EQ(plan.decisions.size(), 13u) << "every pass is named, running or not";
+    EXPECT_EQ(plan.decisions.size(), 14u) << "every pass is named, running or not";
 }
 
 TEST(FramePlan, WetSceneRunsSsrAndSaysWhy) {

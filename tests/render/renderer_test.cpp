@@ -51,7 +51,8 @@ TEST_F(RendererTest, MatteSceneRunsNoSsrAndAllocatesNoSsrTarget) {
     auto r = testSession(matteScene());
     Settings s;
     const FrameStats& f = frame(*r, s);
-    EXPECT_EQ(ran(f), (std::vector<std::string>{"forward", "tonemap", "present"}));
+    // The first frame filters the environment once (env-prefilter), then only looks it up.
+    EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "forward", "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(f, "normal+roughness"));
     EXPECT_FALSE(hasTarget(f, "hdr + reflections"));
 }
@@ -62,8 +63,9 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     const FrameStats on = frame(*r, s); // a copy: the next frame replaces stats()
     // The default method is hiz: its pyramid pass runs before the trace; the default half
     // resolution resolves the trace's hits to full size before the composite.
-    EXPECT_EQ(ran(on), (std::vector<std::string>{"forward", "hiz-build", "ssr-trace", "ssr-resolve",
-                                                 "ssr-composite", "tonemap", "present"}));
+    EXPECT_EQ(ran(on),
+              (std::vector<std::string>{"env-prefilter", "forward", "hiz-build", "ssr-trace",
+                                        "ssr-resolve", "ssr-composite", "tonemap", "present"}));
     EXPECT_TRUE(hasTarget(on, "hi-z pyramid"));
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
     std::size_t withSsr = on.poolBytes;
@@ -86,9 +88,9 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
     Settings s;
     s.set("render.msaa", "4");
     const FrameStats& f = frame(*r, s);
-    EXPECT_EQ(ran(f),
-              (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
-                                        "ssr-resolve", "ssr-composite", "tonemap", "present"}));
+    EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "forward", "msaa-resolve",
+                                                "hiz-build", "ssr-trace", "ssr-resolve",
+                                                "ssr-composite", "tonemap", "present"}));
     for (const TargetRecord& t : f.targets) {
         if (t.name == "hdr colour" || t.name == "depth") {
             EXPECT_EQ(t.desc.samples, 4) << t.name;

@@ -187,6 +187,8 @@ TEST(Settings, SettingWordIsTheRowsWord) {
                 {"ssr.source", settingWord(o.ssr.source)},
                 {"ssr.debug", settingWord(o.ssr.debug)},
                 {"overlay.occlusion", settingWord(o.overlay.occlusion)},
+                {"env.source", settingWord(o.env.source)},
+                {"env.irradiance", settingWord(o.env.irradiance)},
             };
             ASSERT_EQ(words.count(spec.key), 1u) << spec.key << " has no settingWord here";
             EXPECT_EQ(words.at(spec.key), word) << spec.key;
