@@ -11,6 +11,7 @@
 // instances are mirrored).
 
 #include "render/camera.h"
+#include "render/environment/environment_lighting.h"
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
 #include "render/scene/gpu_scene.h"
@@ -41,6 +42,9 @@ struct ForwardFrame {
     float mirrorHeight = 0.0f;
     // The transmission stage runs: transmissive and blended draws are left to it.
     bool transmission = false;
+    // Image-based lighting and the background (null: none, as env.source=none).
+    const EnvironmentLighting* environment = nullptr;
+    EnvironmentOptions env;
 };
 
 struct CullResult {
