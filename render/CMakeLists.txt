@@ -50,6 +50,7 @@ add_library(cliphud_render STATIC
     scene/gltf_light.cpp
     scene/gltf_loader_prepass.cpp
     scene/gltf_material.cpp
+    scene/gltf_material_extensions.cpp
     scene/gltf_instancing.cpp
     scene/gltf_mesh.cpp
     scene/gltf_morph.cpp

@@ -66,6 +66,9 @@ private:
 } // namespace
 
 bool materialReflects(const Material& m, float roughnessCutoff) {
+    if (m.unlit) {
+        return false; // KHR_materials_unlit: light, reflected or not, does not reach it
+    }
     if (m.reflective) {
         return *m.reflective;
     }

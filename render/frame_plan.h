@@ -41,7 +41,8 @@ struct FramePlan {
     std::string reason(const std::string& pass) const;
 };
 
-// A material reflects when extras force it, else when its roughness factor is under the cut-off.
+// A material reflects when extras force it, else when its roughness factor is under the cut-off;
+// an unlit one (KHR_materials_unlit) never does.
 bool materialReflects(const Material& material, float roughnessCutoff);
 
 // What the plan knows of the view; without one (`cliphud info`) every used material counts.

@@ -1,7 +1,8 @@
 #version 450 core
 // Forward pass: glTF metallic-roughness (GGX, height-correlated Smith, Schlick) with all five
-// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and a
-// sky/ground hemisphere. Writes linear HDR radiance, and for the screen-space passes the
+// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and
+// the environment (environment.glsl), with the material extensions' lobes (material_lobes.glsl:
+// clearcoat, sheen, specular, specular-glossiness) where a material has them. Writes linear HDR radiance, and for the screen-space passes the
 // view-space normal (octahedral), the roughness (2.0 marks a pixel that must not reflect) and
 // the weight of its environment specular.
 in vec3 vWorldPos;
@@ -36,7 +37,8 @@ uniform int uAlphaMode; // 0 opaque, 1 mask, 2 blend
 uniform float uAlphaCutoff;
 uniform float uReflective; // 1: may reflect (SSR), 0: never
 uniform bool uHasTangents;
-// Points and lines without normals (glTF 3.9.2): base colour + emissive, no light, no reflection.
+// Points and lines without normals (glTF 3.9.2): base colour + emissive, no light, no reflection;
+// KHR_materials_unlit materials too (the forward pass gives them no emissive).
 uniform bool uUnlit;
 // SSR is on: reflective pixels leave their environment specular out of the colour and write its
 // weight instead, and the SSR composite adds the reflection (or the sky where rays miss).
@@ -64,25 +66,29 @@ vec4 sampleSlot(int slot, vec4 fallback) {
     return uHasTexture[slot] ? texture(uTextures[slot], texUv(slot)) : fallback;
 }
 
-vec3 shadingNormal() {
+vec3 geometricNormal() {
     vec3 n = normalize(vNormal);
-    if (!gl_FrontFacing) {
-        n = -n;
-    }
+    return gl_FrontFacing ? n : -n;
+}
+
+// `n` turned by the tangent-space normal map in `slot` (the base's, or the clear coat's).
+vec3 mappedNormal(vec3 n, int slot, float scale) {
     // Without tangents there is no tangent frame to read a normal map in. The glTF import
     // generates MikkTSpace tangents for every normal-mapped triangle primitive that has none,
     // so this leaves out only points, lines and scenes built in code without tangents.
-    if (!uHasTexture[2] || !uHasTangents) {
+    if (!uHasTexture[slot] || !uHasTangents) {
         return n;
     }
     vec3 t = normalize(vTangent.xyz);
     vec3 b = cross(n, t) * vTangent.w;
-    vec3 m = texture(uTextures[FORWARD_SLOT_NORMAL], texUv(FORWARD_SLOT_NORMAL)).xyz * 2.0 - 1.0;
-    m.xy *= uNormalScale;
+    vec3 m = texture(uTextures[slot], texUv(slot)).xyz * 2.0 - 1.0;
+    m.xy *= scale;
     vec3 result = mat3(t, b, n) * m;
     float len = length(result);
     return len > 1e-6 ? result / len : n;
 }
+
+#include "material_lobes.glsl"
 
 void main() {
     vec4 base = uBaseColour * vColour * sampleSlot(FORWARD_SLOT_BASE_COLOUR, vec4(1.0));
@@ -92,6 +98,12 @@ void main() {
     vec4 mr = sampleSlot(FORWARD_SLOT_METALLIC_ROUGHNESS, vec4(1.0));
     float roughness = clamp(uRoughness * mr.g, 0.045, 1.0);
     float metallic = clamp(uMetallic * mr.b, 0.0, 1.0);
+    vec4 specularGloss = vec4(0.0);
+    if (uSpecularGlossiness) {
+        specularGloss = specularGlossiness();
+        roughness = clamp(1.0 - specularGloss.a, 0.045, 1.0);
+        metallic = 0.0;
+    }
     float occlusion = mix(1.0, sampleSlot(FORWARD_SLOT_OCCLUSION, vec4(1.0)).r, uOcclusionStrength);
     vec3 emissive = uEmissive * sampleSlot(FORWARD_SLOT_EMISSIVE, vec4(1.0)).rgb;
     float outAlpha = uAlphaMode == 2 ? base.a : 1.0;
@@ -102,13 +114,29 @@ void main() {
         return;
     }
 
-    vec3 n = shadingNormal();
+    vec3 n = mappedNormal(geometricNormal(), FORWARD_SLOT_NORMAL, uNormalScale);
     vec3 v = uOrthographic ? uTowardEye : normalize(uEye - vWorldPos);
     float nDotV = max(dot(n, v), 1e-4);
     float alpha = roughness * roughness;
     float dielectricF0 = pow((uIor - 1.0) / (uIor + 1.0), 2.0);
     vec3 f0 = mix(vec3(dielectricF0), base.rgb, metallic);
     vec3 diffuseColour = (1.0 - metallic) * base.rgb;
+    vec3 f90 = vec3(1.0);
+    if (uSpecularGlossiness) {
+        f0 = specularGloss.rgb;
+        diffuseColour = base.rgb * (1.0 - max3(f0));
+    } else if (uSpecularLayer) {
+        specularLayer(dielectricF0, base.rgb, metallic, f0, f90);
+    }
+    bool layered = uClearcoat > 0.0 || uSheen;
+    ClearcoatLayer coat;
+    if (uClearcoat > 0.0) {
+        coat = clearcoatLayer(geometricNormal(), v);
+    }
+    SheenLayer sheen;
+    if (uSheen) {
+        sheen = sheenLayer(nDotV);
+    }
 
     vec3 direct = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
@@ -141,17 +169,40 @@ void main() {
         vec3 h = normalize(v + l);
         float nDotH = max(dot(n, h), 0.0);
         float vDotH = max(dot(v, h), 0.0);
-        vec3 fresnel = fresnelSchlick(f0, vec3(1.0), vDotH);
+        vec3 fresnel = fresnelSchlick(f0, f90, vDotH);
         vec3 specular = fresnel * distributionGgx(nDotH, alpha) * visibilitySmith(nDotV, nDotL, alpha);
         vec3 diffuse = (1.0 - fresnel) * diffuseColour / PI;
-        direct += (diffuse + specular) * uLightRadiance[i] * nDotL * attenuation;
+        vec3 lit = (diffuse + specular) * uLightRadiance[i] * nDotL * attenuation;
+        if (layered) {
+            vec3 radiance = uLightRadiance[i] * attenuation;
+            if (uSheen) {
+                lit = lit * sheenScaling(sheen, nDotL) +
+                      sheenDirect(sheen, nDotL, nDotV, nDotH) * radiance * nDotL;
+            }
+            if (uClearcoat > 0.0) {
+                lit = lit * coat.attenuation + clearcoatDirect(coat, v, l) * radiance;
+            }
+        }
+        direct += lit;
     }
 
     vec3 reflected = reflect(-v, n);
-    vec3 specularWeight = environmentSpecularWeight(f0, nDotV, roughness) * occlusion;
+    vec3 specularWeight = (uSpecularLayer ? environmentSpecularWeightF90(f0, f90, nDotV, roughness)
+                                          : environmentSpecularWeight(f0, nDotV, roughness)) *
+                          occlusion;
     bool deferred = uDeferReflections && uReflective > 0.5 && uAlphaMode != 2;
     vec3 ambient = diffuseColour * environmentDiffuse(n) * occlusion +
                    (deferred ? vec3(0.0) : specularWeight * environmentSpecular(reflected, roughness));
+    // The layers dim what lies under them, the reflection SSR adds for the base included.
+    if (uSheen) {
+        ambient = ambient * sheen.scaleV + sheenEnvironment(sheen, n, v, nDotV) * occlusion;
+        specularWeight *= sheen.scaleV;
+    }
+    if (uClearcoat > 0.0) {
+        ambient = ambient * coat.attenuation + clearcoatEnvironment(coat, v) * occlusion;
+        specularWeight *= coat.attenuation;
+        emissive *= coat.attenuation;
+    }
 
     oColour = vec4(direct + ambient + emissive, outAlpha);
     // View-space normal, octahedral-encoded (Cigolle et al. 2014) to leave room for the weight.

@@ -10,7 +10,19 @@
 #define FORWARD_SLOT_NORMAL 2
 #define FORWARD_SLOT_OCCLUSION 3
 #define FORWARD_SLOT_EMISSIVE 4 // sRGB
-#define FORWARD_SLOTS 5
+// The material extensions' (material_lobes.glsl); bound only for a material that has them.
+#define FORWARD_SLOT_CLEARCOAT 5           // R
+#define FORWARD_SLOT_CLEARCOAT_ROUGHNESS 6 // G
+#define FORWARD_SLOT_CLEARCOAT_NORMAL 7
+#define FORWARD_SLOT_SPECULAR 8 // A
+// sRGB: KHR_materials_specular's colour, or KHR_materials_pbrSpecularGlossiness's
+// specularGlossinessTexture (sRGB specular in RGB, linear glossiness in A: an sRGB texture
+// leaves alpha linear).
+#define FORWARD_SLOT_SPECULAR_COLOUR 9
+#define FORWARD_SLOT_SHEEN_COLOUR 10    // sRGB
+#define FORWARD_SLOT_SHEEN_ROUGHNESS 11 // A
+#define FORWARD_FIRST_EXTENSION_SLOT 5
+#define FORWARD_SLOTS 12
 
 // Storage buffer binding of the EXT_mesh_gpu_instancing instances (GpuInstance, gpu_scene.h)
 // that forward.vert reads at uFirstInstance + gl_InstanceID.

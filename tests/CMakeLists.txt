@@ -11,6 +11,7 @@ add_library(cliphud_test_support STATIC
     support/gl_test.cpp
     support/gltf_samples.cpp
     support/import_doc.cpp
+    support/material_spheres.cpp
     support/image_compare.cpp
     support/run_command.cpp
 )

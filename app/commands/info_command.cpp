@@ -169,9 +169,13 @@ int runInfo(const std::vector<std::string>& args) {
     std::printf("compression: %s\n", compression.empty() ? "none" : compression.c_str());
     std::printf("materials: %zu\n", scene.materials.size());
     for (const Material& m : scene.materials) {
-        std::printf("  %-16s base (%.2f %.2f %.2f %.2f) metallic %.2f roughness %.2f\n",
+        std::string extensions;
+        for (const std::string& name : materialExtensions(m)) {
+            extensions += (extensions.empty() ? "; " : ", ") + name;
+        }
+        std::printf("  %-16s base (%.2f %.2f %.2f %.2f) metallic %.2f roughness %.2f%s\n",
                     m.name.empty() ? "(unnamed)" : m.name.c_str(), m.baseColor.r, m.baseColor.g,
-                    m.baseColor.b, m.baseColor.a, m.metallic, m.roughness);
+                    m.baseColor.b, m.baseColor.a, m.metallic, m.roughness, extensions.c_str());
     }
     std::printf("cameras: %zu\n", scene.cameras.size());
     for (const CameraInfo& c : scene.cameras) {

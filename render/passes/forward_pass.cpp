@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace cliphud {
 namespace {
@@ -217,13 +218,71 @@ std::vector<DrawItem> sortedItems(const Scene& scene, const GpuScene& gpu, const
     return items;
 }
 
-constexpr const char* kHas[FORWARD_SLOTS] = {"uHasTexture[0]", "uHasTexture[1]", "uHasTexture[2]",
-                                             "uHasTexture[3]", "uHasTexture[4]"};
-constexpr const char* kCoord[FORWARD_SLOTS] = {"uTexCoord[0]", "uTexCoord[1]", "uTexCoord[2]",
-                                               "uTexCoord[3]", "uTexCoord[4]"};
-constexpr const char* kXform[FORWARD_SLOTS] = {"uTexTransform[0]", "uTexTransform[1]",
-                                               "uTexTransform[2]", "uTexTransform[3]",
-                                               "uTexTransform[4]"};
+// The uniforms of texture slot N: uHasTexture[N], uTexCoord[N], uTexTransform[N].
+struct SlotUniforms {
+    std::string has, coord, transform;
+};
+
+const SlotUniforms& slotUniforms(int slot) {
+    static const std::vector<SlotUniforms> names = [] {
+        std::vector<SlotUniforms> out;
+        for (int i = 0; i < FORWARD_SLOTS; ++i) {
+            std::string n = "[" + std::to_string(i) + "]";
+            out.push_back({"uHasTexture" + n, "uTexCoord" + n, "uTexTransform" + n});
+        }
+        return out;
+    }();
+    return names[std::size_t(slot)];
+}
+
+void bindSlot(const gl::Program& p, GpuScene& gpu, int slot, const TextureRef& t, bool srgb) {
+    GLuint tex = t.valid() ? gpu.texture(t.image, srgb) : 0;
+    const SlotUniforms& u = slotUniforms(slot);
+    p.set(u.has.c_str(), tex != 0 ? 1 : 0);
+    p.set(u.coord.c_str(), t.texCoord);
+    p.set(u.transform.c_str(), t.uvTransform());
+    // Unit bound even when unused: every sampler in the array needs a valid texture type.
+    glBindTextureUnit(GLuint(slot), tex);
+    glBindSampler(GLuint(slot), gpu.sampler(t.sampler));
+}
+
+// The material extensions' lobes (material_lobes.glsl): a flag each, and their values and
+// textures only where the material has the extension (the shader reads no more than that).
+void setExtensionUniforms(const gl::Program& p, GpuScene& gpu, const Material& m) {
+    const Clearcoat& coat = m.clearcoat;
+    p.set("uClearcoat", coat.enabled() ? coat.factor : 0.0f);
+    if (coat.enabled()) {
+        p.set("uClearcoatRoughness", coat.roughness);
+        p.set("uClearcoatNormalScale", coat.normalScale);
+        bindSlot(p, gpu, FORWARD_SLOT_CLEARCOAT, coat.texture, false);
+        bindSlot(p, gpu, FORWARD_SLOT_CLEARCOAT_ROUGHNESS, coat.roughnessTexture, false);
+        bindSlot(p, gpu, FORWARD_SLOT_CLEARCOAT_NORMAL, coat.normalTexture, false);
+    }
+    const SpecularGlossiness& sg = m.specularGlossiness;
+    p.set("uSpecularGlossiness", sg.present ? 1 : 0);
+    if (sg.present) {
+        p.set("uSpecularGlossinessSpecular", sg.specular);
+        p.set("uGlossiness", sg.glossiness);
+        bindSlot(p, gpu, FORWARD_SLOT_SPECULAR_COLOUR, sg.texture, true);
+    }
+    // Specular-glossiness sets F0 itself; KHR_materials_specular applies to metallic-roughness.
+    const bool specular = m.specular.present && !sg.present;
+    p.set("uSpecularLayer", specular ? 1 : 0);
+    if (specular) {
+        p.set("uSpecularFactor", m.specular.factor);
+        p.set("uSpecularColour", m.specular.colour);
+        bindSlot(p, gpu, FORWARD_SLOT_SPECULAR, m.specular.texture, false);
+        bindSlot(p, gpu, FORWARD_SLOT_SPECULAR_COLOUR, m.specular.colourTexture, true);
+    }
+    const Sheen& sheen = m.sheen;
+    p.set("uSheen", sheen.enabled() ? 1 : 0);
+    if (sheen.enabled()) {
+        p.set("uSheenColour", sheen.colour);
+        p.set("uSheenRoughness", sheen.roughness);
+        bindSlot(p, gpu, FORWARD_SLOT_SHEEN_COLOUR, sheen.colourTexture, true);
+        bindSlot(p, gpu, FORWARD_SLOT_SHEEN_ROUGHNESS, sheen.roughnessTexture, false);
+    }
+}
 
 void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
                          const GpuPrimitive& prim, const glm::mat4& model, float roughnessCutoff) {
@@ -233,31 +292,27 @@ void setMaterialUniforms(const gl::Program& p, GpuScene& gpu, const Material& m,
     p.set("uMetallic", m.metallic);
     p.set("uRoughness", m.roughness);
     p.set("uIor", m.ior);
-    p.set("uEmissive", m.emissive * m.emissiveStrength);
+    // KHR_materials_unlit: the base colour alone, so no emission either.
+    p.set("uEmissive", m.unlit ? glm::vec3(0.0f) : m.emissive * m.emissiveStrength);
     p.set("uNormalScale", m.normalScale);
     p.set("uOcclusionStrength", m.occlusionStrength);
     p.set("uAlphaMode", int(m.alphaMode));
     p.set("uAlphaCutoff", m.alphaCutoff);
     p.set("uReflective", materialReflects(m, roughnessCutoff) ? 1.0f : 0.0f);
     p.set("uHasTangents", prim.hasTangents ? 1 : 0);
-    p.set("uUnlit", prim.unlit ? 1 : 0);
-    const TextureRef* refs[FORWARD_SLOTS] = {};
+    p.set("uUnlit", prim.unlit || m.unlit ? 1 : 0);
+    static const TextureRef kNone;
+    const TextureRef* refs[FORWARD_FIRST_EXTENSION_SLOT] = {};
     refs[FORWARD_SLOT_BASE_COLOUR] = &m.baseColorTexture;
     refs[FORWARD_SLOT_METALLIC_ROUGHNESS] = &m.metallicRoughnessTexture;
     refs[FORWARD_SLOT_NORMAL] = &m.normalTexture;
     refs[FORWARD_SLOT_OCCLUSION] = &m.occlusionTexture;
-    refs[FORWARD_SLOT_EMISSIVE] = &m.emissiveTexture;
-    for (int slot = 0; slot < FORWARD_SLOTS; ++slot) {
-        const TextureRef& t = *refs[slot];
+    refs[FORWARD_SLOT_EMISSIVE] = m.unlit ? &kNone : &m.emissiveTexture;
+    for (int slot = 0; slot < FORWARD_FIRST_EXTENSION_SLOT; ++slot) {
         bool srgb = slot == FORWARD_SLOT_BASE_COLOUR || slot == FORWARD_SLOT_EMISSIVE;
-        GLuint tex = t.valid() ? gpu.texture(t.image, srgb) : 0;
-        p.set(kHas[slot], tex != 0 ? 1 : 0);
-        p.set(kCoord[slot], t.texCoord);
-        p.set(kXform[slot], t.uvTransform());
-        // Unit bound even when unused: every sampler in the array needs a valid texture type.
-        glBindTextureUnit(GLuint(slot), tex);
-        glBindSampler(GLuint(slot), gpu.sampler(t.sampler));
+        bindSlot(p, gpu, slot, *refs[slot], srgb);
     }
+    setExtensionUniforms(p, gpu, m);
 }
 
 // `instances` copies of the primitive (starting at the program's uFirstInstance) with the front

@@ -119,10 +119,20 @@ bool isImageExtension(const std::string& name) {
 
 // Required extensions we cannot honour make the file unreadable; others are only ignored.
 void checkExtensions(gltf::ImportContext& ctx, const tinygltf::Model& model) {
-    static const char* const kSupported[] = {
-        "KHR_lights_punctual",        "KHR_texture_transform",   "KHR_materials_emissive_strength",
-        "KHR_materials_ior",          "EXT_mesh_gpu_instancing", "KHR_materials_variants",
-        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "KHR_mesh_quantization"};
+    static const char* const kSupported[] = {"KHR_lights_punctual",
+                                             "KHR_texture_transform",
+                                             "KHR_materials_emissive_strength",
+                                             "KHR_materials_ior",
+                                             "EXT_mesh_gpu_instancing",
+                                             "KHR_materials_variants",
+                                             "KHR_draco_mesh_compression",
+                                             "EXT_meshopt_compression",
+                                             "KHR_mesh_quantization",
+                                             "KHR_materials_unlit",
+                                             "KHR_materials_clearcoat",
+                                             "KHR_materials_specular",
+                                             "KHR_materials_sheen",
+                                             "KHR_materials_pbrSpecularGlossiness"};
     auto supported = [](const std::string& name) {
         for (const char* s : kSupported) {
             if (name == s) {

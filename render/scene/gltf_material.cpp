@@ -1,22 +1,14 @@
 #include "render/scene/gltf_material.h"
 
 #include "render/scene/gltf_extras.h"
+#include "render/scene/gltf_material_extensions.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 namespace cliphud::gltf {
-namespace {
 
-constexpr double kMaxFloat = double(std::numeric_limits<float>::max());
-
-bool finiteFloat(double v) {
-    return std::isfinite(v) && std::fabs(v) <= kMaxFloat;
-}
-
-// A number member of a tinygltf object value; false when absent, fails when not a number.
 bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
                   const std::string& where, double& out) {
     if (!object.Has(key)) {
@@ -29,6 +21,8 @@ bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const
     out = v.GetNumberAsDouble();
     return true;
 }
+
+namespace {
 
 bool vec2Member(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
                 const std::string& where, glm::vec2& out) {
@@ -58,6 +52,8 @@ const char* imageExtension(const tinygltf::Texture& texture) {
     }
     return nullptr;
 }
+
+} // namespace
 
 TextureRef textureRef(ImportContext& ctx, const tinygltf::Model& model, int index, int texCoord,
                       const tinygltf::ExtensionMap& extensions, const std::string& where) {
@@ -125,6 +121,8 @@ float clampedFactor(ImportContext& ctx, double value, const std::string& where, 
     }
     return float(std::clamp(value, 0.0, 1.0));
 }
+
+namespace {
 
 Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::size_t index) {
     const tinygltf::Material& m = model.materials[index];
@@ -212,6 +210,7 @@ Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::s
     mat.alphaCutoff = float(m.alphaCutoff);
     mat.doubleSided = m.doubleSided;
     mat.reflective = readMaterialReflective(ctx, m.extras_json_string, where);
+    readMaterialExtensions(ctx, model, m, where, mat);
     return mat;
 }
 
@@ -219,20 +218,27 @@ bool oneOf(int value, std::initializer_list<int> allowed) {
     return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
 }
 
-// The textures of a material, for the sweeps that visit each.
-constexpr std::array<TextureRef Material::*, 5> kTextureMembers = {
-    &Material::baseColorTexture, &Material::metallicRoughnessTexture, &Material::normalTexture,
-    &Material::occlusionTexture, &Material::emissiveTexture};
-
 } // namespace
+
+std::vector<TextureRef*> materialTextures(Material& m) {
+    return {&m.baseColorTexture,           &m.metallicRoughnessTexture, &m.normalTexture,
+            &m.occlusionTexture,           &m.emissiveTexture,          &m.clearcoat.texture,
+            &m.clearcoat.roughnessTexture, &m.clearcoat.normalTexture,  &m.specular.texture,
+            &m.specular.colourTexture,     &m.sheen.colourTexture,      &m.sheen.roughnessTexture,
+            &m.specularGlossiness.texture};
+}
+
+std::vector<const TextureRef*> materialTextures(const Material& m) {
+    std::vector<TextureRef*> all = materialTextures(const_cast<Material&>(m));
+    return {all.begin(), all.end()};
+}
 
 std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t imageCount) {
     std::vector<bool> used(imageCount, false);
     for (const Material& m : materials) {
-        for (TextureRef Material::*t : kTextureMembers) {
-            int image = (m.*t).image;
-            if (image >= 0 && std::size_t(image) < imageCount) {
-                used[std::size_t(image)] = true;
+        for (const TextureRef* t : materialTextures(m)) {
+            if (t->image >= 0 && std::size_t(t->image) < imageCount) {
+                used[std::size_t(t->image)] = true;
             }
         }
     }
@@ -242,11 +248,11 @@ std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t
 void dropTexturesWithoutPixels(std::vector<Material>& materials,
                                const std::vector<ImageData>& images) {
     for (Material& m : materials) {
-        for (TextureRef Material::*t : kTextureMembers) {
-            int image = (m.*t).image;
+        for (TextureRef* t : materialTextures(m)) {
+            int image = t->image;
             if (image >= 0 &&
                 (std::size_t(image) >= images.size() || images[std::size_t(image)].rgba.empty())) {
-                m.*t = TextureRef{};
+                *t = TextureRef{};
             }
         }
     }

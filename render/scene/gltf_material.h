@@ -19,6 +19,7 @@
 
 #include <tiny_gltf.h>
 
+#include <string>
 #include <vector>
 
 namespace cliphud::gltf {
@@ -26,6 +27,22 @@ namespace cliphud::gltf {
 std::vector<SamplerInfo> importSamplers(const ImportContext& ctx, const tinygltf::Model& model);
 
 std::vector<Material> importMaterials(ImportContext& ctx, const tinygltf::Model& model);
+
+// Every texture of a material: the five core ones and the material extensions' (for the sweeps
+// that visit each).
+std::vector<TextureRef*> materialTextures(Material& m);
+std::vector<const TextureRef*> materialTextures(const Material& m);
+
+// The pieces the material extensions' decoder (gltf_material_extensions.h) shares.
+// A number member of a tinygltf object value; false when absent, fails when not a finite number.
+bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                  const std::string& where, double& out);
+// Texture `index` (-1: none) on set `texCoord`, with the KHR_texture_transform in `extensions`;
+// `where` names the texture's place in messages ("material 0 'paint' clearcoatTexture").
+TextureRef textureRef(ImportContext& ctx, const tinygltf::Model& model, int index, int texCoord,
+                      const tinygltf::ExtensionMap& extensions, const std::string& where);
+// A factor glTF bounds to [0, 1]: fails when not finite, clamped with a warning outside.
+float clampedFactor(ImportContext& ctx, double value, const std::string& where, const char* name);
 
 // Which images some material's texture reads (so only those are decoded).
 std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t imageCount);

@@ -115,12 +115,20 @@ void generateMissingTangents(ImportContext& ctx, std::vector<Mesh>& meshes,
     for (std::size_t m = 0; m < meshes.size(); ++m) {
         for (std::size_t p = 0; p < meshes[m].primitives.size(); ++p) {
             Primitive& prim = meshes[m].primitives[p];
-            if (prim.mode != PrimitiveMode::Triangles || prim.hasTangents || prim.material < 0 ||
-                !materials[std::size_t(prim.material)].normalTexture.valid()) {
+            if (prim.mode != PrimitiveMode::Triangles || prim.hasTangents || prim.material < 0) {
+                continue;
+            }
+            // The base's normal map, else the clear coat's (KHR_materials_clearcoat), gives the
+            // uv frame.
+            const Material& material = materials[std::size_t(prim.material)];
+            const TextureRef& normals = material.normalTexture.valid()
+                                            ? material.normalTexture
+                                            : material.clearcoat.normalTexture;
+            if (!normals.valid()) {
                 continue;
             }
             std::vector<std::uint32_t> copied = generateTangents(
-                ctx, prim, materials[std::size_t(prim.material)].normalTexture,
+                ctx, prim, normals,
                 describe("mesh", m, meshes[m].name) + " primitive " + std::to_string(p));
             copyVertexData(prim, copied);
         }

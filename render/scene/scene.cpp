@@ -180,4 +180,21 @@ void Scene::selectVariant(int chosen) {
     }
 }
 
+std::vector<std::string> materialExtensions(const Material& m) {
+    std::vector<std::string> names;
+    auto add = [&](bool used, const char* name) {
+        if (used) {
+            names.emplace_back(name);
+        }
+    };
+    add(m.specularGlossiness.present, "KHR_materials_pbrSpecularGlossiness");
+    add(m.unlit, "KHR_materials_unlit");
+    add(m.clearcoat.enabled(), "KHR_materials_clearcoat");
+    add(m.specular.present, "KHR_materials_specular");
+    add(m.sheen.enabled(), "KHR_materials_sheen");
+    add(m.ior != 1.5f, "KHR_materials_ior");
+    add(m.emissiveStrength != 1.0f, "KHR_materials_emissive_strength");
+    return names;
+}
+
 } // namespace cliphud

@@ -145,6 +145,48 @@ struct TextureRef {
 
 enum class AlphaMode { Opaque, Mask, Blend };
 
+// KHR_materials_clearcoat: a clear dielectric GGX layer (F0 0.04) over the base, as on car
+// paint. factor 0: no layer (the default).
+struct Clearcoat {
+    float factor = 0.0f;
+    TextureRef texture; // R times factor
+    float roughness = 0.0f;
+    TextureRef roughnessTexture; // G times roughness
+    TextureRef normalTexture;    // none: the layer follows the geometry, not the base's normal map
+    float normalScale = 1.0f;
+    bool enabled() const { return factor > 0.0f; }
+};
+
+// KHR_materials_specular: scales the dielectric F0 (with ior) by colour and both F0 and F90 by
+// factor. Absent: F0 from ior alone, F90 1.
+struct SpecularLayer {
+    bool present = false;
+    float factor = 1.0f;
+    TextureRef texture; // A times factor
+    glm::vec3 colour{1.0f};
+    TextureRef colourTexture; // sRGB, RGB times colour
+};
+
+// KHR_materials_sheen: a Charlie sheen lobe (cloth, velvet, dust) over the base. Black colour:
+// none (the default).
+struct Sheen {
+    glm::vec3 colour{0.0f};
+    TextureRef colourTexture; // sRGB, RGB times colour
+    float roughness = 0.0f;
+    TextureRef roughnessTexture; // A times roughness
+    bool enabled() const { return colour.r > 0.0f || colour.g > 0.0f || colour.b > 0.0f; }
+};
+
+// KHR_materials_pbrSpecularGlossiness, shaded as that extension says: F0 is the specular colour,
+// the diffuse colour is the base colour (diffuseFactor and diffuseTexture land in baseColor and
+// baseColorTexture) times 1 - max(specular), roughness is 1 - glossiness.
+struct SpecularGlossiness {
+    bool present = false;
+    glm::vec3 specular{1.0f};
+    float glossiness = 1.0f;
+    TextureRef texture; // sRGB specular (RGB), linear glossiness (A)
+};
+
 // glTF metallic-roughness material, with the extensions we read.
 struct Material {
     std::string name;
@@ -164,10 +206,20 @@ struct Material {
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
+    bool unlit = false; // KHR_materials_unlit: base colour only, no light, never reflects
+    Clearcoat clearcoat;
+    SpecularLayer specular;
+    Sheen sheen;
+    SpecularGlossiness specularGlossiness;
     // From extras {"cliphud": {"reflective": true|false}}: forces screen-space reflections on
     // or off for this material regardless of its roughness. Empty: decided by roughness.
     std::optional<bool> reflective;
 };
+
+// The glTF material extensions that shape `m`, by name (KHR_materials_clearcoat, ...), in a
+// fixed order; those at values that change nothing (ior 1.5, a clear coat of factor 0) are left
+// out.
+std::vector<std::string> materialExtensions(const Material& m);
 
 struct CameraInfo {
     std::string name;

@@ -6,6 +6,7 @@ add_executable(test_app
     compression_info_test.cpp
     hud_render_test.cpp
     instancing_info_test.cpp
+    material_extensions_info_test.cpp
     missing_pieces_test.cpp
     scene_choice_cli_test.cpp
     strict_test.cpp

@@ -6,6 +6,10 @@ add_executable(test_render
     gl_context_test.cpp
     gltf_draco_test.cpp
     gltf_import_test.cpp
+    material_extensions_import_test.cpp
+    material_extensions_render_test.cpp
+    material_extensions_golden_test.cpp
+    sheen_albedo_test.cpp
     gltf_scene_choice_test.cpp
     gltf_texture_fallback_test.cpp
     gltf_morph_test.cpp

@@ -701,9 +701,9 @@ TEST(GltfImport, WeightsWithoutMorphTargetsAndMatrixChannelsAreSkippedWithWarnin
 
 TEST(GltfImport, RequiredExtensionsWeDoNotSupportAreRefused) {
     json doc = triangleGltf();
-    doc["extensionsUsed"] = {"KHR_materials_pbrSpecularGlossiness"};
-    doc["extensionsRequired"] = {"KHR_materials_pbrSpecularGlossiness"};
-    expectOneLineNamingFile(importError(doc), "KHR_materials_pbrSpecularGlossiness");
+    doc["extensionsUsed"] = {"KHR_materials_anisotropy"};
+    doc["extensionsRequired"] = {"KHR_materials_anisotropy"};
+    expectOneLineNamingFile(importError(doc), "KHR_materials_anisotropy");
 }
 
 TEST(GltfImport, CheckedInSamplesLoadFromDisk) {
