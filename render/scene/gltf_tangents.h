@@ -5,9 +5,10 @@
 // using default MikkTSpace algorithms with the specified vertex positions, normals, and texture
 // coordinates associated with the normal texture." So a triangle primitive without TANGENT
 // whose material has a normal texture (or, without one, a KHR_materials_clearcoat normal
-// texture) gets MikkTSpace tangents (render/scene/mikktspace.h) from that texture's uv set, taken through its KHR_texture_transform (the axes along which the map
-// is sampled, so a rotated normal map is lit the right way round), and hasTangents. Every other
-// primitive is left as it is, at no cost.
+// texture) gets MikkTSpace tangents (render/scene/mikktspace.h) from that texture's uv set, taken
+// through its KHR_texture_transform (the axes along which the map is sampled, so a rotated normal
+// map is lit the right way round), and hasTangents. Every other primitive is left as it is, at no
+// cost.
 //
 // The bitangent sign w is MikkTSpace's negated: glTF's v runs down the image and its normal
 // maps' green up (the OpenGL convention, +Y up), so the bitangent cross(normal, tangent) * w
