@@ -58,6 +58,7 @@ add_library(cliphud_render STATIC
     scene/gltf_loader_prepass.cpp
     scene/gltf_material.cpp
     scene/gltf_transmission.cpp
+    scene/gltf_material_extensions.cpp
     scene/gltf_instancing.cpp
     scene/gltf_mesh.cpp
     scene/gltf_morph.cpp

@@ -98,6 +98,9 @@ bool materialReflects(const Material& m, float roughnessCutoff) {
     if (m.transmission.transmits()) {
         return false;
     }
+    if (m.unlit) {
+        return false; // KHR_materials_unlit: light, reflected or not, does not reach it
+    }
     if (m.reflective) {
         return *m.reflective;
     }

@@ -50,7 +50,8 @@ struct FramePlan {
 };
 
 // A material reflects when extras force it, else when its roughness factor is under the cut-off;
-// a transmissive one never does (its pixels show the refraction, drawn after the copy).
+// a transmissive one never does (its pixels show the refraction, drawn after the copy), nor an
+// unlit one (KHR_materials_unlit).
 bool materialReflects(const Material& material, float roughnessCutoff);
 
 // What the plan knows of the view; without one (`cliphud info`) every used material counts.

@@ -9,11 +9,11 @@
 // Units of the lookups (environment.glsl): high, so they stay clear of the forward pass's
 // material slots (forward_interface.h) and the screen passes' units, which count up from 0.
 // A sampler type per unit: GL refuses a draw with a 2D and a cube sampler on one unit.
-#define ENV_UNIT_SOURCE 11         // the environment cubemap, all mips (background: mip 0)
-#define ENV_UNIT_RADIANCE 12       // GGX-prefiltered radiance, roughness = lod / (mips - 1)
-#define ENV_UNIT_IRRADIANCE_SH 13  // env.irradiance=sh: a 9x1 texture of coefficients
-#define ENV_UNIT_IRRADIANCE_MAP 14 // env.irradiance=map: a small cubemap
-#define ENV_UNIT_BRDF_LUT 15       // split-sum scale and bias (rg), by (nDotV, roughness)
+#define ENV_UNIT_SOURCE 15         // the environment cubemap, all mips (background: mip 0)
+#define ENV_UNIT_RADIANCE 16       // GGX-prefiltered radiance, roughness = lod / (mips - 1)
+#define ENV_UNIT_IRRADIANCE_SH 17  // env.irradiance=sh: a 9x1 texture of coefficients
+#define ENV_UNIT_IRRADIANCE_MAP 18 // env.irradiance=map: a small cubemap
+#define ENV_UNIT_BRDF_LUT 19       // split-sum scale and bias (rg), by (nDotV, roughness)
 
 // uEnvIrradiance: which irradiance the environment has (NONE: no environment at all).
 #define ENV_IRRADIANCE_NONE 0

@@ -2,22 +2,14 @@
 
 #include "render/scene/gltf_extras.h"
 #include "render/scene/gltf_transmission.h"
+#include "render/scene/gltf_material_extensions.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 namespace cliphud::gltf {
-namespace {
 
-constexpr double kMaxFloat = double(std::numeric_limits<float>::max());
-
-bool finiteFloat(double v) {
-    return std::isfinite(v) && std::fabs(v) <= kMaxFloat;
-}
-
-// A number member of a tinygltf object value; false when absent, fails when not a number.
 bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
                   const std::string& where, double& out) {
     if (!object.Has(key)) {
@@ -30,6 +22,8 @@ bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const
     out = v.GetNumberAsDouble();
     return true;
 }
+
+namespace {
 
 bool vec2Member(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
                 const std::string& where, glm::vec2& out) {
@@ -59,6 +53,8 @@ const char* imageExtension(const tinygltf::Texture& texture) {
     }
     return nullptr;
 }
+
+} // namespace
 
 TextureRef textureRef(ImportContext& ctx, const tinygltf::Model& model, int index, int texCoord,
                       const tinygltf::ExtensionMap& extensions, const std::string& where) {
@@ -126,6 +122,8 @@ float clampedFactor(ImportContext& ctx, double value, const std::string& where, 
     }
     return float(std::clamp(value, 0.0, 1.0));
 }
+
+namespace {
 
 Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::size_t index) {
     const tinygltf::Material& m = model.materials[index];
@@ -214,6 +212,7 @@ Material importMaterial(ImportContext& ctx, const tinygltf::Model& model, std::s
     mat.doubleSided = m.doubleSided;
     mat.reflective = readMaterialReflective(ctx, m.extras_json_string, where);
     mat.transmission = importTransmission(ctx, model, m, where);
+    readMaterialExtensions(ctx, model, m, where, mat);
     return mat;
 }
 
@@ -221,22 +220,29 @@ bool oneOf(int value, std::initializer_list<int> allowed) {
     return std::find(allowed.begin(), allowed.end(), value) != allowed.end();
 }
 
-// The textures of a material (const or not), for the sweeps that visit each.
-template <typename M> auto materialTextures(M& m) {
-    return std::array<decltype(&m.baseColorTexture), 7>{&m.baseColorTexture,
-                                                        &m.metallicRoughnessTexture,
-                                                        &m.normalTexture,
-                                                        &m.occlusionTexture,
-                                                        &m.emissiveTexture,
-                                                        &m.transmission.texture,
-                                                        &m.transmission.thicknessTexture};
-}
-
 } // namespace
 
-bool extensionNumber(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
-                     const std::string& where, double& out) {
-    return numberMember(ctx, object, key, where, out);
+std::vector<TextureRef*> materialTextures(Material& m) {
+    return {&m.baseColorTexture,
+            &m.metallicRoughnessTexture,
+            &m.normalTexture,
+            &m.occlusionTexture,
+            &m.emissiveTexture,
+            &m.clearcoat.texture,
+            &m.clearcoat.roughnessTexture,
+            &m.clearcoat.normalTexture,
+            &m.specular.texture,
+            &m.specular.colourTexture,
+            &m.sheen.colourTexture,
+            &m.sheen.roughnessTexture,
+            &m.specularGlossiness.texture,
+            &m.transmission.texture,
+            &m.transmission.thicknessTexture};
+}
+
+std::vector<const TextureRef*> materialTextures(const Material& m) {
+    std::vector<TextureRef*> all = materialTextures(const_cast<Material&>(m));
+    return {all.begin(), all.end()};
 }
 
 float extensionFactor(ImportContext& ctx, const tinygltf::Value& object, const char* key,
@@ -279,9 +285,8 @@ std::vector<bool> imagesUsed(const std::vector<Material>& materials, std::size_t
     std::vector<bool> used(imageCount, false);
     for (const Material& m : materials) {
         for (const TextureRef* t : materialTextures(m)) {
-            int image = t->image;
-            if (image >= 0 && std::size_t(image) < imageCount) {
-                used[std::size_t(image)] = true;
+            if (t->image >= 0 && std::size_t(t->image) < imageCount) {
+                used[std::size_t(t->image)] = true;
             }
         }
     }

@@ -20,6 +20,7 @@
 
 #include <tiny_gltf.h>
 
+#include <string>
 #include <vector>
 
 namespace cliphud::gltf {
@@ -28,11 +29,25 @@ std::vector<SamplerInfo> importSamplers(const ImportContext& ctx, const tinygltf
 
 std::vector<Material> importMaterials(ImportContext& ctx, const tinygltf::Model& model);
 
-// Members of a material extension's object, for the extensions' own decoders: a finite
-// number (false when absent); a factor glTF bounds to [0, 1] (clamped with a warning,
-// `otherwise` when absent); a textureInfo {index, texCoord, extensions} (none when absent).
-bool extensionNumber(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
-                     const std::string& where, double& out);
+// Every texture of a material: the five core ones and the material extensions' (for the sweeps
+// that visit each).
+std::vector<TextureRef*> materialTextures(Material& m);
+std::vector<const TextureRef*> materialTextures(const Material& m);
+
+// The pieces the material extensions' decoder (gltf_material_extensions.h) shares.
+// A number member of a tinygltf object value; false when absent, fails when not a finite number.
+bool numberMember(const ImportContext& ctx, const tinygltf::Value& object, const char* key,
+                  const std::string& where, double& out);
+// Texture `index` (-1: none) on set `texCoord`, with the KHR_texture_transform in `extensions`;
+// `where` names the texture's place in messages ("material 0 'paint' clearcoatTexture").
+TextureRef textureRef(ImportContext& ctx, const tinygltf::Model& model, int index, int texCoord,
+                      const tinygltf::ExtensionMap& extensions, const std::string& where);
+// A factor glTF bounds to [0, 1]: fails when not finite, clamped with a warning outside.
+float clampedFactor(ImportContext& ctx, double value, const std::string& where, const char* name);
+
+// Members of a material extension's object, for the extensions' own decoders: a factor glTF
+// bounds to [0, 1] (clamped with a warning, `otherwise` when absent); a textureInfo {index,
+// texCoord, extensions} (none when absent).
 float extensionFactor(ImportContext& ctx, const tinygltf::Value& object, const char* key,
                       const std::string& where, float otherwise);
 TextureRef extensionTexture(ImportContext& ctx, const tinygltf::Model& model,

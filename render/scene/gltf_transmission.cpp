@@ -29,14 +29,14 @@ Transmission importTransmission(ImportContext& ctx, const tinygltf::Model& model
     }
     const std::string w = where + " KHR_materials_volume";
     double value = 0.0;
-    if (extensionNumber(ctx, *e, "thicknessFactor", w, value)) {
+    if (numberMember(ctx, *e, "thicknessFactor", w, value)) {
         if (value < 0.0) {
             ctx.fail(w + " has a negative thicknessFactor");
         }
         t.thickness = float(value);
     }
     t.thicknessTexture = extensionTexture(ctx, model, *e, "thicknessTexture", w);
-    if (extensionNumber(ctx, *e, "attenuationDistance", w, value)) {
+    if (numberMember(ctx, *e, "attenuationDistance", w, value)) {
         if (value <= 0.0) {
             ctx.fail(w + " has attenuationDistance " + std::to_string(value) +
                      "; it must be greater than 0");
