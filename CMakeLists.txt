@@ -63,6 +63,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(overlay)
 add_subdirectory(shaders)
+add_subdirectory(assets)
+add_subdirectory(scripts)
 add_subdirectory(render)
 add_subdirectory(app)
 

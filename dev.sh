@@ -7,6 +7,8 @@
 #                   the fixed seed CLIPHUD_FUZZ_SEED (default 1)
 #   ./dev.sh fuzz [SECONDS]   only the libFuzzer targets (clang), each for SECONDS (300),
 #                   from a random seed unless CLIPHUD_FUZZ_SEED is set
+#   ./dev.sh install   only install what is missing: the Debian packages below and the Node
+#                   tools the tests use (the Khronos glTF validator, into build/node)
 # All are fast when nothing changed: packages are checked with dpkg, builds are incremental.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -15,7 +17,8 @@ cd "$(dirname "$0")"
 # glTF files the import tests load; gnuplot-nox: the plot of `cliphud bench ssr`; xdotool: key
 # taps at the viewer under Xvfb; clang, llvm and libclang-rt-dev: the libFuzzer build and
 # readable sanitizer stacks; libdraco-dev and libmeshoptimizer-dev: the decoders of glTF
-# files with KHR_draco_mesh_compression and EXT_meshopt_compression geometry).
+# files with KHR_draco_mesh_compression and EXT_meshopt_compression geometry; nodejs: runs the
+# Khronos glTF validator on assets/scenes/, see install_node_tools).
 PACKAGES=(
     cmake g++ make pkgconf
     libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
@@ -25,6 +28,7 @@ PACKAGES=(
     xvfb xauth gnuplot-nox xdotool
     assimp-testmodels
     clang llvm libclang-rt-dev
+    nodejs
 )
 
 log() { printf 'dev.sh: %s\n' "$*" >&2; }
@@ -35,13 +39,38 @@ install_missing() {
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' ||
             missing+=("$p")
     done
-    [ ${#missing[@]} -eq 0 ] && return 0
-    log "installing ${missing[*]}"
-    local sudo=()
-    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-    "${sudo[@]}" apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
-        "${missing[@]}" >/dev/null
+    if [ ${#missing[@]} -gt 0 ]; then
+        log "installing ${missing[*]}"
+        local sudo=()
+        [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+        "${sudo[@]}" apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+            "${missing[@]}" >/dev/null
+    fi
+    install_node_tools
+}
+
+# The npm packages of scripts/node (the glTF validator, pinned by its package-lock.json) into
+# build/node/node_modules, where scripts/validate_gltf.mjs and its CTest look. Debian's npm is
+# a package of its own, but a NodeSource nodejs carries npm and conflicts with it: so npm is
+# installed only where no npm is found.
+install_node_tools() {
+    local dir=build/node
+    if [ -f "$dir/node_modules/.package-lock.json" ] &&
+        cmp -s scripts/node/package-lock.json "$dir/package-lock.json"; then
+        return 0
+    fi
+    if ! command -v npm >/dev/null; then
+        log "installing npm"
+        local sudo=()
+        [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+        DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+            npm >/dev/null
+    fi
+    log "installing the Node tools of scripts/node into $dir"
+    mkdir -p "$dir"
+    cp scripts/node/package.json scripts/node/package-lock.json "$dir/"
+    npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error >/dev/null
 }
 
 # build DIR [cmake options...]: configure once, then build incrementally.
@@ -123,12 +152,15 @@ test)
     fuzz "${CLIPHUD_FUZZ_SECONDS:-40}" "${CLIPHUD_FUZZ_SEED:-1}" || status=1
     exit $status
     ;;
+install)
+    install_missing
+    ;;
 fuzz)
     install_missing
     fuzz "${2:-300}" "${CLIPHUD_FUZZ_SEED:-0}"
     ;;
 *)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//' >&2
+    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//' >&2
     exit 2
     ;;
 esac

@@ -61,11 +61,12 @@ add_library(cliphud_render STATIC
     scene/gpu_deformation.cpp
     scene/gpu_scene.cpp
     scene/mikktspace.cpp
+    scene/road_scenes.cpp
     scene/scene.cpp
 )
 target_include_directories(cliphud_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cliphud_render
     PUBLIC glm::glm PkgConfig::EPOXY
-    PRIVATE cliphud_shaders TinyGLTF::TinyGLTF PkgConfig::STB nlohmann_json::nlohmann_json
+    PRIVATE cliphud_shaders cliphud_assets TinyGLTF::TinyGLTF PkgConfig::STB nlohmann_json::nlohmann_json
             cliphud_draco meshoptimizer::meshoptimizer)
 cliphud_warnings(cliphud_render)

@@ -2,23 +2,35 @@
 
 #include "app/exit_codes.h"
 #include "app/io/file_bytes.h"
-#include "render/scene/default_scene.h"
 #include "render/scene/gltf_import.h"
+#include "render/scene/road_scenes.h"
 
 #include <filesystem>
+#include <utility>
 
 namespace cliphud {
 namespace {
 constexpr std::size_t kMaxSceneBytes = std::size_t(1) << 30;
+
+// The file's own import, with the command line's choices; its errors in the CLI's terms.
+Scene importWithOptions(GltfSource source, const SceneLoadOptions& options) {
+    source.scene = options.scene;
+    source.strict = options.strict;
+    try {
+        return importGltf(source);
+    } catch (const NoSuchSceneError& e) {
+        throw UsageError("--scene " + std::to_string(options.scene) + ": " + e.what());
+    } catch (const SceneError& e) {
+        throw BadInputError(e.what());
+    }
 }
+
+} // namespace
 
 Scene loadScene(const std::optional<std::string>& path, const SceneLoadOptions& options) {
     if (!path) {
-        if (options.scene >= 0) {
-            throw UsageError("--scene " + std::to_string(options.scene) +
-                             ": the built-in road scene has no glTF scenes to choose from");
-        }
-        return makeDefaultScene();
+        // assets/scenes/wet_road.gltf as the binary carries it: what opening the file gives.
+        return importWithOptions(roadSceneSource(RoadScene::Wet), options);
     }
     namespace fs = std::filesystem;
     std::string ext = fs::path(*path).extension().string();
@@ -30,8 +42,6 @@ Scene loadScene(const std::optional<std::string>& path, const SceneLoadOptions& 
     }
     GltfSource source;
     source.displayName = *path;
-    source.scene = options.scene;
-    source.strict = options.strict;
     std::string error;
     if (!readFileBytes(*path, kMaxSceneBytes, source.bytes, error)) {
         throw BadInputError(*path + ": " + error);
@@ -47,13 +57,7 @@ Scene loadScene(const std::optional<std::string>& path, const SceneLoadOptions& 
         }
         return true;
     };
-    try {
-        return importGltf(source);
-    } catch (const NoSuchSceneError& e) {
-        throw UsageError("--scene " + std::to_string(options.scene) + ": " + e.what());
-    } catch (const SceneError& e) {
-        throw BadInputError(e.what());
-    }
+    return importWithOptions(std::move(source), options);
 }
 
 } // namespace cliphud

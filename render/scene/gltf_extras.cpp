@@ -47,6 +47,25 @@ void warnUnknownKeys(ImportContext& ctx, const json& object,
     }
 }
 
+// `value` as an array of `least` to `most` finite floats (at least 0 with `nonNegative`) into
+// the first components of `out`; false when it is anything else.
+bool readFloats(const json& value, std::size_t least, std::size_t most, bool nonNegative,
+                glm::vec4& out) {
+    if (!value.is_array() || value.size() < least || value.size() > most) {
+        return false;
+    }
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        const json& v = value[i];
+        if (!v.is_number() || !std::isfinite(v.get<double>()) ||
+            std::fabs(v.get<double>()) > double(std::numeric_limits<float>::max()) ||
+            (nonNegative && v.get<double>() < 0.0)) {
+            return false;
+        }
+        out[int(i)] = float(v.get<double>());
+    }
+    return true;
+}
+
 TrackInfo readTrack(ImportContext& ctx, const json& track, std::size_t nodeIndex, const Node& node,
                     const std::string& where) {
     if (!track.is_object()) {
@@ -76,15 +95,8 @@ TrackInfo readTrack(ImportContext& ctx, const json& track, std::size_t nodeIndex
         info.priority = int(p);
     }
     if (auto it = track.find("colour"); it != track.end()) {
-        bool ok = it->is_array() && (it->size() == 3 || it->size() == 4);
         glm::vec4 c(1.0f);
-        for (std::size_t i = 0; ok && i < it->size(); ++i) {
-            const json& v = (*it)[i];
-            ok = v.is_number() && std::isfinite(v.get<double>()) &&
-                 std::fabs(v.get<double>()) <= double(std::numeric_limits<float>::max());
-            c[int(i)] = ok ? float(v.get<double>()) : 0.0f;
-        }
-        if (!ok) {
+        if (!readFloats(*it, 3, 4, false, c)) {
             ctx.fail(where + ".colour must be 3 or 4 finite numbers (r, g, b[, a])");
         }
         info.colour = c;
@@ -123,6 +135,37 @@ std::optional<bool> readMaterialReflective(ImportContext& ctx, const std::string
         ctx.fail(materialLabel + " extras.cliphud.reflective must be true or false");
     }
     return it->get<bool>();
+}
+
+void readSceneExtras(ImportContext& ctx, const std::string& extrasJson,
+                     const std::string& sceneLabel, Scene& scene) {
+    json cliphud = cliphudObject(ctx, extrasJson, sceneLabel);
+    if (cliphud.is_null()) {
+        return;
+    }
+    warnUnknownKeys(ctx, cliphud, {"sky"}, sceneLabel + " extras.cliphud");
+    auto sky = cliphud.find("sky");
+    if (sky == cliphud.end()) {
+        return;
+    }
+    const std::string where = sceneLabel + " extras.cliphud.sky";
+    if (!sky->is_object()) {
+        ctx.fail(where + " must be an object");
+    }
+    warnUnknownKeys(ctx, *sky, {"zenith", "horizon"}, where);
+    for (auto [key, colour] :
+         {std::pair{"zenith", &scene.skyZenith}, std::pair{"horizon", &scene.skyHorizon}}) {
+        auto it = sky->find(key);
+        if (it == sky->end()) {
+            continue;
+        }
+        glm::vec4 c(0.0f);
+        if (!readFloats(*it, 3, 3, true, c)) {
+            ctx.fail(where + "." + key +
+                     " must be 3 finite numbers of at least 0 (linear r, g, b)");
+        }
+        *colour = glm::vec3(c);
+    }
 }
 
 } // namespace cliphud::gltf

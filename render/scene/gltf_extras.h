@@ -4,6 +4,11 @@
 //   node:     "extras": {"cliphud": {"track": {"label": "Truck 12", "kind": "vehicle",
 //                                              "priority": 2, "colour": [1, 0.5, 0, 1]}}}
 //   material: "extras": {"cliphud": {"reflective": true}}
+//   scene:    "extras": {"cliphud": {"sky": {"zenith": [0.07, 0.13, 0.34],
+//                                            "horizon": [0.6, 0.4, 0.28]}}}
+//
+// The sky's colours are linear RGB, each optional (the built-in sky's where absent): the
+// gradient the sky and the environment lighting are made of, in the glTF scene imported.
 //
 // Every track field is optional: label defaults to the node's name (or "node N" when it has
 // none), kind to "vehicle", priority to 0; colour takes 3 or 4 finite numbers (alpha 1 when
@@ -27,5 +32,10 @@ void readNodeExtras(ImportContext& ctx, const std::string& extrasJson, std::size
 // Material::reflective from a material's "extras" JSON text (may be empty).
 std::optional<bool> readMaterialReflective(ImportContext& ctx, const std::string& extrasJson,
                                            const std::string& materialLabel);
+
+// Scene::skyZenith and ::skyHorizon from the imported glTF scene's "extras" JSON text (may be
+// empty); `sceneLabel` names that scene in messages.
+void readSceneExtras(ImportContext& ctx, const std::string& extrasJson,
+                     const std::string& sceneLabel, Scene& scene);
 
 } // namespace cliphud::gltf

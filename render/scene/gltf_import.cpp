@@ -4,6 +4,7 @@
 #include "render/scene/gltf_camera.h"
 #include "render/scene/gltf_context.h"
 #include "render/scene/gltf_draco.h"
+#include "render/scene/gltf_extras.h"
 #include "render/scene/gltf_glb.h"
 #include "render/scene/gltf_image.h"
 #include "render/scene/gltf_light.h"
@@ -249,6 +250,12 @@ Scene importGltf(const GltfSource& source) {
     }
     std::vector<int> nodeMap = gltf::importNodes(ctx, model, source.scene, scene);
     gltf::listScenes(model, source.scene, scene);
+    if (scene.fileScene >= 0) {
+        const tinygltf::Scene& chosen = model.scenes[std::size_t(scene.fileScene)];
+        gltf::readSceneExtras(ctx, chosen.extras_json_string,
+                              gltf::describe("scene", std::size_t(scene.fileScene), chosen.name),
+                              scene);
+    }
     scene.skins = gltf::importSkins(ctx, model, nodeMap);
     scene.animations = gltf::importAnimations(ctx, model, nodeMap, scene.nodes);
     for (std::size_t i = 0; i < model.meshes.size(); ++i) {

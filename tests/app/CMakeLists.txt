@@ -13,6 +13,7 @@ add_executable(test_app
     deform_cli_test.cpp
     path_file_test.cpp
     path_render_test.cpp
+    road_scenes_cli_test.cpp
     ssr_accuracy_test.cpp
     view_settings_cli_test.cpp
     viewer_hotkeys_test.cpp

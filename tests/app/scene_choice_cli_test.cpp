@@ -107,9 +107,12 @@ TEST(SceneChoiceCli, ASceneTheFileDoesNotHaveIsOneLineNamingTheFileAndTheCount) 
                              ": there is no scene 5; the file has 2 scenes (0..1)\n")
             << command;
     }
-    CommandResult builtIn = runCliphud("info --scene 0", kNoDisplay);
+    // The built-in scene is the wet road file, which has one glTF scene.
+    CommandResult builtIn = runCliphud("info --scene 1", kNoDisplay);
     EXPECT_EQ(builtIn.exitCode, 2);
-    EXPECT_NE(builtIn.err.find("the built-in road scene has no glTF scenes"), std::string::npos);
+    EXPECT_NE(builtIn.err.find("--scene 1: wet_road.gltf (built in): there is no scene 1"),
+              std::string::npos)
+        << builtIn.err;
 }
 
 TEST(SceneChoiceCli, AnAnimationOrVariantTheFileDoesNotHaveIsAUsageError) {

@@ -7,6 +7,7 @@ add_executable(test_render
     gltf_draco_test.cpp
     gltf_import_test.cpp
     gltf_scene_choice_test.cpp
+    gltf_scene_extras_test.cpp
     gltf_texture_fallback_test.cpp
     gltf_morph_test.cpp
     gltf_skin_test.cpp
@@ -27,6 +28,7 @@ add_executable(test_render
     orthographic_camera_test.cpp
     points_lines_test.cpp
     renderer_test.cpp
+    road_scene_equivalence_test.cpp
     settings_test.cpp
     ssr_stability_test.cpp
     ssr_trace_test.cpp
