@@ -39,15 +39,13 @@ install_missing() {
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' ||
             missing+=("$p")
     done
-    if [ ${#missing[@]} -gt 0 ]; then
-        log "installing ${missing[*]}"
-        local sudo=()
-        [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-        "${sudo[@]}" apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
-            "${missing[@]}" >/dev/null
-    fi
-    install_node_tools
+    [ ${#missing[@]} -eq 0 ] && return 0
+    log "installing ${missing[*]}"
+    local sudo=()
+    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+    "${sudo[@]}" apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
+        "${missing[@]}" >/dev/null
 }
 
 # The npm packages of scripts/node (the glTF validator, pinned by its package-lock.json) into
@@ -64,6 +62,7 @@ install_node_tools() {
         log "installing npm"
         local sudo=()
         [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+        "${sudo[@]}" apt-get update -qq
         DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
             npm >/dev/null
     fi
@@ -130,6 +129,7 @@ view)
     ;;
 test)
     install_missing
+    install_node_tools
     build build/release -DCMAKE_BUILD_TYPE=Release | grep -v '^\[' || true
     build build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCLIPHUD_SANITIZE=ON | grep -v '^\[' || true
     status=0
@@ -154,6 +154,7 @@ test)
     ;;
 install)
     install_missing
+    install_node_tools
     ;;
 fuzz)
     install_missing

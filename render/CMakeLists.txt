@@ -35,7 +35,6 @@ add_library(cliphud_render STATIC
     passes/screen_passes.cpp
     passes/ssr_pass.cpp
     scene/animation.cpp
-    scene/default_scene.cpp
     scene/deformation.cpp
     scene/gltf_accessor.cpp
     scene/gltf_animation.cpp

@@ -7,7 +7,7 @@
 #include "render/graph/pass_timer.h"
 #include "render/passes/forward_pass.h"
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -191,7 +191,7 @@ Camera ssrBenchCamera(const Scene& scene, int frame) {
 
 struct SsrBench::State {
     State(int w, int h, int f, const Settings& b)
-        : context(w, h), scene(makeDefaultScene()), width(w), height(h), frames(f), base(b) {}
+        : context(w, h), scene(wetRoadScene()), width(w), height(h), frames(f), base(b) {}
 
     // A frame session of its own for each role (timed, step-counting, reference): each keeps
     // its renderer's history in step with its own frames.

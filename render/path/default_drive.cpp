@@ -10,7 +10,8 @@ CameraPath defaultDrivePath() {
         double fov;
         Easing ease;
     };
-    // Traffic (default_scene.cpp): the red car leaves z = -22 at 12 m/s in our lane, the
+    // Traffic (assets/scenes/wet_road.gltf, from scripts/make_road_scenes.cpp; the RoadScenes
+    // test checks these): the red car leaves z = -22 at 12 m/s in our lane, the
     // oncoming car meets us near z = -73 at t = 7.9 s, the van creeps from z = -75 at 2 m/s.
     const Stop stops[] = {
         {0.0, {1.9, 1.5, 6.0}, {1.6, 1.0, -60.0}, 55.0, Easing::Linear},

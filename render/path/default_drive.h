@@ -1,5 +1,5 @@
 #pragma once
-// The built-in drive through the built-in road scene (render/scene/default_scene.cpp), a 20 s
+// The built-in drive through the built-in road scene (assets/scenes/wet_road.gltf), a 20 s
 // loop in step with its traffic: from the driver's seat down the right lane, past the oncoming
 // car, out round the creeping van and back, then up and back over the road (tracked cars
 // ahead, the hazard cone behind the start below) and down into the seat again.

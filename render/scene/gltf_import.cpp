@@ -1,5 +1,6 @@
 #include "render/scene/gltf_import.h"
 
+#include "render/log.h"
 #include "render/scene/gltf_animation.h"
 #include "render/scene/gltf_camera.h"
 #include "render/scene/gltf_context.h"
@@ -119,7 +120,8 @@ bool isImageExtension(const std::string& name) {
 }
 
 // Required extensions we cannot honour make the file unreadable; others are only ignored.
-void checkExtensions(gltf::ImportContext& ctx, const tinygltf::Model& model) {
+void checkExtensions(gltf::ImportContext& ctx, const tinygltf::Model& model,
+                     const GltfSource& source) {
     static const char* const kSupported[] = {
         "KHR_lights_punctual",        "KHR_texture_transform",   "KHR_materials_emissive_strength",
         "KHR_materials_ior",          "EXT_mesh_gpu_instancing", "KHR_materials_variants",
@@ -145,7 +147,10 @@ void checkExtensions(gltf::ImportContext& ctx, const tinygltf::Model& model) {
             ignored += (ignored.empty() ? "" : ", ") + name;
         }
     }
-    if (!ignored.empty()) {
+    if (!ignored.empty() && source.quietIgnoredExtensions) {
+        logMessage(LogLevel::Debug,
+                   source.displayName + ": uses extensions that are ignored: " + ignored);
+    } else if (!ignored.empty()) {
         ctx.warnOnce("extensions", "uses extensions that are ignored: " + ignored);
     }
 }
@@ -215,7 +220,7 @@ Scene importGltf(const GltfSource& source) {
     if (!loaderWarnings.empty()) {
         ctx.warnOnce("loader", "glTF loader: " + loaderWarnings);
     }
-    checkExtensions(ctx, model);
+    checkExtensions(ctx, model, source);
 
     std::size_t backing = source.bytes.size();
     for (const tinygltf::Buffer& b : model.buffers) {

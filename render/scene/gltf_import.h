@@ -61,6 +61,10 @@ struct GltfSource {
     int scene = -1;                   // the glTF scene to import; -1: the file's default
     // Every warning fails the import (after all of them are logged): `--strict`.
     bool strict = false;
+    // Extensions the file uses that this build ignores are a debug note instead of a warning:
+    // for cliphud's own scenes (road_scenes.h), whose user did not choose the file and cannot
+    // act on it. Opening the same file by name still warns.
+    bool quietIgnoredExtensions = false;
 };
 
 Scene importGltf(const GltfSource& source);

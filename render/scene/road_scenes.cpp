@@ -21,6 +21,9 @@ GltfSource roadSceneSource(RoadScene which) {
     GltfSource source;
     source.displayName = file + " (built in)";
     source.bytes.assign(gltf.data, gltf.data + gltf.size);
+    // The vehicles' clear coat and glass are written for viewers that draw them; a build that
+    // does not draws their base materials, which is no news to the user of the built-in scene.
+    source.quietIgnoredExtensions = true;
     // The file's relative URIs name other embedded files beside it (road.bin).
     source.readResource = [](const std::string& uri, std::vector<unsigned char>& bytes,
                              std::string& error) {

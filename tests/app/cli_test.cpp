@@ -102,7 +102,7 @@ TEST(Cli, InfoDescribesAScene) {
 
     CommandResult builtIn = runCliphud("info", kNoDisplay);
     ASSERT_EQ(builtIn.exitCode, 0) << builtIn.err;
-    EXPECT_NE(builtIn.out.find("default road"), std::string::npos);
+    EXPECT_NE(builtIn.out.find("wet road"), std::string::npos) << builtIn.out;
 }
 
 TEST(Cli, RenderWritesNumberedPngsWithoutADisplay) {

@@ -9,7 +9,7 @@
 #include "render/path/default_drive.h"
 #include "render/path/scene_camera_path.h"
 #include "render/scene/animation.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "render/scene/gltf_import.h"
 #include "tests/support/gltf_samples.h"
 #include "tests/support/run_command.h"
@@ -217,7 +217,7 @@ TEST(SceneCameraPath, FollowsTheAnimatedCamera) {
 }
 
 TEST(SceneCameraPath, StillCamerasAndBadIndicesAreBadInput) {
-    Scene road = makeDefaultScene(); // its driver camera does not move
+    Scene road = wetRoadScene(); // its driver camera does not move
     EXPECT_EQ(firstAnimatedCamera(road), -1);
     EXPECT_THROW(resolvePath("scene", road), BadInputError);
     EXPECT_THROW(resolvePath("scene:0", road), BadInputError);

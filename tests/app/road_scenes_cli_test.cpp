@@ -74,7 +74,17 @@ TEST(RoadScenesCli, WithoutASceneCliphudOpensTheWetRoadFile) {
     ASSERT_EQ(opened.exitCode, 0) << opened.err;
     // Only the name differs: the embedded copy is called "wet_road.gltf (built in)".
     EXPECT_EQ(replaced(builtIn.out, "wet_road.gltf (built in)", file), opened.out);
-    EXPECT_EQ(replaced(builtIn.err, "wet_road.gltf (built in)", file), opened.err);
+    // The file by name warns about the extensions this build ignores (clear coat and glass,
+    // until they are drawn), and about nothing else; the built-in scene keeps quiet about them.
+    EXPECT_EQ(builtIn.err, "");
+    std::string warnings = opened.err;
+    for (std::size_t at = 0; at < warnings.size();) {
+        std::size_t end = warnings.find('\n', at);
+        std::string line = warnings.substr(at, end - at);
+        EXPECT_TRUE(has(line, "cliphud: warning: " + file + ": uses extensions that are ignored: "))
+            << line;
+        at = end == std::string::npos ? warnings.size() : end + 1;
+    }
     EXPECT_TRUE(has(builtIn.out, "scene: wet_road.gltf (built in)\n")) << builtIn.out;
 
     const std::string dir = freshDir("road_scenes_built_in");
@@ -96,6 +106,7 @@ TEST(RoadScenesCli, TheBuiltInSceneHasTheFilesOneGltfScene) {
     CommandResult first = runCliphud("info --scene 0", kNoDisplay);
     EXPECT_EQ(first.exitCode, 0) << first.err;
     EXPECT_TRUE(has(first.out, "0 wet road")) << first.out;
+    EXPECT_EQ(runCliphud("info --strict", kNoDisplay).exitCode, 0);
     CommandResult second = runCliphud("info --scene 1", kNoDisplay);
     EXPECT_EQ(second.exitCode, 2);
     EXPECT_TRUE(has(second.err, "cliphud: error: --scene 1: wet_road.gltf (built in): there is no "

@@ -28,7 +28,7 @@ add_executable(test_render
     orthographic_camera_test.cpp
     points_lines_test.cpp
     renderer_test.cpp
-    road_scene_equivalence_test.cpp
+    road_scenes_test.cpp
     settings_test.cpp
     ssr_stability_test.cpp
     ssr_trace_test.cpp

@@ -9,7 +9,7 @@
 #include "render/path/scene_camera_path.h"
 #include "render/scene/animation.h"
 #include "render/scene/deformation.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/deform_samples.h"
 #include "tests/support/gl_test.h"
 
@@ -208,7 +208,7 @@ TEST(Deform, ASceneCameraPathSamplesASkinnedSceneWithoutItsMeshes) {
 
 TEST(Deform, PlanHasADeformPassOnlyForScenesThatDeform) {
     Settings settings;
-    const FramePlan plain = planFrame(makeDefaultScene(), settings.options(), nullptr, 0);
+    const FramePlan plain = planFrame(wetRoadScene(), settings.options(), nullptr, 0);
     EXPECT_FALSE(plain.runs("deform"));
     EXPECT_EQ(plain.reason("deform"), "no skins or morph targets");
     const FramePlan skinned =
@@ -231,7 +231,7 @@ TEST(Deform, PlanHasADeformPassOnlyForScenesThatDeform) {
               0u)
         << planFrame(both, settings.options(), nullptr, 0).reason("deform");
     // A skin on a node whose mesh has no joints moves nothing.
-    Scene unskinned = makeDefaultScene();
+    Scene unskinned = wetRoadScene();
     unskinned.skins.push_back(Skin{});
     unskinned.nodes[0].skin = 0;
     EXPECT_FALSE(planFrame(unskinned, settings.options(), nullptr, 0).runs("deform"));
@@ -424,7 +424,7 @@ TEST_F(DeformGl, ThePlanarReflectionDrawsTheDeformedMesh) {
 
 TEST_F(DeformGl, ASceneWithoutSkinsOrMorphsHasNoDeformPassOrBuffer) {
     sharedContext().resize(96, 54);
-    auto plain = testSession(makeDefaultScene());
+    auto plain = testSession(wetRoadScene());
     Settings s;
     plain->draw(defaultView(*plain, s));
     EXPECT_EQ(plain->gpu().deformation(), nullptr);

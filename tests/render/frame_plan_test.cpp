@@ -3,7 +3,7 @@
 
 #include "render/frame_plan.h"
 #include "render/settings.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 
 #include <gtest/gtest.h>
 
@@ -135,7 +135,7 @@ TEST(FramePlan, ExtrasOverrideRoughness) {
 
 TEST(FramePlan, BuiltInRoadCallsForSsr) {
     Settings s;
-    EXPECT_TRUE(planFrame(makeDefaultScene(), s.options(), nullptr, 0).ssr);
+    EXPECT_TRUE(planFrame(wetRoadScene(), s.options(), nullptr, 0).ssr);
 }
 
 } // namespace

@@ -1,4 +1,8 @@
-// The default road scene from its default camera, compared with a checked-in reference image.
+// The default road scene (the wet road file, assets/scenes/wet_road.gltf as embedded) from its
+// default camera, compared with a checked-in reference image. The reference was rendered from
+// the road built in code that the file replaced, and the file still matches it. The vehicles'
+// clear-coat paint and glass are drawn as their base materials while cliphud ignores those
+// extensions: once they are drawn, the reference must be rendered again (and looked at).
 //
 // Tolerances: the reference was rendered by this renderer on Mesa llvmpipe. The same driver gives
 // the same bytes, but another Mesa/LLVM build may round the 8-bit UNORM conversion differently
@@ -13,7 +17,7 @@
 #include "app/io/png_file.h"
 #include "render/gl/readback.h"
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/image_compare.h"
 
@@ -28,7 +32,7 @@ class GoldenRender : public GlTest {};
 Image renderDefaultScene(int width, int height, const Settings& settings = Settings()) {
     EglContext& context = sharedContext();
     context.resize(width, height);
-    auto session = testSession(makeDefaultScene());
+    auto session = testSession(wetRoadScene());
     session->draw(defaultView(*session, settings));
     RenderTarget t = context.target();
     return gl::readPixels(t.framebuffer, t.width, t.height);

@@ -7,7 +7,7 @@
 // and the reflections traced against it hit where the single-sample render's do.
 
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 
 #include <glm/glm.hpp>
@@ -39,7 +39,7 @@ struct DepthImage {
 };
 
 DepthImage renderDepth(const Settings& s, const char* target) {
-    auto session = testSession(makeDefaultScene());
+    auto session = testSession(wetRoadScene());
     std::map<std::string, std::vector<float>> readback{{target, {}}};
     session->draw({lampFromBelow(), sharedContext().target(), &s.options(), {}, &readback});
     DepthImage out;
@@ -132,7 +132,7 @@ struct HitChanges {
 };
 
 std::vector<float> reflectionConfidence(const Settings& s) {
-    auto session = testSession(makeDefaultScene());
+    auto session = testSession(wetRoadScene());
     std::map<std::string, std::vector<float>> readback{{"ssr reflection", {}}};
     FrameView view = defaultView(*session, s);
     view.readback = &readback;

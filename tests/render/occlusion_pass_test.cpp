@@ -3,7 +3,7 @@
 // overlay does and overlay.occlusion is not "show".
 
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 
 #include <glm/glm.hpp>
@@ -57,7 +57,7 @@ OcclusionRun render(Scene& scene, GpuScene& gpu, const Settings& s,
 
 TEST_F(OcclusionPassTest, BehindABuildingIsHiddenInTheOpenIsNot) {
     sharedContext().resize(kWidth, kHeight);
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     GpuScene gpu(scene);
     const Camera cam = defaultCamera(scene);
     // The first roadside block spans x -24..-12, z -30..-10, 6 m high, left of the road.
@@ -77,7 +77,7 @@ TEST_F(OcclusionPassTest, BehindABuildingIsHiddenInTheOpenIsNot) {
 
 TEST_F(OcclusionPassTest, RunsOnlyWhenTheOverlayNeedsIt) {
     sharedContext().resize(kWidth, kHeight);
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     GpuScene gpu(scene);
     const std::vector<OcclusionProbe> probes{
         probeFor(defaultCamera(scene), {-30.0f, 2.0f, -35.0f}, 0.5f)};

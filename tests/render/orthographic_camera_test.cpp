@@ -9,7 +9,7 @@
 //    agree with the exact planar reflection (rendered beside it in the same frame).
 
 #include "render/camera.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "render/scene/gltf_import.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/gltf_samples.h"
@@ -192,7 +192,7 @@ Agreement ssrAgainstPlanar(bool orthographic) {
     constexpr int kW = 256;
     constexpr int kH = 144;
     sharedContext().resize(kW, kH);
-    auto session = testSession(makeDefaultScene());
+    auto session = testSession(wetRoadScene());
     // The driver's view of the road, a little higher; the orthographic one 8 m tall.
     Camera c;
     c.eye = {1.9f, 3.0f, 6.0f};

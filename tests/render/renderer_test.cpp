@@ -3,7 +3,7 @@
 
 #include "render/gl/readback.h"
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/image_compare.h"
 
@@ -40,7 +40,7 @@ bool hasTarget(const FrameStats& f, const std::string& name) {
 }
 
 Scene matteScene() {
-    Scene s = makeDefaultScene();
+    Scene s = wetRoadScene();
     for (Material& m : s.materials) {
         m.roughness = 0.9f;
     }
@@ -57,7 +57,7 @@ TEST_F(RendererTest, MatteSceneRunsNoSsrAndAllocatesNoSsrTarget) {
 }
 
 TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     const FrameStats on = frame(*r, s); // a copy: the next frame replaces stats()
     // The default method is hiz: its pyramid pass runs before the trace; the default half
@@ -82,7 +82,7 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
 }
 
 TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     s.set("render.msaa", "4");
     const FrameStats& f = frame(*r, s);
@@ -104,7 +104,7 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
 }
 
 TEST_F(RendererTest, EveryMsaaLevelRendersWithoutErrors) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     for (const char* samples : {"1", "2", "4", "8"}) {
         Settings s;
         s.set("render.msaa", samples);
@@ -113,7 +113,7 @@ TEST_F(RendererTest, EveryMsaaLevelRendersWithoutErrors) {
 }
 
 TEST_F(RendererTest, FrustumCullingSkipsNodesBehindTheCamera) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     const FrameStats culled = frame(*r, s); // a copy: the next frame replaces stats()
     s.set("render.culling", "false");
@@ -124,7 +124,7 @@ TEST_F(RendererTest, FrustumCullingSkipsNodesBehindTheCamera) {
 }
 
 TEST_F(RendererTest, TimingUsesTheSoftwareClockOnLlvmpipe) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     s.set("stats.timing", "true");
     const FrameStats& f = frame(*r, s);
@@ -162,7 +162,7 @@ TEST_F(RendererTest, TheGraphRunsExactlyThePlannedPasses) {
             s.assign(a);
             label += a + " ";
         }
-        auto r = testSession(makeDefaultScene());
+        auto r = testSession(wetRoadScene());
         for (int frameIndex = 0; frameIndex < 2; ++frameIndex) { // the second has history
             const FrameStats& f = frame(*r, s);
             std::vector<std::string> planned;

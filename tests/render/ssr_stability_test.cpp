@@ -4,7 +4,7 @@
 // the 8-bit picture alone would prove nothing).
 
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 
 #include <cmath>
@@ -60,7 +60,7 @@ TEST_F(SsrStability, NoNaNOrInfInAnyFrameOfTheSweep) {
         for (const auto& v : variants) {
             Settings s;
             s.set(v[0], v[1]);
-            auto session = testSession(makeDefaultScene());
+            auto session = testSession(wetRoadScene());
             std::map<std::string, std::vector<float>> readback{{"hdr + reflections", {}},
                                                                {"ssr reflection", {}}};
             for (int frame = 0; frame < 3; ++frame) {

@@ -8,7 +8,7 @@
 //    building at the left border, whose rays head up the screen, keeps full confidence.
 
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 
 #include <array>
@@ -29,7 +29,7 @@ using Readback = std::map<std::string, std::vector<float>>;
 
 Readback renderDefault(const Settings& settings) {
     sharedContext().resize(kWidth, kHeight);
-    auto session = testSession(makeDefaultScene());
+    auto session = testSession(wetRoadScene());
     Readback rb{{"hdr colour", {}}, {"ssr reflection", {}}};
     FrameView view = defaultView(*session, settings);
     view.readback = &rb;
@@ -115,7 +115,7 @@ TEST_F(SsrTrace, HiZFindsTheLampsAFineMarchFinds) {
     fine.set("ssr.jitter", "0");
     sharedContext().resize(640, 360);
     auto render = [](const Settings& s) {
-        auto session = testSession(makeDefaultScene());
+        auto session = testSession(wetRoadScene());
         Camera c = defaultCamera(session->scene());
         const glm::vec3 forward = glm::normalize(c.target - c.eye);
         const float yaw = glm::radians(1.5f);

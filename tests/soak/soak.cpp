@@ -23,7 +23,7 @@
 #include "render/path/path_playback.h"
 #include "render/renderer.h"
 #include "render/scene/animation.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "render/scene/gpu_scene.h"
 #include "render/settings.h"
 #include "tests/support/udp_sender.h"
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     const double fps = 30.0;
     FeedSpec feedSpec;
     feedSpec.source = FeedSpec::Source::Udp; // port 0: any free one
-    Scene road = makeDefaultScene();
+    Scene road = wetRoadScene();
     const Camera lens = defaultCamera(road);
     auto tracking = std::make_unique<TrackingSources>(road, std::nullopt, feedSpec);
     cliphud::test::UdpSender sender(tracking->feed()->port());

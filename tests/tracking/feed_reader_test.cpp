@@ -8,7 +8,7 @@
 #include "app/tracking/tracking_sources.h"
 #include "render/log.h"
 #include "render/scene/animation.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/udp_sender.h"
 
 #include <gtest/gtest.h>
@@ -89,7 +89,7 @@ TEST(FeedReader, StdinPipeUpdatesTheRegistryAndEndsAtEof) {
     LogCapture log;
     int fds[2];
     ASSERT_EQ(pipe(fds), 0);
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     animateScene(scene, 0.0f);
     FeedSpec spec;
     spec.fd = fds[0];
@@ -191,7 +191,7 @@ TEST(FeedReader, AFloodOfGarbageIsRateLimitedInTheLog) {
 
 TEST(FeedReader, UdpDatagramsChangeTheRegistry) {
     LogCapture log;
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     animateScene(scene, 0.0f);
     FeedSpec spec;
     spec.source = FeedSpec::Source::Udp;

@@ -6,7 +6,7 @@
 #include "app/tracking/tracked_objects.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/scene/animation.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -23,7 +23,7 @@ void expectNear(const glm::vec3& a, const glm::vec3& b, const char* what) {
 }
 
 TEST(SceneTracks, RoadSceneDeclaresItsFiveObjects) {
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     animateScene(scene, 0.0f);
     std::vector<TrackedObject> objects = sceneTrackedObjects(scene);
     ASSERT_EQ(objects.size(), 5u);
@@ -105,7 +105,7 @@ TEST(SceneTracks, IdsStayUniqueForNamelessAndSharedNames) {
 }
 
 TEST(TrackedObjects, NodeFollowersMoveWithTheAnimation) {
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     animateScene(scene, 0.0f);
     TrackedObjects registry;
     EXPECT_TRUE(registry.reset(scene, {}).empty());
@@ -118,7 +118,7 @@ TEST(TrackedObjects, NodeFollowersMoveWithTheAnimation) {
 }
 
 TEST(TrackedObjects, FileEntriesOverrideTheSceneAndAddObjects) {
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     animateScene(scene, 0.0f);
     TrackedObjects registry;
     TrackFileEntry relabel{{}, "t.json: objects[0]"};
@@ -160,7 +160,7 @@ TEST(TrackedObjects, FileEntriesOverrideTheSceneAndAddObjects) {
 }
 
 TEST(TrackedObjects, FeedCreatesUpdatesFreesAndRemoves) {
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     animateScene(scene, 0.0f);
     TrackedObjects registry;
     registry.reset(scene, {});
@@ -214,7 +214,7 @@ TEST(TrackedObjects, FeedCreatesUpdatesFreesAndRemoves) {
 TEST(TrackingSources, UnknownNodeInTheTracksFileIsBadInputNamingIt) {
     std::string dir = test::freshDir("tracking_sources");
     std::ofstream(dir + "/t.json") << R"({"objects": [{"id": "x", "node": "truck 9"}]})";
-    Scene scene = makeDefaultScene();
+    Scene scene = wetRoadScene();
     try {
         TrackingSources sources(scene, dir + "/t.json", std::nullopt);
         FAIL() << "no error";
