@@ -102,7 +102,7 @@ TEST(Cli, InfoDescribesAScene) {
 
     CommandResult builtIn = runCliphud("info", kNoDisplay);
     ASSERT_EQ(builtIn.exitCode, 0) << builtIn.err;
-    EXPECT_NE(builtIn.out.find("default road"), std::string::npos);
+    EXPECT_NE(builtIn.out.find("wet road"), std::string::npos) << builtIn.out;
 }
 
 TEST(Cli, RenderWritesNumberedPngsWithoutADisplay) {
@@ -185,8 +185,10 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
             EXPECT_GE(p["ms"].get<double>(), 0.0);
         }
     }
-    // The road scene has tracked objects, so the HUD's depth test and overlay run too.
-    EXPECT_EQ(ran, (std::vector<std::string>{"forward", "msaa-resolve", "hiz-build", "ssr-trace",
+    // The road scene has tracked objects, so the HUD's depth test and overlay run too, and
+    // glass car windows, so the scene colour is copied for them.
+    EXPECT_EQ(ran, (std::vector<std::string>{"forward", "transmission-copy", "transmission",
+                                             "msaa-resolve", "hiz-build", "ssr-trace",
                                              "ssr-resolve", "ssr-composite", "tonemap", "present",
                                              "overlay-occlusion", "overlay"}));
     std::size_t bytes = 0;

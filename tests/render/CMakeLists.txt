@@ -11,6 +11,7 @@ add_executable(test_render
     material_extensions_golden_test.cpp
     sheen_albedo_test.cpp
     gltf_scene_choice_test.cpp
+    gltf_scene_extras_test.cpp
     gltf_texture_fallback_test.cpp
     gltf_morph_test.cpp
     gltf_skin_test.cpp
@@ -33,6 +34,7 @@ add_executable(test_render
     orthographic_camera_test.cpp
     points_lines_test.cpp
     renderer_test.cpp
+    road_scenes_test.cpp
     settings_test.cpp
     transmission_golden_test.cpp
     transmission_import_test.cpp

@@ -3,7 +3,7 @@
 
 #include "render/gl/readback.h"
 #include "render/renderer.h"
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/image_compare.h"
 
@@ -40,9 +40,10 @@ bool hasTarget(const FrameStats& f, const std::string& name) {
 }
 
 Scene matteScene() {
-    Scene s = makeDefaultScene();
+    Scene s = wetRoadScene();
     for (Material& m : s.materials) {
         m.roughness = 0.9f;
+        m.transmission.factor = 0.0f; // the car windows: no glass, no scene-colour copy
     }
     return s;
 }
@@ -58,20 +59,23 @@ TEST_F(RendererTest, MatteSceneRunsNoSsrAndAllocatesNoSsrTarget) {
 }
 
 TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     const FrameStats on = frame(*r, s); // a copy: the next frame replaces stats()
     // The default method is hiz: its pyramid pass runs before the trace; the default half
-    // resolution resolves the trace's hits to full size before the composite.
+    // resolution resolves the trace's hits to full size before the composite. The car windows
+    // are glass: the scene colour is copied for them to refract.
     EXPECT_EQ(ran(on),
-              (std::vector<std::string>{"env-prefilter", "forward", "hiz-build", "ssr-trace",
-                                        "ssr-resolve", "ssr-composite", "tonemap", "present"}));
+              (std::vector<std::string>{"env-prefilter", "forward", "transmission-copy",
+                                        "transmission", "hiz-build", "ssr-trace", "ssr-resolve",
+                                        "ssr-composite", "tonemap", "present"}));
     EXPECT_TRUE(hasTarget(on, "hi-z pyramid"));
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
     std::size_t withSsr = on.poolBytes;
     s.set("ssr.enabled", "false");
     const FrameStats& off = frame(*r, s);
-    EXPECT_EQ(ran(off), (std::vector<std::string>{"forward", "tonemap", "present"}));
+    EXPECT_EQ(ran(off), (std::vector<std::string>{"forward", "transmission-copy", "transmission",
+                                                  "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(off, "normal+roughness"));
     EXPECT_FALSE(hasTarget(off, "ssr reflection"));
     EXPECT_FALSE(hasTarget(off, "hi-z pyramid"));
@@ -84,13 +88,14 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
 }
 
 TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     s.set("render.msaa", "4");
     const FrameStats& f = frame(*r, s);
-    EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "forward", "msaa-resolve",
-                                                "hiz-build", "ssr-trace", "ssr-resolve",
-                                                "ssr-composite", "tonemap", "present"}));
+    EXPECT_EQ(ran(f),
+              (std::vector<std::string>{"env-prefilter", "forward", "transmission-copy",
+                                        "transmission", "msaa-resolve", "hiz-build", "ssr-trace",
+                                        "ssr-resolve", "ssr-composite", "tonemap", "present"}));
     for (const TargetRecord& t : f.targets) {
         if (t.name == "hdr colour" || t.name == "depth") {
             EXPECT_EQ(t.desc.samples, 4) << t.name;
@@ -106,7 +111,7 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
 }
 
 TEST_F(RendererTest, EveryMsaaLevelRendersWithoutErrors) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     for (const char* samples : {"1", "2", "4", "8"}) {
         Settings s;
         s.set("render.msaa", samples);
@@ -115,7 +120,7 @@ TEST_F(RendererTest, EveryMsaaLevelRendersWithoutErrors) {
 }
 
 TEST_F(RendererTest, FrustumCullingSkipsNodesBehindTheCamera) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     const FrameStats culled = frame(*r, s); // a copy: the next frame replaces stats()
     s.set("render.culling", "false");
@@ -126,7 +131,7 @@ TEST_F(RendererTest, FrustumCullingSkipsNodesBehindTheCamera) {
 }
 
 TEST_F(RendererTest, TimingUsesTheSoftwareClockOnLlvmpipe) {
-    auto r = testSession(makeDefaultScene());
+    auto r = testSession(wetRoadScene());
     Settings s;
     s.set("stats.timing", "true");
     const FrameStats& f = frame(*r, s);
@@ -164,7 +169,7 @@ TEST_F(RendererTest, TheGraphRunsExactlyThePlannedPasses) {
             s.assign(a);
             label += a + " ";
         }
-        auto r = testSession(makeDefaultScene());
+        auto r = testSession(wetRoadScene());
         for (int frameIndex = 0; frameIndex < 2; ++frameIndex) { // the second has history
             const FrameStats& f = frame(*r, s);
             std::vector<std::string> planned;

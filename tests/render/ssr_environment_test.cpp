@@ -8,7 +8,7 @@
 // through a half-float target (a relative step of 1/1024) and rebuilds the reflected direction
 // from the depth buffer and an octahedral normal, where the forward pass has both exactly.
 
-#include "render/scene/default_scene.h"
+#include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -105,8 +105,8 @@ TEST_F(SsrEnvironmentTest, AMirrorWithNothingToReflectLooksTheSameWithAndWithout
 }
 
 TEST_F(SsrEnvironmentTest, TheWetRoadDiffersOnlyWhereSsrFoundAnObject) {
-    Readback off = render(makeDefaultScene(), nullptr, 320, 180, {"ssr.enabled=false"});
-    Readback on = render(makeDefaultScene(), nullptr, 320, 180, {"ssr.resolution=full"});
+    Readback off = render(wetRoadScene(), nullptr, 320, 180, {"ssr.enabled=false"});
+    Readback on = render(wetRoadScene(), nullptr, 320, 180, {"ssr.resolution=full"});
     Agreement a = compareMisses(off, on, 0.3f);
     EXPECT_GT(a.compared, 2000u); // the road toward the horizon and the open sky above it
     EXPECT_EQ(a.disagreeing, 0u) << "worst " << a.worst << " over " << a.compared;
