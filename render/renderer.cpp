@@ -52,12 +52,12 @@ Renderer::Lit Renderer::addScene(FrameGraph& graph, const FrameInput& in, const 
             mTransmissionCopy->add(graph, fwd.colour, mPlan.reason("transmission-copy"));
         mForward.addTransmission(graph, ff, cull, fwd, copy, mPlan.reason("transmission"));
     }
-    Lit lit{fwd.colour, fwd.depth, fwd.normalRoughness};
+    Lit lit{fwd.colour, fwd.depth, fwd.normalRoughness, fwd.specularChroma};
     if (mPlan.runs("msaa-resolve")) {
         ResolvedTargets r =
-            mResolve.add(graph, fwd.colour, fwd.depth, fwd.normalRoughness, mPlan.samples,
-                         in.options->render.msaaDepth, mPlan.reason("msaa-resolve"));
-        lit = {r.colour, r.depth, r.normalRoughness};
+            mResolve.add(graph, fwd.colour, fwd.depth, fwd.normalRoughness, fwd.specularChroma,
+                         mPlan.samples, in.options->render.msaaDepth, mPlan.reason("msaa-resolve"));
+        lit = {r.colour, r.depth, r.normalRoughness, r.specularChroma};
     }
     return lit;
 }
@@ -69,6 +69,7 @@ ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, con
     sf.colour = lit.colour;
     sf.depth = lit.depth;
     sf.normalRoughness = lit.normals;
+    sf.specularChroma = lit.specularChroma;
     sf.camera = in.camera;
     sf.aspect = ff.aspect;
     sf.width = ff.width;

@@ -74,6 +74,7 @@ private:
         ResourceId colour = -1;
         ResourceId depth = -1;
         ResourceId normals = -1;
+        ResourceId specularChroma = -1;
     };
     Lit addScene(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
                  const CullResult& cull);

@@ -54,6 +54,8 @@ uniform mat3 uTexTransform[FORWARD_SLOTS];
 
 layout(location = 0) out vec4 oColour;
 layout(location = 1) out vec4 oNormalRoughness;
+// Only attached in frames where SSR runs: the chroma of the specular weight (see the end).
+layout(location = 2) out vec4 oSpecularChroma;
 
 #include "brdf.glsl"
 #include "environment.glsl"
@@ -221,5 +223,12 @@ void main() {
     vn /= abs(vn.x) + abs(vn.y) + abs(vn.z);
     vec2 oct = vn.z >= 0.0 ? vn.xy : (1.0 - abs(vn.yx)) * vec2(vn.x >= 0.0 ? 1.0 : -1.0,
                                                                  vn.y >= 0.0 ? 1.0 : -1.0);
-    oNormalRoughness = vec4(oct, deferred ? roughness : 2.0, dot(specularWeight, vec3(1.0 / 3.0)));
+    // The weight SSR's composite multiplies the reflection by is a colour (a gold or tinted F0),
+    // split in two: its largest component in the 16-bit float alpha here and its chroma (the
+    // weight over that component, in [0, 1]) in a 10-bit unorm target. A grey dielectric's
+    // chroma is exactly 1, so its weight keeps full half-float precision, and a coloured one is
+    // off by at most 1/2046 of its largest component (see ssr_colour_test).
+    float weightMax = max(max(specularWeight.r, specularWeight.g), specularWeight.b);
+    oNormalRoughness = vec4(oct, deferred ? roughness : 2.0, weightMax);
+    oSpecularChroma = vec4(weightMax > 0.0 ? specularWeight / weightMax : vec3(1.0), 1.0);
 }

@@ -3,13 +3,14 @@
 // weights (Karis 2014), so a bright sample does not bleed a halo across an edge after tone
 // mapping. Depth: the closest sample, never an average (an average is a depth where no surface
 // is, which is what makes SSR halo along silhouettes). Normal and roughness: from that closest
-// sample, so they describe the same surface as the depth.
+// sample, so they describe the same surface as the depth; so is the specular weight's chroma.
 #include "screen_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = MSAA_IN_COLOUR) uniform sampler2DMS uColour;
 layout(binding = MSAA_IN_DEPTH) uniform sampler2DMS uDepth;
 layout(binding = MSAA_IN_NORMAL) uniform sampler2DMS uNormal;
+layout(binding = MSAA_IN_CHROMA) uniform sampler2DMS uChroma;
 uniform int uSamples;
 // 0: the closest sample (what the SSR passes need); 1: sample 0; 2: the average of the samples,
 // kept only so the benchmark and the tests can show the halos it makes.
@@ -19,6 +20,7 @@ layout(binding = MSAA_OUT_COLOUR, rgba16f) uniform writeonly image2D oColour;
 layout(binding = MSAA_OUT_DEPTH, r32f) uniform writeonly image2D oDepth;
 #ifdef WITH_NORMALS
 layout(binding = MSAA_OUT_NORMAL, rgba16f) uniform writeonly image2D oNormal;
+layout(binding = MSAA_OUT_CHROMA, rgb10_a2) uniform writeonly image2D oChroma;
 #endif
 
 void main() {
@@ -56,5 +58,6 @@ void main() {
     imageStore(oDepth, p, vec4(depth));
 #ifdef WITH_NORMALS
     imageStore(oNormal, p, texelFetch(uNormal, p, normalSample));
+    imageStore(oChroma, p, texelFetch(uChroma, p, normalSample));
 #endif
 }

@@ -8,10 +8,12 @@
 #define MSAA_IN_COLOUR 0
 #define MSAA_IN_DEPTH 1
 #define MSAA_IN_NORMAL 2 // WITH_NORMALS only
-#define MSAA_IN_UNITS 3
+#define MSAA_IN_CHROMA 3 // WITH_NORMALS only: the specular weight's chroma
+#define MSAA_IN_UNITS 4
 #define MSAA_OUT_COLOUR 0
 #define MSAA_OUT_DEPTH 1
 #define MSAA_OUT_NORMAL 2
+#define MSAA_OUT_CHROMA 3
 
 // tonemap (tonemap.comp).
 #define TONEMAP_IN_HDR 0

@@ -3,14 +3,16 @@
 // (blended by its confidence), where it missed the same prefiltered environment at the pixel's
 // roughness that the forward pass adds without SSR (environment.glsl), or for
 // the planar method the mirrored render on pixels of the mirror plane. Weighted by the
-// environment-specular weight the forward pass wrote (Fresnel, roughness, occlusion); or shows
+// environment-specular weight the forward pass wrote (Fresnel with its F0 colour, roughness,
+// occlusion); or shows
 // a debug view.
 #include "ssr_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
 layout(binding = SSR_COMPOSITE_COLOUR) uniform sampler2D uColour;
 layout(binding = SSR_COMPOSITE_REFLECTION) uniform sampler2D uReflection;    // rgb colour, a confidence
-layout(binding = SSR_COMPOSITE_NORMAL_ROUGHNESS) uniform sampler2D uNormalRoughness; // oct normal, roughness, weight
+layout(binding = SSR_COMPOSITE_NORMAL_ROUGHNESS) uniform sampler2D uNormalRoughness; // oct normal, roughness, weight's max
+layout(binding = SSR_COMPOSITE_SPECULAR_CHROMA) uniform sampler2D uSpecularChroma; // weight / its max
 layout(binding = SSR_COMPOSITE_DEPTH) uniform sampler2D uDepth;
 layout(binding = SSR_COMPOSITE_PLANAR) uniform sampler2D uPlanar;        // planar: mirrored scene colour
 layout(binding = SSR_COMPOSITE_STEPS) uniform sampler2D uSteps;        // debug: steps / maxSteps
@@ -61,7 +63,9 @@ void main() {
     vec3 rWorld = normalize(mat3(uInvView) * reflect(v, n));
     // The roughness the forward pass wrote for a reflective pixel (2 for the others: no weight).
     vec3 environment = environmentSpecular(rWorld, clamp(nr.z, 0.0, 1.0));
-    float weight = reflective ? nr.w : 0.0;
+    // The colour of the weight (forward.frag): a gold mirror tints what it reflects, traced or
+    // not, exactly as the forward pass tints the environment when SSR is off.
+    vec3 weight = reflective ? nr.w * texelFetch(uSpecularChroma, p, 0).rgb : vec3(0.0);
 
     // Pixels on the mirror plane: where the planar reference is exact.
     float worldY = (uInvView * viewPos).y;

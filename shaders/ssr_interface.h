@@ -36,11 +36,12 @@
 // ssr-composite (ssr_composite.comp): texture units.
 #define SSR_COMPOSITE_COLOUR 0
 #define SSR_COMPOSITE_REFLECTION 1       // rgb colour, a confidence
-#define SSR_COMPOSITE_NORMAL_ROUGHNESS 2 // oct normal, roughness, weight
+#define SSR_COMPOSITE_NORMAL_ROUGHNESS 2 // oct normal, roughness, weight's largest component
 #define SSR_COMPOSITE_DEPTH 3
-#define SSR_COMPOSITE_PLANAR 4 // planar: mirrored scene colour
-#define SSR_COMPOSITE_STEPS 5  // debug: steps / maxSteps
-#define SSR_COMPOSITE_UNITS 6
+#define SSR_COMPOSITE_PLANAR 4          // planar: mirrored scene colour
+#define SSR_COMPOSITE_STEPS 5           // debug: steps / maxSteps
+#define SSR_COMPOSITE_SPECULAR_CHROMA 6 // the weight over its largest component
+#define SSR_COMPOSITE_UNITS 7
 // ... and its image unit.
 #define SSR_COMPOSITE_OUT_COLOUR 0
 

@@ -103,15 +103,21 @@ void beginPass(const ForwardFrame& f, GLuint framebuffer) {
     }
 }
 
+// Attachments 1 and 2 (normal+roughness, specular chroma) are written only by the opaque draws.
+void maskReflectionTargets(bool withNormals, GLboolean write) {
+    if (withNormals) {
+        glColorMaski(1, write, write, write, write);
+        glColorMaski(2, write, write, write, write);
+    }
+}
+
 // Blended draws write neither depth nor normal+roughness, so the screen-space passes see the
 // opaque surface behind them.
 void beginBlending(bool withNormals) {
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
-    if (withNormals) {
-        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    }
+    maskReflectionTargets(withNormals, GL_FALSE);
 }
 
 // Back to the state the other passes assume, textures and vertex array unbound.
@@ -121,9 +127,7 @@ void endPass(bool withNormals) {
     glEnable(GL_CULL_FACE);
     glFrontFace(GL_CCW);
     glDisable(GL_CLIP_DISTANCE0);
-    if (withNormals) {
-        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    }
+    maskReflectionTargets(withNormals, GL_TRUE);
     for (GLuint slot = 0; slot < FORWARD_SLOTS; ++slot) {
         glBindTextureUnit(slot, 0);
         glBindSampler(slot, 0);
@@ -147,9 +151,7 @@ void drawSky(const gl::Program& sky, const gl::Program& material, GLuint emptyVa
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glDisable(GL_CULL_FACE);
-    if (withNormals) {
-        glColorMaski(1, GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    }
+    maskReflectionTargets(withNormals, GL_FALSE);
     sky.use();
     f.environment->bind(sky, f.env);
     sky.set("uBackground",
@@ -163,9 +165,7 @@ void drawSky(const gl::Program& sky, const gl::Program& material, GLuint emptyVa
     sky.set("uSkyHorizon", env->skyHorizon);
     glBindVertexArray(emptyVao);
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    if (withNormals) {
-        glColorMaski(1, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    }
+    maskReflectionTargets(withNormals, GL_TRUE);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     material.use();
@@ -498,6 +498,9 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
         out.depth = b.create(prefix + "depth", depth);
         if (frame.writeNormals) {
             out.normalRoughness = b.create("normal+roughness", colour);
+            TextureDesc chroma = colour;
+            chroma.format = GL_RGB10_A2;
+            out.specularChroma = b.create("specular chroma", chroma);
         }
         ForwardOutputs ids = out;
         ForwardFrame f = frame;
@@ -506,6 +509,7 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
             std::vector<ResourceId> colours{ids.colour};
             if (ids.normalRoughness >= 0) {
                 colours.push_back(ids.normalRoughness);
+                colours.push_back(ids.specularChroma);
             }
             GLuint fb = ctx.framebuffer(colours, ids.depth);
             const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
@@ -514,6 +518,7 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
             glClearNamedFramebufferfv(fb, GL_COLOR, 0, black);
             if (ids.normalRoughness >= 0) {
                 glClearNamedFramebufferfv(fb, GL_COLOR, 1, noReflection);
+                glClearNamedFramebufferfv(fb, GL_COLOR, 2, black);
             }
             glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &far);
             draw(f, *c, fb, ids.normalRoughness >= 0);
@@ -550,6 +555,7 @@ void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
         b.write(targets.depth);
         if (targets.normalRoughness >= 0) {
             b.write(targets.normalRoughness);
+            b.write(targets.specularChroma);
         }
         const ForwardOutputs ids = targets;
         const ForwardFrame f = frame;
@@ -558,6 +564,7 @@ void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
             std::vector<ResourceId> colours{ids.colour};
             if (ids.normalRoughness >= 0) {
                 colours.push_back(ids.normalRoughness);
+                colours.push_back(ids.specularChroma);
             }
             drawTransmission(f, *c, ctx.framebuffer(colours, ids.depth), ids.normalRoughness >= 0,
                              ctx.texture(sceneColour));

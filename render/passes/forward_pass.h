@@ -23,6 +23,11 @@ struct ForwardOutputs {
     ResourceId colour = -1;
     ResourceId depth = -1;
     ResourceId normalRoughness = -1; // -1 unless requested
+    // With normalRoughness only: the chroma of the specular weight (forward.frag). A target of
+    // its own, not an encoding squeezed into normal+roughness, because those four channels are
+    // full (two for the normal, roughness, the weight's size) and a 4-byte RGB10_A2 target only
+    // in SSR frames is cheaper than widening normal+roughness in every one.
+    ResourceId specularChroma = -1;
 };
 
 struct ForwardFrame {

@@ -15,8 +15,8 @@ TextureDesc singleSample(TextureDesc d, GLenum format) {
 } // namespace
 
 ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, ResourceId depth,
-                                     ResourceId normalRoughness, int samples, MsaaDepth depthMode,
-                                     const std::string& reason) {
+                                     ResourceId normalRoughness, ResourceId specularChroma,
+                                     int samples, MsaaDepth depthMode, const std::string& reason) {
     ResolvedTargets out;
     graph.addPass("msaa-resolve", reason, [&](PassBuilder& b) {
         b.read(colour);
@@ -28,6 +28,9 @@ ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, Resou
             b.read(normalRoughness);
             out.normalRoughness =
                 b.create("resolved normal+roughness", singleSample(cd, GL_RGBA16F));
+            b.read(specularChroma);
+            out.specularChroma =
+                b.create("resolved specular chroma", singleSample(cd, GL_RGB10_A2));
         }
         ResolvedTargets o = out;
         const gl::Program* program = normalRoughness >= 0 ? &mWithNormals : &mColourDepth;
@@ -45,6 +48,9 @@ ResolvedTargets MsaaResolvePass::add(FrameGraph& graph, ResourceId colour, Resou
                 glBindTextureUnit(MSAA_IN_NORMAL, ctx.texture(normalRoughness));
                 glBindImageTexture(MSAA_OUT_NORMAL, ctx.texture(o.normalRoughness), 0, GL_FALSE, 0,
                                    GL_WRITE_ONLY, GL_RGBA16F);
+                glBindTextureUnit(MSAA_IN_CHROMA, ctx.texture(specularChroma));
+                glBindImageTexture(MSAA_OUT_CHROMA, ctx.texture(o.specularChroma), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, GL_RGB10_A2);
             }
             const TextureDesc& d = ctx.desc(o.colour);
             dispatchOver(d.width, d.height);

@@ -17,13 +17,14 @@ struct ResolvedTargets {
     ResourceId colour = -1;
     ResourceId depth = -1; // R32F window depth
     ResourceId normalRoughness = -1;
+    ResourceId specularChroma = -1; // with normalRoughness
 };
 
 class MsaaResolvePass {
 public:
     ResolvedTargets add(FrameGraph& graph, ResourceId colour, ResourceId depth,
-                        ResourceId normalRoughness, int samples, MsaaDepth depthMode,
-                        const std::string& reason);
+                        ResourceId normalRoughness, ResourceId specularChroma, int samples,
+                        MsaaDepth depthMode, const std::string& reason);
 
 private:
     gl::Program mWithNormals =

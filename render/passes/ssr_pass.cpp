@@ -255,6 +255,7 @@ void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
         b.read(f.colour);
         b.read(f.depth);
         b.read(f.normalRoughness);
+        b.read(f.specularChroma);
         for (ResourceId r : {t.reflection, t.planar, t.steps}) {
             if (r >= 0) {
                 b.read(r);
@@ -288,6 +289,7 @@ void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
             glBindTextureUnit(SSR_COMPOSITE_COLOUR, ctx.texture(fr.colour));
             glBindTextureUnit(SSR_COMPOSITE_REFLECTION, refl >= 0 ? ctx.texture(refl) : 0);
             glBindTextureUnit(SSR_COMPOSITE_NORMAL_ROUGHNESS, ctx.texture(fr.normalRoughness));
+            glBindTextureUnit(SSR_COMPOSITE_SPECULAR_CHROMA, ctx.texture(fr.specularChroma));
             glBindTextureUnit(SSR_COMPOSITE_DEPTH, ctx.texture(fr.depth));
             glBindTextureUnit(SSR_COMPOSITE_PLANAR, pl >= 0 ? ctx.texture(pl) : 0);
             glBindTextureUnit(SSR_COMPOSITE_STEPS, st >= 0 ? ctx.texture(st) : 0);

@@ -30,6 +30,7 @@ struct SsrFrame {
     ResourceId colour = -1; // single-sample HDR, lit
     ResourceId depth = -1;  // single-sample window depth
     ResourceId normalRoughness = -1;
+    ResourceId specularChroma = -1; // the composite's weight colour (forward_pass.h)
     Camera camera;
     float aspect = 1.0f;
     int width = 0;

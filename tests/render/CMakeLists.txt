@@ -27,6 +27,7 @@ add_executable(test_render
     hiz_pyramid_test.cpp
     ibl_test.cpp
     ssr_environment_test.cpp
+    ssr_colour_test.cpp
     instancing_test.cpp
     msaa_resolve_test.cpp
     occlusion_pass_test.cpp

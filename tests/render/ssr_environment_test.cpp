@@ -6,7 +6,8 @@
 // composite with SSR on ("hdr + reflections"), on reflective pixels whose ray hit nothing
 // (confidence 0). Tolerance 0.01 + 1% of the value per channel: the composite gets the weight
 // through a half-float target (a relative step of 1/1024) and rebuilds the reflected direction
-// from the depth buffer and an octahedral normal, where the forward pass has both exactly.
+// from the depth buffer and an octahedral normal, where the forward pass has both exactly; a
+// coloured weight's chroma comes through a 10-bit target (at most 1/2046 of its largest part).
 
 #include "render/scene/road_scenes.h"
 #include "tests/support/gl_test.h"
@@ -80,13 +81,8 @@ Agreement compareMisses(const Readback& off, const Readback& on, float cutoff) {
     return a;
 }
 
-TEST_F(SsrEnvironmentTest, AMirrorWithNothingToReflectLooksTheSameWithAndWithoutSsr) {
-    Material wet;
-    wet.name = "wet";
-    wet.metallic = 0.0f;
-    wet.roughness = 0.1f;
-    wet.baseColor = glm::vec4(0.1f, 0.1f, 0.12f, 1.0f);
-    Scene scene = quadScene(glm::vec3(20.0f, 20.0f, 1.0f), glm::vec4(1.0f), &wet);
+void expectMirrorAgrees(const Material& mirror) {
+    Scene scene = quadScene(glm::vec3(20.0f, 20.0f, 1.0f), glm::vec4(1.0f), &mirror);
     scene.nodes[0].rotation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
     scene.updateWorldTransforms();
     Camera camera;
@@ -99,9 +95,29 @@ TEST_F(SsrEnvironmentTest, AMirrorWithNothingToReflectLooksTheSameWithAndWithout
         Readback off = render(scene, &camera, 96, 64, {m, "ssr.enabled=false"});
         Readback on = render(scene, &camera, 96, 64, {m, "ssr.resolution=full"});
         Agreement a = compareMisses(off, on, 0.3f);
-        EXPECT_GT(a.compared, 1000u) << method;
-        EXPECT_EQ(a.disagreeing, 0u) << method << ": worst " << a.worst;
+        EXPECT_GT(a.compared, 1000u) << mirror.name << " " << method;
+        EXPECT_EQ(a.disagreeing, 0u) << mirror.name << " " << method << ": worst " << a.worst;
     }
+}
+
+TEST_F(SsrEnvironmentTest, AMirrorWithNothingToReflectLooksTheSameWithAndWithoutSsr) {
+    Material wet;
+    wet.name = "wet";
+    wet.metallic = 0.0f;
+    wet.roughness = 0.1f;
+    wet.baseColor = glm::vec4(0.1f, 0.1f, 0.12f, 1.0f);
+    expectMirrorAgrees(wet);
+}
+
+// Item 6: a coloured F0 keeps its tint with SSR on (the weight's chroma target; it was a grey
+// weight, and gold's yellow sky turned grey).
+TEST_F(SsrEnvironmentTest, AGoldMirrorWithNothingToReflectKeepsItsTintWithSsr) {
+    Material gold;
+    gold.name = "gold";
+    gold.metallic = 1.0f;
+    gold.roughness = 0.05f;
+    gold.baseColor = glm::vec4(1.0f, 0.766f, 0.336f, 1.0f);
+    expectMirrorAgrees(gold);
 }
 
 TEST_F(SsrEnvironmentTest, TheWetRoadDiffersOnlyWhereSsrFoundAnObject) {
