@@ -6,11 +6,12 @@
 // The scene: a gold metal mirror (F0 = base colour (1.0, 0.766, 0.336), roughness 0.05, below
 // ssr.roughnessCutoff) and a matte green-white board standing on it. On pixels where the hi-z
 // trace hit the board, the weight the composite applied is (composite - forward colour) /
-// traced colour, per channel. Its channel ratios must be gold's: G/R and B/R within 0.12 above
-// F0's (the split sum adds a grey F90 term, small at these view angles for a smooth surface; main
-// applied a grey weight, ratios of exactly 1). The planar reference (the mirrored render itself)
-// must give the same ratios within 0.05 (the trace reads a half-float colour at a reconstructed
-// hit, the planar pass renders it).
+// traced colour, per channel. Its channel ratios must be gold's: G/R and B/R within 0.06 above
+// F0's (the split sum adds a grey F90 term, small at these view angles for a smooth surface:
+// measured 0.774 and 0.359 against F0's 0.766 and 0.336; main applied a grey weight, ratios of
+// exactly 1). The planar reference (the mirrored render itself) must give the same ratios within
+// 0.02 (measured 0.002 apart: the trace reads a half-float colour at a reconstructed hit, the
+// planar pass renders it).
 
 #include "tests/support/gl_test.h"
 
@@ -133,9 +134,9 @@ TEST_F(SsrColourTest, AGoldMirrorTintsTheTracedReflectionLikeThePlanarReference)
     const float gr = kGold.g / kGold.r;
     const float br = kGold.b / kGold.r;
     EXPECT_GE(t.mean().x, gr - 0.02f);
-    EXPECT_LE(t.mean().x, gr + 0.12f) << "the traced reflection is not tinted gold (G/R)";
+    EXPECT_LE(t.mean().x, gr + 0.06f) << "the traced reflection is not tinted gold (G/R)";
     EXPECT_GE(t.mean().y, br - 0.02f);
-    EXPECT_LE(t.mean().y, br + 0.12f) << "the traced reflection is not tinted gold (B/R)";
+    EXPECT_LE(t.mean().y, br + 0.06f) << "the traced reflection is not tinted gold (B/R)";
 
     const Readback planar = render({"ssr.method=planar"});
     const std::vector<float>& mirrored = planar.at("planar hdr colour");
@@ -143,8 +144,8 @@ TEST_F(SsrColourTest, AGoldMirrorTintsTheTracedReflectionLikeThePlanarReference)
         return mirrored[i + 1] > mirrored[i + 2] && mirrored[i + 1] > mirrored[i];
     });
     ASSERT_GT(p.pixels, 50u);
-    EXPECT_NEAR(t.mean().x, p.mean().x, 0.05f);
-    EXPECT_NEAR(t.mean().y, p.mean().y, 0.05f);
+    EXPECT_NEAR(t.mean().x, p.mean().x, 0.02f);
+    EXPECT_NEAR(t.mean().y, p.mean().y, 0.02f);
 }
 
 TEST_F(SsrColourTest, TheChromaTargetExistsOnlyInFramesWithSsr) {
