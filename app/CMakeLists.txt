@@ -78,8 +78,11 @@ cliphud_warnings(cliphud_viewer_input)
 add_executable(cliphud
     main.cpp
     bench/bench_report.cpp
+    bench/ibl_bench.cpp
+    bench/ibl_report.cpp
     bench/ssr_bench.cpp
     commands/bench_command.cpp
+    commands/bench_ibl_command.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp

@@ -109,10 +109,14 @@ std::string targets(const std::vector<SsrBenchRow>& rows, const BenchInfo& info)
 } // namespace
 
 int runBench(const std::vector<std::string>& args) {
+    if (!args.empty() && args[0] == "ibl") {
+        return runBenchIbl(std::vector<std::string>(args.begin() + 1, args.end()));
+    }
     CommandLine cl(
-        "cliphud bench", "[ssr]",
+        "cliphud bench", "[ssr|ibl]",
         "Measures what accuracy costs in time, headless. 'ssr': every reflection method\n"
-        "and setting against the exact planar reference on the built-in road scene.",
+        "and setting against the exact planar reference on the built-in road scene. 'ibl':\n"
+        "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).",
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
          {"only", "TEXT", "run only configurations whose name contains TEXT (repeatable: any)"},
@@ -128,7 +132,7 @@ int runBench(const std::vector<std::string>& args) {
     }
     if (!cl.positionals().empty() && cl.positionals()[0] != "ssr") {
         throw UsageError("cliphud bench: unknown benchmark '" + cl.positionals()[0] +
-                         "' (known: ssr; the projection benchmarks are tests/bench)");
+                         "' (known: ssr, ibl; the projection benchmarks are tests/bench)");
     }
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);

@@ -11,5 +11,6 @@ int runView(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+int runBenchIbl(const std::vector<std::string>& args); // `bench ibl`, from runBench
 
 } // namespace cliphud

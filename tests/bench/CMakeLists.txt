@@ -23,3 +23,11 @@ cliphud_warnings(bench_tracking)
 add_test(NAME bench_tracking_smoke
          COMMAND bench_tracking --benchmark_min_time=0.001 --benchmark_filter=/1000$|Parse)
 set_tests_properties(bench_tracking_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+
+# `cliphud bench ibl` on a tiny sweep: its files, and that its measurement behaves (more specular
+# samples, less error against the Monte Carlo reference).
+add_executable(test_bench_ibl bench_ibl_test.cpp)
+target_link_libraries(test_bench_ibl PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_bench_ibl cliphud)
+cliphud_warnings(test_bench_ibl)
+gtest_discover_tests(test_bench_ibl DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
