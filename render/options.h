@@ -95,14 +95,16 @@ struct EnvironmentOptions {
     float intensity = 1.0f; // times the environment's radiance, lighting and background alike
     float rotation = 0.0f;  // degrees about +Y; applied at lookup, so turning it re-filters nothing
     bool background = true; // false: a flat dark background instead of the environment
-    // Prefilter knobs. Provisional: chosen as the usual real-time sizes (a 128^2 GGX chain of
-    // 6 mips down to 4^2, 64 filtered importance samples, SH9) until `cliphud bench ibl`
-    // measures error against time and picks them.
-    int specularSamples = 64; // GGX importance samples per texel of every mip but the sharp one
-    int faceSize = 128;       // texels per side of the specular cubemap's mip 0
-    int mipCount = 6;         // specular mips (roughness = mip / (mipCount - 1)), at most
-                              // log2(faceSize) + 1
-    IrradianceMethod irradiance = IrradianceMethod::Sh;
+    // Prefilter knobs, chosen from `cliphud bench ibl`'s front (assets/bench/ibl.md): 256
+    // samples halve the glossy error of 64 against the Monte Carlo reference (a sunny HDR image
+    // and the sky alike) for a one-off re-filter; a larger face or more mips buy nothing
+    // measurable; the irradiance map is 25x closer than SH9 under a small bright sun (5x
+    // under the sky) for 48 KiB.
+    int specularSamples = 256; // GGX importance samples per texel of every mip but the sharp one
+    int faceSize = 128;        // texels per side of the specular cubemap's mip 0
+    int mipCount = 6;          // specular mips (roughness = mip / (mipCount - 1)), at most
+                               // log2(faceSize) + 1
+    IrradianceMethod irradiance = IrradianceMethod::Map;
 };
 
 struct StatsOptions {

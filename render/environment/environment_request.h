@@ -17,10 +17,10 @@ namespace cliphud {
 
 // The knobs of one prefilter, as the settings give them or a benchmark sweeps them.
 struct PrefilterKnobs {
-    int faceSize = 128;       // specular cubemap mip 0, texels per side
-    int mipCount = 6;         // specular mips, roughness = mip / (mipCount - 1)
-    int specularSamples = 64; // GGX importance samples per texel (mips 1 and up)
-    IrradianceMethod irradiance = IrradianceMethod::Sh;
+    int faceSize = 128;        // specular cubemap mip 0, texels per side
+    int mipCount = 6;          // specular mips, roughness = mip / (mipCount - 1)
+    int specularSamples = 256; // GGX importance samples per texel (mips 1 and up)
+    IrradianceMethod irradiance = IrradianceMethod::Map;
     bool operator==(const PrefilterKnobs& o) const {
         return faceSize == o.faceSize && mipCount == o.mipCount &&
                specularSamples == o.specularSamples && irradiance == o.irradiance;

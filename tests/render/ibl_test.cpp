@@ -127,7 +127,9 @@ TEST_F(IblTest, TheSkyIsBrighterAboveThanBelowAndHasNoSun) {
     // disc (its radiance would be far above the gradient's).
     EnvironmentPrefilter prefilter;
     Scene scene;
-    EnvironmentRequest r = environmentRequest(EnvironmentOptions(), scene, nullptr);
+    EnvironmentOptions options;
+    options.irradiance = IrradianceMethod::Sh; // the coefficients are read below
+    EnvironmentRequest r = environmentRequest(options, scene, nullptr);
     ASSERT_EQ(r.source, EnvironmentSource::Sky);
     PrefilteredEnvironment env = prefilter.prefilter(r);
     std::vector<float> c(9 * 4);
@@ -245,7 +247,7 @@ TEST_F(IblTest, PrefilterRunsOnTheFramesWhoseEnvironmentChanged) {
     };
     auto [first, firstWhy] = frame();
     EXPECT_TRUE(first);
-    EXPECT_NE(firstWhy.find("environment 'sky' changed: prefiltered 6x128^2, 6 mips, 64 samples"),
+    EXPECT_NE(firstWhy.find("environment 'sky' changed: prefiltered 6x128^2, 6 mips, 256 samples"),
               std::string::npos)
         << firstWhy;
     EXPECT_GT(session->stats().environmentBytes, 0u);
@@ -258,7 +260,7 @@ TEST_F(IblTest, PrefilterRunsOnTheFramesWhoseEnvironmentChanged) {
     s.assign("env.specularSamples=16");
     EXPECT_TRUE(frame().first);
     EXPECT_FALSE(frame().first);
-    s.assign("env.irradiance=map");
+    s.assign("env.irradiance=sh"); // the default is map
     EXPECT_TRUE(frame().first);
     s.assign("env.source=none");
     auto [none, noneWhy] = frame();
