@@ -130,6 +130,10 @@ int runBench(const std::vector<std::string>& args) {
         std::fputs(cl.help().c_str(), stdout);
         return kExitOk;
     }
+    if (!cl.positionals().empty() && cl.positionals()[0] == "ibl") {
+        throw UsageError("cliphud bench: name 'ibl' before its options, which differ from "
+                         "ssr's (cliphud bench ibl --help)");
+    }
     if (!cl.positionals().empty() && cl.positionals()[0] != "ssr") {
         throw UsageError("cliphud bench: unknown benchmark '" + cl.positionals()[0] +
                          "' (known: ssr, ibl; the projection benchmarks are tests/bench)");
