@@ -144,7 +144,10 @@ test)
     trap 'rm -rf "$preload"' EXIT
     chmod 755 "$preload"
     install -m 644 build/asan/tests/libkeep_libraries_loaded.so "$preload/"
+    # The suppressions travel the same way: sanitizer options split at spaces and colons too.
+    install -m 644 tests/lsan_mesa.supp "$preload/"
     LD_PRELOAD=$preload/libkeep_libraries_loaded.so \
+        LSAN_OPTIONS=suppressions=$preload/lsan_mesa.supp \
         ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
         UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
         ctest --test-dir build/asan -j"$jobs" --output-on-failure -LE benchmark || status=1

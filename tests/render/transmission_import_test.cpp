@@ -64,7 +64,8 @@ TEST(TransmissionImport, TextureTransformOnATransmissionTextureIsRead) {
            {"transmissionTexture",
             {{"index", 1},
              {"extensions", {{"KHR_texture_transform", {{"scale", {2.0, 3.0}}}}}}}}}}});
-    const Transmission& t = importJson(b.gltf()).materials[0].transmission;
+    const Scene s = importJson(b.gltf()); // kept: the material must outlive the reference
+    const Transmission& t = s.materials[0].transmission;
     EXPECT_EQ(t.texture.image, 0);
     EXPECT_EQ(t.texture.scale, glm::vec2(2.0f, 3.0f));
 }
