@@ -6,6 +6,7 @@
 #include <stb_image.h>
 
 #include <climits>
+#include <cstdint>
 #include <cmath>
 #include <memory>
 #include <string_view>
@@ -32,7 +33,8 @@ FloatImage decodeHdr(const std::vector<unsigned char>& bytes, const std::string&
                             ": broken Radiance header (expected FORMAT=32-bit_rle_rgbe and a "
                             "-Y H +X W size line)");
     }
-    if (width != 2 * height) {
+    // In 64 bits: stb_image hands back whatever the size line says, up to INT_MAX each.
+    if (std::int64_t(width) != 2 * std::int64_t(height)) {
         throw BadInputError(name + ": " + std::to_string(width) + "x" + std::to_string(height) +
                             " is not an equirectangular panorama (width must be twice the "
                             "height)");
