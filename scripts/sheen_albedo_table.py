@@ -3,7 +3,8 @@
 KHR_materials_sheen lobe (Charlie distribution, Neubelt visibility, white sheen colour), which
 forward.frag uses to dim the base under the sheen and to weigh the environment's sheen.
 
-    python3 scripts/sheen_albedo_table.py > shaders/sheen_albedo_interface.h
+    python3 scripts/sheen_albedo_table.py > shaders/sheen_albedo_interface.h &&
+        clang-format -i shaders/sheen_albedo_interface.h
 
 E(mu, r) = integral over the hemisphere of D(n.h) V(n.l, n.v) (n.l) dl, by the midpoint rule in
 theta and phi (pure Python, a few seconds). tests/render/sheen_albedo_test.cpp integrates it
@@ -70,7 +71,9 @@ def main():
     print()
     print(f"#define SHEEN_ALBEDO_SIZE {SIZE}")
     print(f"#define SHEEN_MIN_ROUGHNESS {MIN_ROUGHNESS}")
-    lines = [", ".join(f"{e:.5f}" for e in row) for row in rows]
+    # Half a row a line, so the header stays within the project's 100 columns.
+    lines = [", ".join(f"{e:.5f}" for e in row[h : h + len(row) // 2])
+             for row in rows for h in (0, len(row) // 2)]
     print("#define SHEEN_ALBEDO_TABLE \\")
     print(", \\\n".join("    " + line for line in lines))
     print()
