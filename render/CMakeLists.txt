@@ -13,6 +13,7 @@ add_library(cliphud_render STATIC
     environment/environment_lighting.cpp
     environment/environment_prefilter.cpp
     environment/environment_request.cpp
+    lighting/light_list.cpp
     renderer.cpp
     settings.cpp
     settings_table.cpp

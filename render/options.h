@@ -107,6 +107,14 @@ struct EnvironmentOptions {
     IrradianceMethod irradiance = IrradianceMethod::Map;
 };
 
+// Punctual lights (render/lighting/).
+struct LightingOptions {
+    // Where a light without a range stops: the intensity / d^2 below which it is cut off, in the
+    // scene's light units (the built-in sun gives 3). Also the largest error the cut-off makes
+    // at any point (light_list.h); a lower one reaches further, so more lights overlap a pixel.
+    float cutoff = 0.01f;
+};
+
 struct StatsOptions {
     bool timing = false; // time every pass (costs a stall per pass)
 };
@@ -124,6 +132,7 @@ struct Options {
     ViewOptions view;
     SsrOptions ssr;
     EnvironmentOptions env;
+    LightingOptions lights;
     OverlayOptions overlay;
     StatsOptions stats;
     SceneOptions scene;

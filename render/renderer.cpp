@@ -157,6 +157,8 @@ void Renderer::render(const FrameInput& in) {
     ff.pointSize = std::max(1.0f, options.render.pointSize * float(target.height) / 720.0f);
     ff.environment = &mEnvironment;
     ff.env = options.env;
+    mLights.upload(packLights(*in.scene, options.lights));
+    ff.lights = &mLights;
     if (mPlan.runs("deform")) {
         if (!mDeform) {
             mDeform = std::make_unique<DeformPass>();

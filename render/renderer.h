@@ -87,6 +87,7 @@ private:
     std::unique_ptr<DeformPass> mDeform; // made on the first frame that plans it
     std::unique_ptr<TransmissionCopyPass> mTransmissionCopy; // likewise
     EnvironmentLighting mEnvironment;
+    LightBuffer mLights;
     ForwardPass mForward;
     MsaaResolvePass mResolve;
     OcclusionPass mOcclusion;

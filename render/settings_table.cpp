@@ -128,6 +128,7 @@ std::vector<SettingSpec> makeTable() {
     using V = OverlayOptions;
     using W = ViewOptions;
     using E = EnvironmentOptions;
+    using L = LightingOptions;
     std::vector<SettingSpec> t = {
         row("render.msaa", &O::render, &R::msaa, 1, 8,
             "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory",
@@ -222,6 +223,10 @@ std::vector<SettingSpec> makeTable() {
         choice("env.irradiance", &O::env, &E::irradiance, kIrradianceWords,
                "diffuse light: 9 spherical-harmonic coefficients (sh) or a 32^2 irradiance "
                "cubemap (map: keeps sharper light changes, costs a texture)"),
+        // lights.*: the scene's punctual lights (render/lighting/).
+        row("lights.cutoff", &O::lights, &L::cutoff, 1e-6, 1.0,
+            "light level where a light without a range stops (also the most it can be off by): "
+            "lower reaches further and costs more lights per pixel"),
         toggle("overlay.enabled", &V::enabled, &O::overlay,
                "draw the HUD markers for tracked objects"),
         toggle("overlay.arrows", &V::arrows, &O::overlay,

@@ -1,6 +1,6 @@
 #version 450 core
 // Forward pass: glTF metallic-roughness (GGX, height-correlated Smith, Schlick) with all five
-// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual) and
+// textures, KHR_texture_transform, alpha mask/blend, punctual lights (KHR_lights_punctual, punctual_lights.glsl) and
 // image-based lighting (environment.glsl), with the material extensions' lobes where a material
 // has them (material_lobes.glsl: clearcoat, sheen, specular, specular-glossiness; transmission.glsl:
 // glass). Writes linear HDR radiance, and for the screen-space passes the view-space normal
@@ -13,12 +13,7 @@ in vec2 vUv0;
 in vec2 vUv1;
 in vec4 vColour; // COLOR_0, white without one
 
-const int kMaxLights = 16;
-uniform int uLightCount;
-uniform vec4 uLightPosition[kMaxLights];  // xyz, w: 0 directional, 1 point, 2 spot
-uniform vec4 uLightDirection[kMaxLights]; // xyz direction the light travels, w: range (0 = inf)
-uniform vec3 uLightRadiance[kMaxLights];  // colour * intensity
-uniform vec2 uLightCone[kMaxLights];      // spot: scale and offset of the angular attenuation
+uniform int uLightCount; // lights in the punctual_lights.glsl buffer
 
 uniform vec3 uEye;
 // Orthographic: every view ray is parallel, so the direction toward the eye is uTowardEye at
@@ -59,6 +54,7 @@ layout(location = 2) out vec4 oSpecularChroma;
 
 #include "brdf.glsl"
 #include "environment.glsl"
+#include "punctual_lights.glsl"
 
 vec2 texUv(int slot) {
     vec2 uv = uTexCoord[slot] == 1 ? vUv1 : vUv0;
@@ -147,30 +143,13 @@ void main() {
 
     vec3 direct = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
-        int type = int(uLightPosition[i].w);
         vec3 l;
-        float attenuation = 1.0;
-        if (type == 0) {
-            l = -normalize(uLightDirection[i].xyz);
-        } else {
-            vec3 toLight = uLightPosition[i].xyz - vWorldPos;
-            float d2 = max(dot(toLight, toLight), 1e-8);
-            l = toLight * inversesqrt(d2);
-            float range = uLightDirection[i].w;
-            float falloff = 1.0;
-            if (range > 0.0) {
-                float r = d2 / (range * range);
-                falloff = clamp(1.0 - r * r, 0.0, 1.0);
-            }
-            attenuation = falloff / d2;
-            if (type == 2) {
-                float cd = dot(normalize(uLightDirection[i].xyz), -l);
-                float a = clamp(cd * uLightCone[i].x + uLightCone[i].y, 0.0, 1.0);
-                attenuation *= a * a;
-            }
+        vec3 radiance;
+        if (!lightIncidence(i, vWorldPos, l, radiance)) {
+            continue;
         }
         float nDotL = max(dot(n, l), 0.0);
-        if (nDotL <= 0.0 || attenuation <= 0.0) {
+        if (nDotL <= 0.0) {
             continue;
         }
         vec3 h = normalize(v + l);
@@ -179,9 +158,8 @@ void main() {
         vec3 fresnel = fresnelSchlick(f0, f90, vDotH);
         vec3 specular = fresnel * distributionGgx(nDotH, alpha) * visibilitySmith(nDotV, nDotL, alpha);
         vec3 diffuse = (1.0 - fresnel) * diffuseColour / PI;
-        vec3 lit = (diffuse + specular) * uLightRadiance[i] * nDotL * attenuation;
+        vec3 lit = (diffuse + specular) * radiance * nDotL;
         if (layered) {
-            vec3 radiance = uLightRadiance[i] * attenuation;
             if (uSheen) {
                 lit = lit * sheenScaling(sheen, nDotL) +
                       sheenDirect(sheen, nDotL, nDotV, nDotH) * radiance * nDotL;

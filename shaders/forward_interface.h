@@ -34,5 +34,7 @@
 // Storage buffer binding of the EXT_mesh_gpu_instancing instances (GpuInstance, gpu_scene.h)
 // that forward.vert reads at uFirstInstance + gl_InstanceID.
 #define FORWARD_INSTANCES 0
+// Storage buffer binding of the punctual lights (PunctualLight, shaders/punctual_lights.glsl).
+#define FORWARD_LIGHTS 1
 
 #endif

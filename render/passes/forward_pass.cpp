@@ -15,52 +15,6 @@
 namespace cliphud {
 namespace {
 
-constexpr int kMaxLights = 16;
-
-void setLights(const gl::Program& p, const Scene& scene) {
-    glm::vec4 position[kMaxLights];
-    glm::vec4 direction[kMaxLights];
-    glm::vec3 radiance[kMaxLights];
-    glm::vec2 cone[kMaxLights];
-    int count = 0;
-    for (const Light& light : scene.lights) {
-        if (light.node < 0 || count == kMaxLights) {
-            continue;
-        }
-        const glm::mat4& world = scene.nodes[std::size_t(light.node)].world;
-        int type = light.type == Light::Type::Directional ? 0
-                   : light.type == Light::Type::Point     ? 1
-                                                          : 2;
-        position[count] = glm::vec4(glm::vec3(world[3]), float(type));
-        direction[count] = glm::vec4(-glm::normalize(glm::vec3(world[2])), light.range);
-        radiance[count] = light.colour * light.intensity;
-        // KHR_lights_punctual's recommended smooth cone falloff.
-        float cosOuter = std::cos(light.outerConeAngle);
-        float cosInner = std::cos(light.innerConeAngle);
-        float scale = 1.0f / std::max(1e-3f, cosInner - cosOuter);
-        cone[count] = glm::vec2(scale, -cosOuter * scale);
-        ++count;
-    }
-    if (scene.lights.empty()) {
-        position[0] = glm::vec4(0.0f);
-        direction[0] = glm::vec4(glm::normalize(scene.sun.direction), 0.0f);
-        radiance[0] = scene.sun.colour * scene.sun.intensity;
-        cone[0] = glm::vec2(0.0f);
-        count = 1;
-    }
-    glProgramUniform1i(p.name(), glGetUniformLocation(p.name(), "uLightCount"), count);
-    if (count > 0) {
-        glProgramUniform4fv(p.name(), glGetUniformLocation(p.name(), "uLightPosition"), count,
-                            &position[0].x);
-        glProgramUniform4fv(p.name(), glGetUniformLocation(p.name(), "uLightDirection"), count,
-                            &direction[0].x);
-        glProgramUniform3fv(p.name(), glGetUniformLocation(p.name(), "uLightRadiance"), count,
-                            &radiance[0].x);
-        glProgramUniform2fv(p.name(), glGetUniformLocation(p.name(), "uLightCone"), count,
-                            &cone[0].x);
-    }
-}
-
 // The frame's matrices and eye, with the scene mirrored for a planar reflection.
 struct FrameView {
     glm::mat4 view, proj, viewProj;
@@ -174,7 +128,6 @@ void drawSky(const gl::Program& sky, const gl::Program& material, GLuint emptyVa
 // Uniforms that are the same for every draw of the frame; leaves the material program bound.
 void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameView& v,
                       bool withNormals) {
-    const Scene& scene = *f.scene;
     p.use();
     p.set("uViewProj", v.viewProj);
     p.set("uView", v.view);
@@ -191,7 +144,8 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     }
     p.set("uDeferReflections", withNormals ? 1 : 0);
     p.set("uHasSceneColour", 0); // the transmission stage sets it after binding the copy
-    setLights(p, scene);
+    f.lights->bind(FORWARD_LIGHTS);
+    p.set("uLightCount", f.lights->count());
 }
 
 const Material& materialOf(const Scene& scene, const GpuDraw& d) {

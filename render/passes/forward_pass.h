@@ -14,6 +14,7 @@
 #include "render/environment/environment_lighting.h"
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
+#include "render/lighting/light_list.h"
 #include "render/scene/gpu_scene.h"
 #include "render/scene/scene.h"
 
@@ -47,6 +48,8 @@ struct ForwardFrame {
     float mirrorHeight = 0.0f;
     // The transmission stage runs: transmissive and blended draws are left to it.
     bool transmission = false;
+    // The scene's punctual lights, packed and uploaded for this frame.
+    const LightBuffer* lights = nullptr;
     // Image-based lighting and the background (null: none, as env.source=none).
     const EnvironmentLighting* environment = nullptr;
     EnvironmentOptions env;

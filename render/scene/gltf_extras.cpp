@@ -120,21 +120,36 @@ void readNodeExtras(ImportContext& ctx, const std::string& extrasJson, std::size
     }
 }
 
-std::optional<bool> readMaterialReflective(ImportContext& ctx, const std::string& extrasJson,
-                                           const std::string& materialLabel) {
-    json cliphud = cliphudObject(ctx, extrasJson, materialLabel);
+namespace {
+
+// The one boolean `key` an owner's extras.cliphud may hold, absent when it is not there.
+std::optional<bool> readOnlyFlag(ImportContext& ctx, const std::string& extrasJson,
+                                 const std::string& owner, const char* key) {
+    json cliphud = cliphudObject(ctx, extrasJson, owner);
     if (cliphud.is_null()) {
         return std::nullopt;
     }
-    warnUnknownKeys(ctx, cliphud, {"reflective"}, materialLabel + " extras.cliphud");
-    auto it = cliphud.find("reflective");
+    warnUnknownKeys(ctx, cliphud, {key}, owner + " extras.cliphud");
+    auto it = cliphud.find(key);
     if (it == cliphud.end()) {
         return std::nullopt;
     }
     if (!it->is_boolean()) {
-        ctx.fail(materialLabel + " extras.cliphud.reflective must be true or false");
+        ctx.fail(owner + " extras.cliphud." + key + " must be true or false");
     }
     return it->get<bool>();
+}
+
+} // namespace
+
+std::optional<bool> readMaterialReflective(ImportContext& ctx, const std::string& extrasJson,
+                                           const std::string& materialLabel) {
+    return readOnlyFlag(ctx, extrasJson, materialLabel, "reflective");
+}
+
+std::optional<bool> readLightCastShadows(ImportContext& ctx, const std::string& extrasJson,
+                                         const std::string& lightLabel) {
+    return readOnlyFlag(ctx, extrasJson, lightLabel, "castShadows");
 }
 
 void readSceneExtras(ImportContext& ctx, const std::string& extrasJson,

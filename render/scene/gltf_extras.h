@@ -4,6 +4,7 @@
 //   node:     "extras": {"cliphud": {"track": {"label": "Truck 12", "kind": "vehicle",
 //                                              "priority": 2, "colour": [1, 0.5, 0, 1]}}}
 //   material: "extras": {"cliphud": {"reflective": true}}
+//   light:    "extras": {"cliphud": {"castShadows": true}}   (a KHR_lights_punctual light)
 //   scene:    "extras": {"cliphud": {"sky": {"zenith": [0.07, 0.13, 0.34],
 //                                            "horizon": [0.6, 0.4, 0.28]}}}
 //
@@ -32,6 +33,10 @@ void readNodeExtras(ImportContext& ctx, const std::string& extrasJson, std::size
 // Material::reflective from a material's "extras" JSON text (may be empty).
 std::optional<bool> readMaterialReflective(ImportContext& ctx, const std::string& extrasJson,
                                            const std::string& materialLabel);
+
+// Light::castShadows from a KHR_lights_punctual light's "extras" JSON text (may be empty).
+std::optional<bool> readLightCastShadows(ImportContext& ctx, const std::string& extrasJson,
+                                         const std::string& lightLabel);
 
 // Scene::skyZenith and ::skyHorizon from the imported glTF scene's "extras" JSON text (may be
 // empty); `sceneLabel` names that scene in messages.

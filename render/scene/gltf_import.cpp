@@ -260,6 +260,9 @@ Scene importGltf(const GltfSource& source) {
     }
     for (std::size_t i = 0; i < model.lights.size(); ++i) {
         scene.lights.push_back(gltf::importLight(ctx, model.lights[i], i));
+        scene.lights.back().castShadows =
+            gltf::readLightCastShadows(ctx, model.lights[i].extras_json_string,
+                                       gltf::describe("light", i, model.lights[i].name));
     }
     std::vector<int> nodeMap = gltf::importNodes(ctx, model, source.scene, scene);
     gltf::listScenes(model, source.scene, scene);

@@ -260,6 +260,9 @@ struct Light {
     float innerConeAngle = 0.0f;
     float outerConeAngle = 0.7853982f; // pi / 4
     int node = -1;
+    // The file's extras {"cliphud": {"castShadows": bool}}; absent: the lighting's default (the
+    // sun casts, the others do not).
+    std::optional<bool> castShadows;
 };
 
 // A tracked object declared in node extras: {"cliphud": {"track": {...}}}. The overlay follows
