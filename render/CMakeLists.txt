@@ -14,6 +14,8 @@ add_library(cliphud_render STATIC
     environment/environment_prefilter.cpp
     environment/environment_request.cpp
     lighting/light_list.cpp
+    raycast/shadow_reference.cpp
+    raycast/triangle_bvh.cpp
     renderer.cpp
     settings.cpp
     settings_table.cpp
