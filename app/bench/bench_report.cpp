@@ -84,8 +84,7 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
     return out.str();
 }
 
-// "EGL device 0 | llvmpipe (LLVM 15.0.6, 256 bits) | OpenGL 4.5 ..." -> "llvmpipe (LLVM ...)".
-static std::string shortDevice(const std::string& device) {
+std::string deviceRenderer(const std::string& device) {
     const std::size_t a = device.find(" | ");
     if (a == std::string::npos) {
         return device;
@@ -101,7 +100,7 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
        << "set terminal pngcairo size 1200,760 font 'Sans,11'\n"
        << "set output '" << pngName << "'\n"
        << "set title \"SSR accuracy against time, " << info.width << "x" << info.height << ", "
-       << shortDevice(info.device) << ", " << info.clock << "\" noenhanced\n"
+       << deviceRenderer(info.device) << ", " << info.clock << "\" noenhanced\n"
        << "set xlabel 'SSR passes per frame, ms (log scale)'\n"
        << "set ylabel 'PSNR vs planar reference, dB (reflected object on screen)'\n"
        << "set logscale x\nset grid\nset key outside right top noenhanced\n";

@@ -31,6 +31,10 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
 std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& info,
                        const std::string& pngName);
 
+// "EGL device 0 | llvmpipe (LLVM 15.0.6, 256 bits) | OpenGL 4.5 ..." -> "llvmpipe (LLVM ...)":
+// the renderer alone, for a plot's title.
+std::string deviceRenderer(const std::string& device);
+
 // Writes text to path atomically (path.partial, then rename).
 void writeTextFile(const std::string& path, const std::string& text);
 
