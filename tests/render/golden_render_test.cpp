@@ -1,10 +1,8 @@
 // The default road scene (the wet road file, assets/scenes/wet_road.gltf as embedded) from its
-// default camera, compared with a checked-in reference image. The reference was rendered from
-// the road built in code that the file replaced, and the file still matches it. The vehicles'
-// clear-coat paint and glass are drawn as their base materials while cliphud ignores those
-// extensions: once they are drawn, the reference must be rendered again (and looked at).
+// default camera (image-based lighting from the built-in sky, clear-coat paint, glass windows),
+// compared with a checked-in reference image.
 //
-// Tolerances: the reference was rendered by this renderer on Mesa llvmpipe. The same driver gives
+// Tolerances (tests/support/image_compare.h): the reference was rendered by this renderer on Mesa llvmpipe. The same driver gives
 // the same bytes, but another Mesa/LLVM build may round the 8-bit UNORM conversion differently
 // (off by one) and rasterise a few edge pixels on the other side of a triangle (large single-pixel
 // differences along silhouettes). So: mean channel difference at most 0.5, at most 0.5% of pixels
@@ -41,25 +39,7 @@ Image renderDefaultScene(int width, int height, const Settings& settings = Setti
 TEST_F(GoldenRender, DefaultSceneMatchesReference) {
     const std::filesystem::path golden =
         std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "default_scene_320x180.png";
-    Image actual = renderDefaultScene(320, 180);
-    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
-        writePng(golden, actual);
-        GTEST_SKIP() << "rewrote " << golden;
-    }
-    Image expected = readPng(golden);
-    ImageDifference d = compareImages(expected, actual);
-    bool ok = d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
-    if (!ok) {
-        std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
-        std::filesystem::create_directories(out);
-        writePng(out / "default_scene_actual.png", actual);
-        if (d.sameSize) {
-            writePng(out / "default_scene_diff.png", diffImage(expected, actual));
-        }
-        ADD_FAILURE() << "render differs from " << golden << ": mean " << d.meanChannel << ", max "
-                      << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100
-                      << "%; actual and diff written to " << out;
-    }
+    expectMatchesGolden(golden, renderDefaultScene(320, 180), "default_scene");
 }
 
 TEST_F(GoldenRender, ReferenceComparisonCatchesAWrongPicture) {
@@ -69,6 +49,7 @@ TEST_F(GoldenRender, ReferenceComparisonCatchesAWrongPicture) {
     Settings brighter;
     brighter.set("render.exposure", "2");
     ImageDifference d = compareImages(expected, renderDefaultScene(320, 180, brighter));
+    EXPECT_FALSE(withinGoldenTolerance(d));
     EXPECT_GT(d.meanChannel, 0.5);
     EXPECT_GT(d.fractionOver, 0.005);
 }

@@ -69,40 +69,21 @@ Scene sphereWith(json material, const std::vector<unsigned char>& image = {}) {
     return importJson(doc, "sphere.gltf");
 }
 
-void expectMatchesGolden(const char* name, Scene scene) {
+void expectMaterialGolden(const char* name, Scene scene) {
     const std::filesystem::path golden =
         std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "materials" / (std::string(name) + "_96.png");
-    Image actual = renderDisplay(std::move(scene), kSize);
-    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
-        std::filesystem::create_directories(golden.parent_path());
-        writePng(golden, actual);
-        GTEST_SKIP() << "rewrote " << golden;
-    }
-    Image expected = readPng(golden);
-    ImageDifference d = compareImages(expected, actual);
-    bool ok = d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
-    if (!ok) {
-        std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
-        std::filesystem::create_directories(out);
-        writePng(out / (std::string(name) + "_actual.png"), actual);
-        if (d.sameSize) {
-            writePng(out / (std::string(name) + "_diff.png"), diffImage(expected, actual));
-        }
-        ADD_FAILURE() << name << " differs from " << golden << ": mean " << d.meanChannel
-                      << ", max " << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100
-                      << "%; actual and diff written to " << out;
-    }
+    expectMatchesGolden(golden, renderDisplay(std::move(scene), kSize), name);
 }
 
 TEST_F(MaterialExtensionsGolden, Unlit) {
-    expectMatchesGolden(
+    expectMaterialGolden(
         "unlit", sphereWith({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
                              {"extensions", {{"KHR_materials_unlit", json::object()}}}},
                             checker()));
 }
 
 TEST_F(MaterialExtensionsGolden, ClearcoatWithItsOwnNormalMap) {
-    expectMatchesGolden(
+    expectMaterialGolden(
         "clearcoat",
         sphereWith({{"pbrMetallicRoughness",
                      {{"baseColorFactor", {0.6, 0.03, 0.03, 1}},
@@ -119,7 +100,7 @@ TEST_F(MaterialExtensionsGolden, ClearcoatWithItsOwnNormalMap) {
 }
 
 TEST_F(MaterialExtensionsGolden, SpecularColour) {
-    expectMatchesGolden(
+    expectMaterialGolden(
         "specular",
         sphereWith({{"pbrMetallicRoughness",
                      {{"baseColorFactor", {0.1, 0.1, 0.12, 1}},
@@ -131,7 +112,7 @@ TEST_F(MaterialExtensionsGolden, SpecularColour) {
 }
 
 TEST_F(MaterialExtensionsGolden, Sheen) {
-    expectMatchesGolden(
+    expectMaterialGolden(
         "sheen",
         sphereWith({{"pbrMetallicRoughness",
                      {{"baseColorFactor", {0.02, 0.02, 0.08, 1}},
@@ -143,14 +124,14 @@ TEST_F(MaterialExtensionsGolden, Sheen) {
 }
 
 TEST_F(MaterialExtensionsGolden, SpecularGlossiness) {
-    expectMatchesGolden("specular_glossiness",
-                        sphereWith({{"extensions",
-                                     {{"KHR_materials_pbrSpecularGlossiness",
-                                       {{"diffuseFactor", {0.2, 0.4, 0.8, 1}},
-                                        {"diffuseTexture", {{"index", 0}}},
-                                        {"specularFactor", {0.5, 0.5, 0.5}},
-                                        {"glossinessFactor", 0.8}}}}}},
-                                   checker()));
+    expectMaterialGolden("specular_glossiness",
+                         sphereWith({{"extensions",
+                                      {{"KHR_materials_pbrSpecularGlossiness",
+                                        {{"diffuseFactor", {0.2, 0.4, 0.8, 1}},
+                                         {"diffuseTexture", {{"index", 0}}},
+                                         {"specularFactor", {0.5, 0.5, 0.5}},
+                                         {"glossinessFactor", 0.8}}}}}},
+                                    checker()));
 }
 
 } // namespace

@@ -34,25 +34,7 @@ Image renderGlass(const Settings& settings = Settings()) {
 TEST_F(TransmissionGolden, GlassMatchesReference) {
     const std::filesystem::path golden =
         std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "transmission_glass_240x135.png";
-    Image actual = renderGlass();
-    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
-        writePng(golden, actual);
-        GTEST_SKIP() << "rewrote " << golden;
-    }
-    Image expected = readPng(golden);
-    ImageDifference d = compareImages(expected, actual);
-    bool ok = d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
-    if (!ok) {
-        std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
-        std::filesystem::create_directories(out);
-        writePng(out / "transmission_glass_actual.png", actual);
-        if (d.sameSize) {
-            writePng(out / "transmission_glass_diff.png", diffImage(expected, actual));
-        }
-        ADD_FAILURE() << "render differs from " << golden << ": mean " << d.meanChannel << ", max "
-                      << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100
-                      << "%; actual and diff written to " << out;
-    }
+    expectMatchesGolden(golden, renderGlass(), "transmission_glass");
 }
 
 TEST_F(TransmissionGolden, ReferenceComparisonCatchesOpaqueGlass) {
@@ -71,6 +53,7 @@ TEST_F(TransmissionGolden, ReferenceComparisonCatchesOpaqueGlass) {
     EXPECT_FALSE(session->plan().runs("transmission-copy"));
     RenderTarget t = context.target();
     ImageDifference d = compareImages(expected, gl::readPixels(t.framebuffer, t.width, t.height));
+    EXPECT_FALSE(withinGoldenTolerance(d));
     EXPECT_GT(d.meanChannel, 0.5);
     EXPECT_GT(d.fractionOver, 0.005);
 }

@@ -1,5 +1,11 @@
 #include "tests/support/image_compare.h"
 
+#include "app/io/png_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
 #include <cmath>
 #include <cstdlib>
 #include <unordered_set>
@@ -75,6 +81,33 @@ ImageVariety measureVariety(const Image& image) {
         v.lumaStdDev = std::sqrt(std::max(0.0, sumSq / double(pixels) - mean * mean));
     }
     return v;
+}
+
+bool withinGoldenTolerance(const ImageDifference& d) {
+    return d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
+}
+
+void expectMatchesGolden(const std::filesystem::path& golden, const Image& actual,
+                         const std::string& stem) {
+    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
+        std::filesystem::create_directories(golden.parent_path());
+        writePng(golden, actual);
+        GTEST_SKIP() << "rewrote " << golden;
+    }
+    const Image expected = readPng(golden);
+    const ImageDifference d = compareImages(expected, actual);
+    if (withinGoldenTolerance(d)) {
+        return;
+    }
+    const std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
+    std::filesystem::create_directories(out);
+    writePng(out / (stem + "_actual.png"), actual);
+    if (d.sameSize) {
+        writePng(out / (stem + "_diff.png"), diffImage(expected, actual));
+    }
+    ADD_FAILURE() << "render differs from " << golden << ": mean " << d.meanChannel << ", max "
+                  << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100
+                  << "%; actual and diff written to " << out;
 }
 
 } // namespace cliphud::test
