@@ -78,6 +78,7 @@ cliphud_warnings(cliphud_viewer_input)
 add_executable(cliphud
     main.cpp
     bench/bench_report.cpp
+    bench/report_files.cpp
     bench/ibl_bench.cpp
     bench/ibl_report.cpp
     bench/ssr_bench.cpp

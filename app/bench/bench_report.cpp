@@ -1,5 +1,7 @@
 #include "app/bench/bench_report.h"
 
+#include "app/bench/report_files.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -12,25 +14,11 @@
 namespace cliphud {
 namespace {
 
-std::string format(const char* fmt, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-}
-
-std::string shellQuote(const std::string& s) {
-    std::string q = "'";
-    for (char c : s) {
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    }
-    return q + "'";
-}
-
 // "hiz-build=0.050;ssr-trace=0.100": each pass's median ms.
 std::string passList(const SsrBenchRow& r, const char* equals, const char* separator) {
     std::string s;
     for (const auto& [name, ms] : r.passMs) {
-        s += (s.empty() ? "" : separator) + name + equals + format("%.3f", ms);
+        s += (s.empty() ? "" : separator) + name + equals + formatNumber("%.3f", ms);
     }
     return s;
 }
@@ -46,11 +34,11 @@ std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
         const SsrBenchConfig& c = r.config;
         out << '"' << c.name << "\"," << settingWord(c.method) << ',' << c.variant << ',' << c.steps
             << ',' << c.stepSize << ',' << c.stride << ',' << c.thickness << ','
-            << format("%.4f", r.medianMs) << ',' << format("%.2f", r.psnr) << ','
-            << format("%.2f", r.psnrOnScreen) << ',' << format("%.2f", r.psnrHits) << ','
-            << format("%.4f", r.ssim) << ',' << format("%.3f", r.meanError) << ','
-            << format("%.4f", r.coverage) << ',' << format("%.1f", r.fetches) << ','
-            << (r.pareto ? 1 : 0) << ",\"" << passList(r, "=", ";") << "\"\n";
+            << formatNumber("%.4f", r.medianMs) << ',' << formatNumber("%.2f", r.psnr) << ','
+            << formatNumber("%.2f", r.psnrOnScreen) << ',' << formatNumber("%.2f", r.psnrHits)
+            << ',' << formatNumber("%.4f", r.ssim) << ',' << formatNumber("%.3f", r.meanError)
+            << ',' << formatNumber("%.4f", r.coverage) << ',' << formatNumber("%.1f", r.fetches)
+            << ',' << (r.pareto ? 1 : 0) << ",\"" << passList(r, "=", ";") << "\"\n";
     }
     return out.str();
 }
@@ -61,36 +49,28 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
         << info.height << ", median of " << info.timedFrames << " timed frames (of " << info.frames
         << ")\n\n"
         << "device: " << info.device << "  \nclock: " << info.clock << "  \n"
-        << "reflective pixels per frame: " << format("%.0f", info.reflectivePixels)
-        << ", of which the reflected object is on screen: " << format("%.0f", info.onScreenPixels)
-        << "\n\n"
+        << "reflective pixels per frame: " << formatNumber("%.0f", info.reflectivePixels)
+        << ", of which the reflected object is on screen: "
+        << formatNumber("%.0f", info.onScreenPixels) << "\n\n"
         << "| configuration | SSR ms | PSNR dB | PSNR dB, object on screen | PSNR dB, full hits | "
            "SSIM | coverage | depth fetches/px | Pareto |\n"
         << "|---|---|---|---|---|---|---|---|---|\n";
     for (const SsrBenchRow& r : rows) {
         const bool isDefault = r.config.name == info.defaultName;
         out << "| " << (isDefault ? "**" + r.config.name + "** (default)" : r.config.name) << " | "
-            << format("%.3f", r.medianMs) << " | " << format("%.1f", r.psnr) << " | "
-            << format("%.1f", r.psnrOnScreen) << " | " << format("%.1f", r.psnrHits) << " | "
-            << format("%.3f", r.ssim) << " | " << format("%.0f%%", r.coverage * 100.0) << " | "
-            << format("%.1f", r.fetches) << " | " << (r.pareto ? "yes" : "") << " |\n";
+            << formatNumber("%.3f", r.medianMs) << " | " << formatNumber("%.1f", r.psnr) << " | "
+            << formatNumber("%.1f", r.psnrOnScreen) << " | " << formatNumber("%.1f", r.psnrHits)
+            << " | " << formatNumber("%.3f", r.ssim) << " | "
+            << formatNumber("%.0f%%", r.coverage * 100.0) << " | "
+            << formatNumber("%.1f", r.fetches) << " | " << (r.pareto ? "yes" : "") << " |\n";
     }
     out << "\nWhere the time goes (median ms of each pass):\n\n"
         << "| configuration | SSR ms | passes |\n|---|---|---|\n";
     for (const SsrBenchRow& r : rows) {
-        out << "| " << r.config.name << " | " << format("%.3f", r.medianMs) << " | "
+        out << "| " << r.config.name << " | " << formatNumber("%.3f", r.medianMs) << " | "
             << passList(r, " ", ", ") << " |\n";
     }
     return out.str();
-}
-
-std::string deviceRenderer(const std::string& device) {
-    const std::size_t a = device.find(" | ");
-    if (a == std::string::npos) {
-        return device;
-    }
-    const std::size_t b = device.find(" | ", a + 3);
-    return device.substr(a + 3, b == std::string::npos ? std::string::npos : b - a - 3);
 }
 
 std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& info,
@@ -128,11 +108,11 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
     std::sort(front.begin(), front.end(),
               [](const SsrBenchRow* a, const SsrBenchRow* b) { return a->medianMs < b->medianMs; });
     if (planar) {
-        gp << "set arrow from " << format("%.5f", std::max(planar->medianMs, 1e-4))
-           << ", graph 0 to " << format("%.5f", std::max(planar->medianMs, 1e-4))
+        gp << "set arrow from " << formatNumber("%.5f", std::max(planar->medianMs, 1e-4))
+           << ", graph 0 to " << formatNumber("%.5f", std::max(planar->medianMs, 1e-4))
            << ", graph 1 nohead dt 2 lw 2 lc rgb 'grey40'\n"
            << "set label 1 'planar reference (exact)' at "
-           << format("%.5f", std::max(planar->medianMs, 1e-4))
+           << formatNumber("%.5f", std::max(planar->medianMs, 1e-4))
            << ", graph 0.97 offset 0.5,0 left tc rgb 'grey30'\n";
     }
     int block = 0;
@@ -140,8 +120,8 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
     for (const auto& [group, members] : byMethod) {
         gp << "$m" << block << " << EOD\n";
         for (const SsrBenchRow* r : members) {
-            gp << format("%.5f", std::max(r->medianMs, 1e-4)) << ' '
-               << format("%.3f", r->psnrOnScreen) << '\n';
+            gp << formatNumber("%.5f", std::max(r->medianMs, 1e-4)) << ' '
+               << formatNumber("%.3f", r->psnrOnScreen) << '\n';
         }
         gp << "EOD\n";
         plots.push_back("$m" + std::to_string(block) + " using 1:2 with points pt " +
@@ -151,8 +131,8 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
     gp << "$front << EOD\n";
     for (std::size_t i = 0; i < front.size(); ++i) {
         const SsrBenchRow* r = front[i];
-        gp << format("%.5f", std::max(r->medianMs, 1e-4)) << ' ' << format("%.3f", r->psnrOnScreen)
-           << " \"" << r->config.name << "\"\n";
+        gp << formatNumber("%.5f", std::max(r->medianMs, 1e-4)) << ' '
+           << formatNumber("%.3f", r->psnrOnScreen) << " \"" << r->config.name << "\"\n";
     }
     gp << "EOD\n";
     plots.push_back("$front using 1:2 with linespoints lw 2 lc rgb 'black' pt 6 ps 2.2 title "
@@ -161,8 +141,9 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
                     "notitle");
     for (const SsrBenchRow& r : rows) {
         if (r.config.name == info.defaultName) {
-            gp << "set label 2 'default' at " << format("%.5f", std::max(r.medianMs, 1e-4)) << ','
-               << format("%.3f", r.psnrOnScreen) << " offset 0,-1.2 center tc rgb 'red'\n";
+            gp << "set label 2 'default' at " << formatNumber("%.5f", std::max(r.medianMs, 1e-4))
+               << ',' << formatNumber("%.3f", r.psnrOnScreen)
+               << " offset 0,-1.2 center tc rgb 'red'\n";
         }
     }
     gp << "plot ";
@@ -171,33 +152,6 @@ std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& in
     }
     gp << "\n";
     return gp.str();
-}
-
-void writeTextFile(const std::string& path, const std::string& text) {
-    const std::string partial = path + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::remove(partial.c_str());
-            throw std::runtime_error(path + ": cannot write");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(partial, path, ec);
-    if (ec) {
-        std::remove(partial.c_str());
-        throw std::runtime_error(path + ": cannot write (" + ec.message() + ")");
-    }
-}
-
-bool runGnuplot(const std::string& dir, const std::string& script) {
-    if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-        return false;
-    }
-    const std::string command = "cd " + shellQuote(dir) + " && gnuplot " + shellQuote(script);
-    return std::system(command.c_str()) == 0;
 }
 
 } // namespace cliphud

@@ -1,11 +1,7 @@
 #pragma once
 // Writes what `cliphud bench ssr` measured: a CSV with every column, a markdown table, and a
 // gnuplot script (data inline) that plots accuracy against time with the Pareto front marked;
-// the PNG is drawn when gnuplot is installed (Debian: gnuplot-nox), otherwise the script is left
-// for another machine and the caller says so.
-//
-// Contract: files are written whole to a temporary name and renamed, so an interrupted run never
-// leaves a file that looks complete; a write failure throws std::runtime_error naming the file.
+// report_files.h writes them.
 
 #include "app/bench/ssr_bench.h"
 
@@ -30,15 +26,5 @@ std::string ssrCsv(const std::vector<SsrBenchRow>& rows);
 std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& info);
 std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& info,
                        const std::string& pngName);
-
-// "EGL device 0 | llvmpipe (LLVM 15.0.6, 256 bits) | OpenGL 4.5 ..." -> "llvmpipe (LLVM ...)":
-// the renderer alone, for a plot's title.
-std::string deviceRenderer(const std::string& device);
-
-// Writes text to path atomically (path.partial, then rename).
-void writeTextFile(const std::string& path, const std::string& text);
-
-// Runs gnuplot on dir/script in dir; false when gnuplot is not installed or fails.
-bool runGnuplot(const std::string& dir, const std::string& script);
 
 } // namespace cliphud

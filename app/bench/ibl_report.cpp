@@ -1,6 +1,6 @@
 #include "app/bench/ibl_report.h"
 
-#include "app/bench/bench_report.h"
+#include "app/bench/report_files.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -9,18 +9,12 @@
 namespace cliphud {
 namespace {
 
-std::string format(const char* fmt, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return buf;
-}
-
 std::string percent(double logError) {
-    return format("%.2f", 100.0 * logError);
+    return formatNumber("%.2f", 100.0 * logError);
 }
 
 std::string mib(std::size_t bytes) {
-    return format("%.2f", double(bytes) / (1024.0 * 1024.0));
+    return formatNumber("%.2f", double(bytes) / (1024.0 * 1024.0));
 }
 
 } // namespace
@@ -30,7 +24,7 @@ std::string iblCsv(const std::vector<IblBenchRow>& rows, const IblBenchInfo& inf
     out << "name,environment,specular_samples,face_size,mip_count,irradiance,prefilter_ms,bytes,"
            "specular_log_rmse,specular_max_rel,irradiance_log_rmse,irradiance_max_rel,pareto";
     for (double r : info.roughness) {
-        out << ",specular_log_rmse_r" << format("%.4f", r);
+        out << ",specular_log_rmse_r" << formatNumber("%.4f", r);
     }
     out << '\n';
     for (const IblBenchRow& r : rows) {
@@ -38,12 +32,13 @@ std::string iblCsv(const std::vector<IblBenchRow>& rows, const IblBenchInfo& inf
         out << '"' << r.config.name() << "\"," << r.config.environment << ',' << k.specularSamples
             << ',' << k.faceSize << ',' << k.mipCount << ','
             << (k.irradiance == IrradianceMethod::Sh ? "sh" : "map") << ','
-            << format("%.3f", r.medianMs) << ',' << r.bytes << ','
-            << format("%.5f", r.specularLogRmseAll) << ',' << format("%.4f", r.specularMaxRel)
-            << ',' << format("%.5f", r.irradianceLogRmse) << ','
-            << format("%.4f", r.irradianceMaxRel) << ',' << (r.pareto ? 1 : 0);
+            << formatNumber("%.3f", r.medianMs) << ',' << r.bytes << ','
+            << formatNumber("%.5f", r.specularLogRmseAll) << ','
+            << formatNumber("%.4f", r.specularMaxRel) << ','
+            << formatNumber("%.5f", r.irradianceLogRmse) << ','
+            << formatNumber("%.4f", r.irradianceMaxRel) << ',' << (r.pareto ? 1 : 0);
         for (double e : r.specularLogRmse) {
-            out << ',' << format("%.5f", e);
+            out << ',' << formatNumber("%.5f", e);
         }
         out << '\n';
     }
@@ -60,7 +55,7 @@ std::string iblMarkdown(const std::vector<IblBenchRow>& rows, const IblBenchInfo
         << "face), in luminance, as log RMSE (the RMS of ln(prefiltered / reference), x100: "
            "about a percentage) and the largest relative error; specular at roughness ";
     for (std::size_t i = 0; i < info.roughness.size(); ++i) {
-        out << (i ? ", " : "") << format("%.3g", info.roughness[i]);
+        out << (i ? ", " : "") << formatNumber("%.3g", info.roughness[i]);
     }
     out << " (looked up as the forward pass does, lod roughness * (mips - 1)), irradiance / pi "
            "over all directions. Reference: "
@@ -78,7 +73,7 @@ std::string iblMarkdown(const std::vector<IblBenchRow>& rows, const IblBenchInfo
                              : " (the built-in sky gradient)")
             << "\n\nReference noise (log RMSE of the reference itself): "
             << percent(info.referenceNoise[e]) << "; reference time "
-            << format("%.0f", info.referenceMs[e]) << " ms.\n\n"
+            << formatNumber("%.0f", info.referenceMs[e]) << " ms.\n\n"
             << "| configuration | prefilter ms | MiB | specular log RMSE x100 | specular max rel | "
                "irradiance log RMSE x100 | irradiance max rel | by roughness (x100) | Pareto |\n"
             << "|---|---:|---:|---:|---:|---:|---:|---|---|\n";
@@ -92,10 +87,10 @@ std::string iblMarkdown(const std::vector<IblBenchRow>& rows, const IblBenchInfo
             }
             const bool isDefault = r.config.knobs == info.defaults;
             out << "| " << (isDefault ? "**" : "") << r.config.name()
-                << (isDefault ? "** (default)" : "") << " | " << format("%.2f", r.medianMs) << " | "
-                << mib(r.bytes) << " | " << percent(r.specularLogRmseAll) << " | "
-                << format("%.2f", r.specularMaxRel) << " | " << percent(r.irradianceLogRmse)
-                << " | " << format("%.2f", r.irradianceMaxRel) << " | " << levels << " | "
+                << (isDefault ? "** (default)" : "") << " | " << formatNumber("%.2f", r.medianMs)
+                << " | " << mib(r.bytes) << " | " << percent(r.specularLogRmseAll) << " | "
+                << formatNumber("%.2f", r.specularMaxRel) << " | " << percent(r.irradianceLogRmse)
+                << " | " << formatNumber("%.2f", r.irradianceMaxRel) << " | " << levels << " | "
                 << (r.pareto ? "yes" : "") << " |\n";
         }
     }
@@ -120,8 +115,8 @@ std::string iblGnuplot(const std::vector<IblBenchRow>& rows, const IblBenchInfo&
         std::vector<const IblBenchRow*> front;
         for (const IblBenchRow& r : rows) {
             if (r.config.environment == env) {
-                gp << format("%.4f", std::max(r.medianMs, 1e-3)) << ' '
-                   << format("%.4f", std::max(100.0 * r.specularLogRmseAll, 1e-3)) << '\n';
+                gp << formatNumber("%.4f", std::max(r.medianMs, 1e-3)) << ' '
+                   << formatNumber("%.4f", std::max(100.0 * r.specularLogRmseAll, 1e-3)) << '\n';
                 if (r.pareto) {
                     front.push_back(&r);
                 }
@@ -133,8 +128,8 @@ std::string iblGnuplot(const std::vector<IblBenchRow>& rows, const IblBenchInfo&
         });
         for (const IblBenchRow* r : front) {
             const PrefilterKnobs& k = r->config.knobs;
-            gp << format("%.4f", std::max(r->medianMs, 1e-3)) << ' '
-               << format("%.4f", std::max(100.0 * r->specularLogRmseAll, 1e-3)) << " \""
+            gp << formatNumber("%.4f", std::max(r->medianMs, 1e-3)) << ' '
+               << formatNumber("%.4f", std::max(100.0 * r->specularLogRmseAll, 1e-3)) << " \""
                << k.specularSamples << "/" << k.faceSize << "/" << k.mipCount << "\"\n";
         }
         gp << "EOD\n";

@@ -2,11 +2,13 @@
 // measuring and the report); this file is the command line and the summary of the targets.
 
 #include "app/bench/bench_report.h"
+#include "app/bench/report_files.h"
 #include "app/bench/pareto.h"
 #include "app/bench/ssr_bench.h"
 #include "app/cli/command_line.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/setting_overrides.h"
+#include "app/commands/bench_selection.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
 #include "render/settings.h"
@@ -142,37 +144,15 @@ int runBench(const std::vector<std::string>& args) {
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);
     const std::vector<std::string> only = cl.values("only");
     const std::string outDir = cl.valueOr("out", "out/bench-ssr");
-    std::vector<SsrBenchConfig> configs;
-    for (const SsrBenchConfig& c : ssrBenchGrid()) {
-        bool wanted = only.empty();
-        for (const std::string& text : only) {
-            wanted = wanted || c.name.find(text) != std::string::npos;
-        }
-        if (wanted) {
-            configs.push_back(c);
-        }
-    }
-    if (configs.empty()) {
-        std::string texts;
-        for (const std::string& text : only) {
-            texts += (texts.empty() ? "'" : ", '") + text + "'";
-        }
-        throw UsageError("cliphud bench: --only " + texts + " matches no configuration");
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec) {
-        throw OutputError(outDir + ": cannot create the output folder: " + ec.message());
-    }
+    const std::vector<SsrBenchConfig> configs = selectConfigurations(
+        ssrBenchGrid(), only, "cliphud bench", [](const SsrBenchConfig& c) { return c.name; });
+    createOutputFolder(outDir);
     Settings base;
     applySettingOverrides(base, cl.values("set"));
     SsrBench bench(size.width, size.height, frames, base);
     if (cl.has("images")) {
         const std::string images = outDir + "/images";
-        std::filesystem::create_directories(images, ec);
-        if (ec) {
-            throw OutputError(images + ": cannot create the output folder: " + ec.message());
-        }
+        createOutputFolder(images);
         bench.writeImagesTo(images);
     }
     std::vector<SsrBenchRow> rows;
@@ -207,20 +187,7 @@ int runBench(const std::vector<std::string>& args) {
     info.defaultName = defaultRowName(rows, base);
     const std::string markdown = ssrMarkdown(rows, info) + targets(rows, info);
     std::fputs(markdown.c_str(), stdout);
-    const std::filesystem::path dir(outDir);
-    writeTextFile((dir / "ssr.csv").string(), ssrCsv(rows));
-    writeTextFile((dir / "ssr.md").string(), markdown);
-    writeTextFile((dir / "ssr.gp").string(), ssrGnuplot(rows, info, "ssr.png"));
-    if (runGnuplot(outDir, "ssr.gp")) {
-        std::fprintf(stderr, "bench: wrote %s/ssr.csv, ssr.md, ssr.gp and the plot ssr.png\n",
-                     outDir.c_str());
-    } else {
-        std::fprintf(stderr,
-                     "bench: wrote %s/ssr.csv, ssr.md and ssr.gp; gnuplot is not installed here, "
-                     "so no plot: run `gnuplot ssr.gp` in that folder where it is (Debian: "
-                     "apt install gnuplot-nox)\n",
-                     outDir.c_str());
-    }
+    writeBenchReport(outDir, "ssr", ssrCsv(rows), markdown, ssrGnuplot(rows, info, "ssr.png"));
     if (cl.has("json")) {
         nlohmann::json doc;
         doc["device"] = info.device;

@@ -2,11 +2,13 @@
 // memory (app/bench/ibl_bench.* measures, ibl_report.* writes); this file is its command line.
 
 #include "app/bench/bench_report.h"
+#include "app/bench/report_files.h"
 #include "app/bench/ibl_bench.h"
 #include "app/bench/ibl_report.h"
 #include "app/bench/pareto.h"
 #include "app/cli/command_line.h"
 #include "app/cli/progress_bar.h"
+#include "app/commands/bench_selection.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
 #include "render/settings.h"
@@ -42,28 +44,10 @@ int runBenchIbl(const std::vector<std::string>& args) {
         "reference-samples", cl.valueOr("reference-samples", quick ? "4096" : "65536"), 2, 1 << 22);
     const std::vector<std::string> only = cl.values("only");
     const std::string outDir = cl.valueOr("out", "out/bench-ibl");
-    std::vector<IblBenchConfig> configs;
-    for (const IblBenchConfig& c : iblBenchGrid()) {
-        bool wanted = only.empty();
-        for (const std::string& text : only) {
-            wanted = wanted || c.name().find(text) != std::string::npos;
-        }
-        if (wanted) {
-            configs.push_back(c);
-        }
-    }
-    if (configs.empty()) {
-        std::string texts;
-        for (const std::string& text : only) {
-            texts += (texts.empty() ? "'" : ", '") + text + "'";
-        }
-        throw UsageError("cliphud bench ibl: --only " + texts + " matches no configuration");
-    }
-    std::error_code ec;
-    std::filesystem::create_directories(outDir, ec);
-    if (ec) {
-        throw OutputError(outDir + ": cannot create the output folder: " + ec.message());
-    }
+    const std::vector<IblBenchConfig> configs =
+        selectConfigurations(iblBenchGrid(), only, "cliphud bench ibl",
+                             [](const IblBenchConfig& c) { return c.name(); });
+    createOutputFolder(outDir);
     IblBench bench(setup);
     std::vector<IblBenchRow> rows;
     {
@@ -113,20 +97,8 @@ int runBenchIbl(const std::vector<std::string>& args) {
     }
     const std::string markdown = iblMarkdown(rows, info);
     std::fputs(markdown.c_str(), stdout);
-    const std::filesystem::path dir(outDir);
-    writeTextFile((dir / "ibl.csv").string(), iblCsv(rows, info));
-    writeTextFile((dir / "ibl.md").string(), markdown);
-    writeTextFile((dir / "ibl.gp").string(), iblGnuplot(rows, info, "ibl.png"));
-    if (runGnuplot(outDir, "ibl.gp")) {
-        std::fprintf(stderr, "bench: wrote %s/ibl.csv, ibl.md, ibl.gp and the plot ibl.png\n",
-                     outDir.c_str());
-    } else {
-        std::fprintf(stderr,
-                     "bench: wrote %s/ibl.csv, ibl.md and ibl.gp; gnuplot is not installed here, "
-                     "so no plot: run `gnuplot ibl.gp` in that folder where it is (Debian: "
-                     "apt install gnuplot-nox)\n",
-                     outDir.c_str());
-    }
+    writeBenchReport(outDir, "ibl", iblCsv(rows, info), markdown,
+                     iblGnuplot(rows, info, "ibl.png"));
     return kExitOk;
 }
 

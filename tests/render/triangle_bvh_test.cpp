@@ -40,6 +40,17 @@ std::vector<BvhTriangle> randomSoup(std::mt19937& rng, int count) {
     return tris;
 }
 
+// quadScene's quad in z = 0 (facing +z) scaled by `groundScale`, and a 1 x 1 m one at z = 1.
+Scene blockerScene(float groundScale) {
+    Scene s = quadScene(glm::vec3(groundScale));
+    Node blocker = s.nodes[0];
+    blocker.scale = glm::vec3(0.5f);
+    blocker.translation = {0.0f, 0.0f, 1.0f};
+    s.nodes.push_back(blocker);
+    s.updateWorldTransforms();
+    return s;
+}
+
 TEST(TriangleBvh, AgreesWithBruteForceOnARandomSoup) {
     std::mt19937 rng(7);
     const std::vector<BvhTriangle> tris = randomSoup(rng, 2000);
@@ -92,13 +103,7 @@ TEST(TriangleBvh, EmptyAndDegenerateInputs) {
 TEST(TriangleBvh, ASceneBoxShadowsTheGroundBelowItOnly) {
 
     // own plane here: a smaller quad at z = 1 in front of it occludes the rays toward +z.
-    Scene s = quadScene(glm::vec3(4.0f));
-    Node blocker = s.nodes[0];
-    blocker.scale = glm::vec3(0.5f);
-    blocker.translation = {0.0f, 0.0f, 1.0f};
-    s.nodes.push_back(blocker);
-    s.updateWorldTransforms();
-    TriangleBvh bvh = TriangleBvh::fromScene(s);
+    TriangleBvh bvh = TriangleBvh::fromScene(blockerScene(4.0f));
     EXPECT_EQ(bvh.triangleCount(), 4u);
     EXPECT_TRUE(bvh.occluded({0.2f, 0.2f, 0.0f}, {0, 0, 1}, 1e-3f, 100.0f));
     EXPECT_FALSE(bvh.occluded({0.6f, 0.2f, 0.0f}, {0, 0, 1}, 1e-3f, 100.0f));
@@ -126,13 +131,7 @@ TEST(ShadowReference, AnOccluderShadowsTheGroundWhereTheLightSaysAndNowhereElse)
     // Ground: a 4 x 4 quad in z = 0 facing +z; a 1 x 1 blocker at z = 1; the sun travelling
     // (-0.5, 0, -1), so the blocker's shadow on the ground is x in [-1, 0], |y| <= 0.5, of which
     // the camera at (0, 0, 3) sees x < -0.75 past the blocker's own edge.
-    Scene s = quadScene(glm::vec3(2.0f));
-    Node blocker = s.nodes[0];
-    blocker.scale = glm::vec3(0.5f);
-    blocker.translation = {0.0f, 0.0f, 1.0f};
-    s.nodes.push_back(blocker);
-    s.updateWorldTransforms();
-    TriangleBvh bvh = TriangleBvh::fromScene(s);
+    TriangleBvh bvh = TriangleBvh::fromScene(blockerScene(2.0f));
     Camera c;
     c.eye = {0.0f, 0.0f, 3.0f};
     c.target = {0.0f, 0.0f, 0.0f};
