@@ -4,7 +4,9 @@
 set(CLIPHUD_ASSET_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/scenes/wet_road.gltf
     ${CMAKE_CURRENT_SOURCE_DIR}/scenes/dry_road.gltf
-    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/road.bin)
+    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/night_road.gltf
+    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/road.bin
+    ${CMAKE_CURRENT_SOURCE_DIR}/scenes/night_road.bin)
 # A list cannot pass through COMMAND intact (";" splits arguments): join it with "|".
 string(REPLACE ";" "|" CLIPHUD_ASSET_LIST "${CLIPHUD_ASSET_FILES}")
 set(CLIPHUD_ASSETS_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_assets_data.cpp)

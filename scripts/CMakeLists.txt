@@ -5,5 +5,5 @@ target_link_libraries(make_road_scenes PRIVATE glm::glm nlohmann_json::nlohmann_
 cliphud_warnings(make_road_scenes)
 add_custom_target(road_scenes
     COMMAND make_road_scenes ${PROJECT_SOURCE_DIR}/assets/scenes
-    COMMENT "Writing assets/scenes/ (wet_road.gltf, dry_road.gltf, road.bin)"
+    COMMENT "Writing assets/scenes/ (wet_road.gltf, dry_road.gltf, night_road.gltf, road.bin, night_road.bin)"
     VERBATIM)

@@ -14,7 +14,8 @@ if(CLIPHUD_NODE)
     add_test(NAME road_scenes_validate
              COMMAND ${CLIPHUD_NODE} ${PROJECT_SOURCE_DIR}/scripts/validate_gltf.mjs
                      ${PROJECT_SOURCE_DIR}/assets/scenes/wet_road.gltf
-                     ${PROJECT_SOURCE_DIR}/assets/scenes/dry_road.gltf)
+                     ${PROJECT_SOURCE_DIR}/assets/scenes/dry_road.gltf
+                     ${PROJECT_SOURCE_DIR}/assets/scenes/night_road.gltf)
 else()
     add_test(NAME road_scenes_validate
              COMMAND sh -c "echo 'road_scenes_validate: node is not installed (CMake found none): run ./dev.sh install, then configure again' >&2; exit 1")
