@@ -38,6 +38,7 @@ add_library(cliphud_render STATIC
     path/path_playback.cpp
     path/scene_camera_path.cpp
     path/spline.cpp
+    passes/bloom_pass.cpp
     passes/screen_passes.cpp
     passes/transmission_copy_pass.cpp
     passes/ssr_pass.cpp

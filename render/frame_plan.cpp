@@ -253,6 +253,21 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
             : previous ? "ssr.source=previous: keeps this frame for the next"
                        : "ssr.source=current");
 
+    const BloomOptions& bloom = options.bloom;
+    const std::string bloomHow = "threshold " + formatSettingNumber(double(bloom.threshold)) +
+                                 ", intensity " + formatSettingNumber(double(bloom.intensity)) +
+                                 ", " + std::to_string(bloom.mips) + " half-resolution mips";
+    if (bloom.enabled == BloomMode::Off) {
+        plan.bloom = add.add("bloom", false, "bloom.enabled=off");
+    } else if (bloom.enabled == BloomMode::On) {
+        plan.bloom = add.add("bloom", true, "bloom.enabled=on: " + bloomHow);
+    } else if (scene.bloom) {
+        plan.bloom =
+            add.add("bloom", true, "the scene asks for it (extras cliphud.bloom): " + bloomHow);
+    } else {
+        plan.bloom = add.add("bloom", false,
+                             "bloom.enabled=auto and the scene does not ask for it in its extras");
+    }
     add.add("tonemap", true, "HDR to display colours (ACES fit, sRGB)");
     add.add("present", true, "copies the frame into the output");
 

@@ -17,6 +17,8 @@
 //   ssr-resolve        ssr-trace at ssr.resolution=half
 //   ssr-composite      ssr.enabled and a visible reflective material: reflections added
 //   ssr-history        SSR runs with ssr.source=previous: this frame kept for the next
+//   bloom              bloom.enabled=on, or auto and the scene's extras ask for it: the glow
+//                      round bright lights added to the HDR colour
 //   tonemap, present   always: HDR to display, into the output
 //   overlay-occlusion  the overlay runs, overlay.occlusion is not show, and some marker is on
 //                      screen: the markers' depth test
@@ -41,6 +43,7 @@ struct FramePlan {
     int samples = 1;
     bool ssr = false;          // the SSR passes run (ssr-composite and what feeds it)
     bool transmission = false; // transmission-copy and transmission run
+    bool bloom = false;
     bool overlay = false;
     bool overlayOcclusion = false;
     EnvironmentRequest environment;      // what this frame lights with (no source: none)

@@ -1,8 +1,8 @@
 #pragma once
 // The typed value of every run-time setting: one struct per group of the settings table
-// (render.*, view.*, ssr.*, env.*, overlay.*, stats.*, scene.*), one member per row. Code reads
-// these members; only the settings room (settings.h, settings_table.cpp) knows the dotted keys. The
-// defaults here are the settings' defaults, and the reasons for them sit beside them.
+// (render.*, view.*, ssr.*, env.*, bloom.*, overlay.*, stats.*, scene.*), one member per row. Code
+// reads these members; only the settings room (settings.h, settings_table.cpp) knows the dotted
+// keys. The defaults here are the settings' defaults, and the reasons for them sit beside them.
 
 #include "overlay/overlay_options.h"
 #include "shaders/ssr_interface.h"
@@ -107,6 +107,20 @@ struct EnvironmentOptions {
     IrradianceMethod irradiance = IrradianceMethod::Map;
 };
 
+// Bloom (render/passes/bloom_pass.h): auto runs it when the scene's extras ask for it.
+enum class BloomMode { Auto, On, Off };
+
+struct BloomOptions {
+    BloomMode enabled = BloomMode::Auto;
+    // What of the thresholded light the halo adds back: 0.1 makes a lamp head's glow read at
+    // night without an oncoming car's headlights on the wet asphalt washing out half the frame
+    // (night_road.gltf along its drive, looked at in 640x360 and 960x540 renders).
+    float intensity = 0.1f;
+    float threshold = 1.0f; // linear HDR brightness (max of r, g, b) where bloom starts
+    float knee = 0.5f;      // soft knee, as a fraction of the threshold: 0 is a hard cut
+    int mips = 6;           // levels of the half-resolution chain: each doubles the halo's reach
+};
+
 struct StatsOptions {
     bool timing = false; // time every pass (costs a stall per pass)
 };
@@ -124,6 +138,7 @@ struct Options {
     ViewOptions view;
     SsrOptions ssr;
     EnvironmentOptions env;
+    BloomOptions bloom;
     OverlayOptions overlay;
     StatsOptions stats;
     SceneOptions scene;

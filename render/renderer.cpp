@@ -178,6 +178,12 @@ void Renderer::render(const FrameInput& in) {
     } else {
         mSsr.releaseHistory();
     }
+    if (mPlan.runs("bloom")) {
+        if (!mBloom) {
+            mBloom = std::make_unique<BloomPass>();
+        }
+        colour = mBloom->add(graph, colour, options.bloom, mPlan.reason("bloom"));
+    }
     ResourceId display =
         mTonemap.add(graph, colour, options.render.exposure, mPlan.reason("tonemap"));
     mPresent.add(graph, display, output, mPlan.reason("present"));

@@ -11,6 +11,7 @@
 #include "render/frame_stats.h"
 #include "render/graph/pass_timer.h"
 #include "render/graph/target_pool.h"
+#include "render/passes/bloom_pass.h"
 #include "render/passes/deform_pass.h"
 #include "render/passes/forward_pass.h"
 #include "render/passes/occlusion_pass.h"
@@ -86,6 +87,7 @@ private:
 
     std::unique_ptr<DeformPass> mDeform; // made on the first frame that plans it
     std::unique_ptr<TransmissionCopyPass> mTransmissionCopy; // likewise
+    std::unique_ptr<BloomPass> mBloom;                       // likewise
     EnvironmentLighting mEnvironment;
     ForwardPass mForward;
     MsaaResolvePass mResolve;

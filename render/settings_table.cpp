@@ -37,6 +37,8 @@ constexpr Words<EnvironmentSource> kEnvSourceWords = {{"sky", EnvironmentSource:
                                                       {"none", EnvironmentSource::None}};
 constexpr Words<IrradianceMethod> kIrradianceWords = {{"sh", IrradianceMethod::Sh},
                                                       {"map", IrradianceMethod::Map}};
+constexpr Words<BloomMode> kBloomWords = {
+    {"auto", BloomMode::Auto}, {"on", BloomMode::On}, {"off", BloomMode::Off}};
 constexpr Words<OcclusionMode> kOcclusionWords = {
     {"hide", OcclusionMode::Hide}, {"dim", OcclusionMode::Dim}, {"show", OcclusionMode::Show}};
 
@@ -222,6 +224,19 @@ std::vector<SettingSpec> makeTable() {
         choice("env.irradiance", &O::env, &E::irradiance, kIrradianceWords,
                "diffuse light: 9 spherical-harmonic coefficients (sh) or a 32^2 irradiance "
                "cubemap (map: keeps sharper light changes, costs a texture)"),
+        // bloom.*: the glow round bright lights, between the HDR composite and the tone map.
+        choice("bloom.enabled", &O::bloom, &BloomOptions::enabled, kBloomWords,
+               "glow round bright lights: auto when the scene asks for it in its extras (the night "
+               "road does), on, or off (no pass, no targets)"),
+        row("bloom.intensity", &O::bloom, &BloomOptions::intensity, 0.0, 4.0,
+            "how much of the light above the threshold the glow adds back"),
+        row("bloom.threshold", &O::bloom, &BloomOptions::threshold, 0.0, 1000.0,
+            "linear HDR brightness (max of r, g, b) where the glow starts"),
+        row("bloom.knee", &O::bloom, &BloomOptions::knee, 0.0, 1.0,
+            "soft knee as a fraction of the threshold: the glow fades in over it (0: a hard cut)"),
+        row("bloom.mips", &O::bloom, &BloomOptions::mips, 1, 12,
+            "levels of the half-resolution blur chain: each doubles the glow's reach (fewer "
+            "where the image is small)"),
         toggle("overlay.enabled", &V::enabled, &O::overlay,
                "draw the HUD markers for tracked objects"),
         toggle("overlay.arrows", &V::arrows, &O::overlay,
@@ -302,6 +317,9 @@ template <> const char* settingWord(EnvironmentSource v) {
 }
 template <> const char* settingWord(IrradianceMethod v) {
     return wordIn(kIrradianceWords, v);
+}
+template <> const char* settingWord(BloomMode v) {
+    return wordIn(kBloomWords, v);
 }
 template <> const char* settingWord(OcclusionMode v) {
     return wordIn(kOcclusionWords, v);

@@ -36,6 +36,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -487,8 +488,11 @@ std::vector<Json> nightMaterials() {
     std::vector<Json> m = materials(Weather::Wet);
     // The lamp heads are what lights the street: far brighter than at dusk, for the bloom.
     m[kLamp]["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"] = 60.0;
+    // Wet grass by night: darker than the day's verge, so the lamp pools on it do not outshine
+    // the road's.
+    m[kVerge]["pbrMetallicRoughness"]["baseColorFactor"] = rgba(0.04, 0.06, 0.03);
     m.push_back(emissive("tail light", rgba(0.5, 0.02, 0.02), rgb(1.0, 0.03, 0.02), 30.0));
-    m.push_back(emissive("head lamp", rgba(0.9, 0.9, 0.9), rgb(1.0, 0.95, 0.85), 80.0));
+    m.push_back(emissive("head lamp", rgba(0.9, 0.9, 0.9), rgb(1.0, 0.95, 0.85), 15.0));
     m.push_back(emissive("lit window (warm)", rgba(0.3, 0.25, 0.2), rgb(1.0, 0.72, 0.38), 4.0));
     m.push_back(emissive("lit window (cool)", rgba(0.2, 0.22, 0.25), rgb(0.6, 0.72, 1.0), 2.5));
     return m;
@@ -635,7 +639,7 @@ Night buildNight() {
         for (float side : {-1.0f, 1.0f}) {
             const std::string which = side < 0.0f ? " left" : " right";
             lightNode(name + which + " headlight", {side * 0.62f, 0.7f, -0.05f}, ahead, front,
-                      spotLight(name + which + " headlight", rgb(1.0, 0.93, 0.8), 2500.0, 60.0, 0.2,
+                      spotLight(name + which + " headlight", rgb(1.0, 0.93, 0.8), 1000.0, 60.0, 0.2,
                                 0.45, true));
         }
     }
@@ -645,7 +649,11 @@ Night buildNight() {
     // Every other one casts shadows. Nearest the start come first, as a renderer that draws
     // only the first lights of a file should see the ones the drive passes first.
     const int post = day.nodes[std::size_t(dayNode("lamp post 01"))]["mesh"];
-    const glm::quat down(glm::vec3(0, 0, -1), glm::vec3(0, -1, 0));
+    // Down and 20 degrees toward the road (the post's -X, on either side), so the pool of light
+    // lies on the asphalt rather than the verge.
+    const glm::quat down(glm::vec3(0, 0, -1),
+                         glm::normalize(glm::vec3(-std::sin(glm::radians(20.0f)),
+                                                  -std::cos(glm::radians(20.0f)), 0.0f)));
     for (int i = 0; i < 14; ++i) {
         for (int side = 0; side < 2; ++side) {
             char name[32];
@@ -666,7 +674,7 @@ Night buildNight() {
             char lightName[32];
             std::snprintf(lightName, sizeof lightName, "street lamp %02d", lamp);
             lightNode(lightName, {-1.25f, 6.7f, 0.0f}, down, parent,
-                      spotLight(lightName, rgb(1.0, 0.72, 0.4), 900.0, 22.0, 0.55, 1.1,
+                      spotLight(lightName, rgb(1.0, 0.72, 0.4), 700.0, 16.0, 0.4, 0.9,
                                 (i + side) % 2 == 0));
         }
     }

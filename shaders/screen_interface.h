@@ -38,4 +38,15 @@
 #define TRANSMISSION_COPY_IN 0
 #define TRANSMISSION_COPY_OUT 0
 
+// bloom (bloom.comp): the image a stage reads (the HDR colour, or the chain), the HDR colour
+// again for the composite, and the level or image it writes.
+#define BLOOM_IN_SOURCE 0
+#define BLOOM_IN_HDR 1
+#define BLOOM_IN_UNITS 2
+#define BLOOM_OUT 0
+#define BLOOM_STAGE_PREFILTER 0 // HDR colour -> chain level 0: soft-knee threshold, 13-tap down
+#define BLOOM_STAGE_DOWN 1      // level k - 1 -> level k: 13-tap down
+#define BLOOM_STAGE_UP 2        // level k += 3x3 tent of level k + 1
+#define BLOOM_STAGE_COMPOSITE 3 // HDR colour + intensity * level 0 / levels
+
 #endif

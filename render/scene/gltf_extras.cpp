@@ -143,7 +143,13 @@ void readSceneExtras(ImportContext& ctx, const std::string& extrasJson,
     if (cliphud.is_null()) {
         return;
     }
-    warnUnknownKeys(ctx, cliphud, {"sky"}, sceneLabel + " extras.cliphud");
+    warnUnknownKeys(ctx, cliphud, {"sky", "bloom"}, sceneLabel + " extras.cliphud");
+    if (auto bloom = cliphud.find("bloom"); bloom != cliphud.end()) {
+        if (!bloom->is_boolean()) {
+            ctx.fail(sceneLabel + " extras.cliphud.bloom must be true or false");
+        }
+        scene.bloom = bloom->get<bool>();
+    }
     auto sky = cliphud.find("sky");
     if (sky == cliphud.end()) {
         return;

@@ -5,10 +5,12 @@
 //                                              "priority": 2, "colour": [1, 0.5, 0, 1]}}}
 //   material: "extras": {"cliphud": {"reflective": true}}
 //   scene:    "extras": {"cliphud": {"sky": {"zenith": [0.07, 0.13, 0.34],
-//                                            "horizon": [0.6, 0.4, 0.28]}}}
+//                                            "horizon": [0.6, 0.4, 0.28]},
+//                                    "bloom": true}}
 //
 // The sky's colours are linear RGB, each optional (the built-in sky's where absent): the
-// gradient the sky and the environment lighting are made of, in the glTF scene imported.
+// gradient the sky and the environment lighting are made of, in the glTF scene imported. "bloom"
+// (true or false) says whether the scene wants bloom, for bloom.enabled=auto.
 //
 // Every track field is optional: label defaults to the node's name (or "node N" when it has
 // none), kind to "vehicle", priority to 0; colour takes 3 or 4 finite numbers (alpha 1 when
@@ -33,8 +35,8 @@ void readNodeExtras(ImportContext& ctx, const std::string& extrasJson, std::size
 std::optional<bool> readMaterialReflective(ImportContext& ctx, const std::string& extrasJson,
                                            const std::string& materialLabel);
 
-// Scene::skyZenith and ::skyHorizon from the imported glTF scene's "extras" JSON text (may be
-// empty); `sceneLabel` names that scene in messages.
+// Scene::skyZenith, ::skyHorizon and ::bloom from the imported glTF scene's "extras" JSON text (may
+// be empty); `sceneLabel` names that scene in messages.
 void readSceneExtras(ImportContext& ctx, const std::string& extrasJson,
                      const std::string& sceneLabel, Scene& scene);
 

@@ -16,7 +16,9 @@ const EmbeddedAsset& asset(const std::string& path) {
 } // namespace
 
 GltfSource roadSceneSource(RoadScene which) {
-    const std::string file = which == RoadScene::Wet ? "wet_road.gltf" : "dry_road.gltf";
+    const std::string file = which == RoadScene::Wet   ? "wet_road.gltf"
+                             : which == RoadScene::Dry ? "dry_road.gltf"
+                                                       : "night_road.gltf";
     const EmbeddedAsset& gltf = asset("scenes/" + file);
     GltfSource source;
     source.displayName = file + " (built in)";
@@ -41,6 +43,10 @@ Scene wetRoadScene() {
 
 Scene dryRoadScene() {
     return importGltf(roadSceneSource(RoadScene::Dry));
+}
+
+Scene nightRoadScene() {
+    return importGltf(roadSceneSource(RoadScene::Night));
 }
 
 } // namespace cliphud

@@ -373,6 +373,9 @@ struct Scene {
     DirectionalLight sun;
     glm::vec3 skyZenith{0.25f, 0.45f, 0.85f};
     glm::vec3 skyHorizon{0.75f, 0.82f, 0.9f};
+    // The file asks for bloom (scene extras {"cliphud": {"bloom": true}}): bloom.enabled=auto
+    // runs it.
+    bool bloom = false;
 
     // Recomputes every node's local matrix from TRS (unless it has a matrix) and world matrix,
     // then the skins' joint matrices and the deformed nodes' bounds.

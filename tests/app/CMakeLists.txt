@@ -16,6 +16,7 @@ add_executable(test_app
     path_file_test.cpp
     path_render_test.cpp
     road_scenes_cli_test.cpp
+    night_road_cli_test.cpp
     ssr_accuracy_test.cpp
     view_settings_cli_test.cpp
     viewer_hotkeys_test.cpp

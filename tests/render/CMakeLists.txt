@@ -36,6 +36,10 @@ add_executable(test_render
     points_lines_test.cpp
     renderer_test.cpp
     road_scenes_test.cpp
+    night_road_test.cpp
+    night_golden_test.cpp
+    bloom_pass_test.cpp
+    bloom_plan_test.cpp
     settings_test.cpp
     transmission_golden_test.cpp
     transmission_import_test.cpp
