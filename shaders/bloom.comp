@@ -7,8 +7,10 @@
 // every filter here keeps the image's mean, so the glow's energy is the thresholded light's
 // times the intensity.
 //
-// Bilinear taps are computed here from texelFetch (edge texels clamped), so the result does not
-// depend on the sampler state of textures other passes own.
+// The taps are bilinear fetches through the pass's own sampler (linear, clamped to the edge), so
+// 13 fetches cover the 36 texels of a downsample. The threshold applies to each tap: a few bright
+// texels averaged with dark ones glow a little less than alone (max(x - t, 0) is convex), never
+// more, so the glow stays within the light above the threshold.
 #include "screen_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -35,18 +37,10 @@ vec3 prefilter(vec3 c) {
     return c * contribution;
 }
 
-vec3 fetch(ivec2 q, ivec2 size) {
-    vec3 c = texelFetch(uSource, clamp(q, ivec2(0), size - 1), uSourceLevel).rgb;
-    return uStage == BLOOM_STAGE_PREFILTER ? prefilter(c) : c;
-}
-
 // The source level at `pos`, in its texel units (texel i spans [i, i + 1]), bilinear.
 vec3 bilinear(vec2 pos, ivec2 size) {
-    vec2 p = pos - 0.5;
-    ivec2 i = ivec2(floor(p));
-    vec2 f = p - vec2(i);
-    return mix(mix(fetch(i, size), fetch(i + ivec2(1, 0), size), f.x),
-               mix(fetch(i + ivec2(0, 1), size), fetch(i + ivec2(1, 1), size), f.x), f.y);
+    vec3 c = textureLod(uSource, pos / vec2(size), float(uSourceLevel)).rgb;
+    return uStage == BLOOM_STAGE_PREFILTER ? prefilter(c) : c;
 }
 
 // Jimenez's 13 taps round `c` (source texel units): four 2x2 boxes at the corners and one in

@@ -56,6 +56,9 @@ inline void deleteProgram(GLuint n) {
 inline void deleteShader(GLuint n) {
     glDeleteShader(n);
 }
+inline void deleteSampler(GLuint n) {
+    glDeleteSamplers(1, &n);
+}
 } // namespace detail
 
 using TextureHandle = Handle<detail::deleteTexture>;
@@ -64,5 +67,6 @@ using FramebufferHandle = Handle<detail::deleteFramebuffer>;
 using VertexArrayHandle = Handle<detail::deleteVertexArray>;
 using ProgramHandle = Handle<detail::deleteProgram>;
 using ShaderHandle = Handle<detail::deleteShader>;
+using SamplerHandle = Handle<detail::deleteSampler>;
 
 } // namespace cliphud::gl

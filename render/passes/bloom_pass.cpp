@@ -7,6 +7,16 @@
 
 namespace cliphud {
 
+BloomPass::BloomPass() {
+    GLuint sampler = 0;
+    glCreateSamplers(1, &sampler);
+    mSampler = gl::SamplerHandle(sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glSamplerParameteri(sampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
 int BloomPass::levelCount(int width, int height, int mips) {
     int levels = 1;
     int side = std::max(1, std::min(width, height) / 2);
@@ -30,6 +40,7 @@ ResourceId BloomPass::add(FrameGraph& graph, ResourceId hdr, const BloomOptions&
         out = b.create("bloomed colour", {GL_RGBA16F, source.width, source.height, 1, 1});
         const ResourceId o = out;
         const gl::Program* program = &mProgram;
+        const GLuint sampler = mSampler.get();
         const BloomOptions opts = options;
         return [=](PassContext& ctx) {
             const GLuint levels = ctx.texture(chain);
@@ -39,6 +50,7 @@ ResourceId BloomPass::add(FrameGraph& graph, ResourceId hdr, const BloomOptions&
                 h = std::max(1, chainDesc.height >> level);
             };
             program->use();
+            glBindSampler(BLOOM_IN_SOURCE, sampler);
             program->set("uThreshold", opts.threshold);
             program->set("uKnee", opts.knee);
             // Down: level 0 from the colour (thresholded), each level from the one below.
@@ -74,6 +86,7 @@ ResourceId BloomPass::add(FrameGraph& graph, ResourceId hdr, const BloomOptions&
             glBindImageTexture(BLOOM_OUT, ctx.texture(o), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                                GL_RGBA16F);
             dispatchOver(source.width, source.height);
+            glBindSampler(BLOOM_IN_SOURCE, 0);
             unbindUnits(BLOOM_IN_UNITS);
         };
     });

@@ -14,6 +14,7 @@ namespace cliphud {
 
 class BloomPass {
 public:
+    BloomPass();
     // Levels of the chain for a width x height colour: bloom.mips, fewer where the half-size
     // level would halve below 1 texel.
     static int levelCount(int width, int height, int mips);
@@ -23,6 +24,9 @@ public:
 
 private:
     gl::Program mProgram = gl::Program::compute("bloom.comp");
+    // Bilinear, clamped to the edge: bound to the units the pass samples while it runs, so the
+    // filtering is the pass's own whatever state the textures (others' targets) carry.
+    gl::SamplerHandle mSampler;
 };
 
 } // namespace cliphud
