@@ -14,6 +14,10 @@ add_library(cliphud_render STATIC
     environment/environment_prefilter.cpp
     environment/environment_request.cpp
     lighting/light_list.cpp
+    shadows/cascades.cpp
+    shadows/shadow_casters.cpp
+    shadows/shadow_layout.cpp
+    shadows/shadow_maps.cpp
     renderer.cpp
     settings.cpp
     settings_table.cpp

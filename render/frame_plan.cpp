@@ -165,6 +165,13 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                 "environment " + env.name() + " changed: " + describePrefilter(env.knobs) +
                     " (once)");
     }
+    const ShadowSelection chosen =
+        view.shadows ? ShadowSelection() : chooseShadowCasters(scene, options.shadows);
+    const ShadowSelection& shadows = view.shadows ? *view.shadows : chosen;
+    const ShadowPassReason cascades = cascadesReason(shadows, options.shadows);
+    add.add("shadow-cascades", cascades.runs, cascades.why);
+    const ShadowPassReason spots = spotsReason(shadows, options.shadows);
+    add.add("shadow-spots", spots.runs, spots.why);
     add.add("forward", true, "draws the scene into HDR colour and depth");
     const Reflective glass = transmissiveMaterials(scene, view.visibleMaterials);
     plan.transmission = glass.count > 0;

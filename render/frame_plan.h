@@ -6,6 +6,9 @@
 //                      every pass that draws them
 //   env-prefilter      the environment (env.source, its image, the prefilter knobs) differs
 //                      from the one the renderer holds: prefiltered once, on that frame only
+//   shadow-cascades    a casting directional light (shadow_casters.h) with a visible receiver
+//                      within shadows.distance: its cascades' depth
+//   shadow-spots       a casting spot light whose cone holds a visible receiver: its atlas tile
 //   forward            always: draws the scene
 //   transmission-copy  a visible transmissive material (KHR_materials_transmission): the opaque
 //                      scene's colour copied into a mip chain for the refraction to read
@@ -25,6 +28,7 @@
 #include "render/environment/environment_request.h"
 #include "render/options.h"
 #include "render/scene/scene.h"
+#include "render/shadows/shadow_casters.h"
 
 #include <string>
 #include <vector>
@@ -66,6 +70,9 @@ struct PlanView {
     // (null: none yet, as on a first frame or in `cliphud info`).
     std::shared_ptr<const FloatImage> environmentFile;
     const EnvironmentRequest* environmentHeld = nullptr;
+    // The lights that cast, with their receivers found (findReceivers); null: chosen from the
+    // scene and settings alone, every casting light counted as having receivers.
+    const ShadowSelection* shadows = nullptr;
 };
 
 FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& view);

@@ -23,6 +23,10 @@ struct FrameStats {
     std::size_t textureBytes = 0; // scene textures
     // The prefiltered environment's textures (0 with env.source=none); the BRDF table apart.
     std::size_t environmentBytes = 0;
+    // The shadow maps (cascade array, spot atlas) and their records; all 0 when no light casts.
+    std::size_t shadowBytes = 0;
+    int shadowTextures = 0;
+    int shadowViews = 0; // cascades and spot tiles drawn
     int drawsVisible = 0;
     int drawsCulled = 0;
     // EXT_mesh_gpu_instancing: copies the visible instanced draws drew, and the instance

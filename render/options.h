@@ -115,6 +115,28 @@ struct LightingOptions {
     float cutoff = 0.01f;
 };
 
+// Which lights cast shadows (render/shadows/shadow_casters.h).
+enum class ShadowLights {
+    Auto, // the file's castShadows flag where it has one, else the sun casts and the rest not
+    All,  // every directional and spot light (point lights never: no cube maps)
+    None, // no light: no shadow pass, no shadow texture
+};
+
+// Shadow maps (render/shadows/): cascades for directional lights, an atlas for spot lights.
+struct ShadowOptions {
+    ShadowLights lights = ShadowLights::Auto;
+    int cascades = 3;          // view-fitted cascades per directional light, 1-4
+    int mapSize = 2048;        // texels per side of each cascade
+    float distance = 80.0f;    // metres from the eye the sun's shadows reach
+    float splitLambda = 0.75f; // 0: uniform splits, 1: logarithmic
+    int atlasSize = 2048;      // texels per side of the spot-light atlas
+    int spotTileSize = 512;    // texels per side of one spot light's tile in the atlas
+    float filter = 3.0f;       // PCF width in texels; 0 or 1: one hardware-filtered tap
+    float depthBias = 1.5f;    // glPolygonOffset factor and units of the depth passes
+    float normalOffset = 1.0f; // receivers moved along their normal, in shadow-map texels
+    bool snap = true;          // cascades snapped to whole texels (off: to measure shimmering)
+};
+
 struct StatsOptions {
     bool timing = false; // time every pass (costs a stall per pass)
 };
@@ -133,6 +155,7 @@ struct Options {
     SsrOptions ssr;
     EnvironmentOptions env;
     LightingOptions lights;
+    ShadowOptions shadows;
     OverlayOptions overlay;
     StatsOptions stats;
     SceneOptions scene;

@@ -3,6 +3,23 @@
 #include <algorithm>
 
 namespace cliphud {
+namespace {
+
+// What the shadow passes may fall on: the visible draws' world bounds.
+ShadowReceivers shadowReceivers(const Scene& scene, const GpuScene& gpu, const CullResult& cull,
+                                const glm::vec3& eye) {
+    ShadowReceivers r;
+    r.eye = eye;
+    r.visible.reserve(cull.visibleDraws.size());
+    for (int i : cull.visibleDraws) {
+        const GpuDraw& d = gpu.draws()[std::size_t(i)];
+        r.visible.push_back(
+            scene.primitiveWorldBounds(std::size_t(d.node), std::size_t(d.meshPrimitive)));
+    }
+    return r;
+}
+
+} // namespace
 
 float reflectionPlaneHeight(const Scene& scene, float roughnessCutoff) {
     // The widest flat, horizontal, reflective primitive is the road: its height is the plane.
@@ -134,6 +151,11 @@ void Renderer::render(const FrameInput& in) {
     view.deviceMaxSamples = mMaxSamples;
     view.environmentFile = in.environmentFile;
     view.environmentHeld = mEnvironment.held();
+    std::vector<GpuLight> lights = packLights(*in.scene, options.lights);
+    ShadowSelection shadows = chooseShadowCasters(*in.scene, options.shadows);
+    findReceivers(shadows, lights, shadowReceivers(*in.scene, *in.gpu, cull, in.camera.eye),
+                  options.shadows);
+    view.shadows = &shadows;
     mPlan = planFrame(*in.scene, options, view);
     if (!mPlan.environment.present()) {
         mEnvironment.release(); // env.source=none: no environment textures at all
@@ -157,13 +179,29 @@ void Renderer::render(const FrameInput& in) {
     ff.pointSize = std::max(1.0f, options.render.pointSize * float(target.height) / 720.0f);
     ff.environment = &mEnvironment;
     ff.env = options.env;
-    mLights.upload(packLights(*in.scene, options.lights));
+    const bool shadowed = mPlan.runs("shadow-cascades") || mPlan.runs("shadow-spots");
+    if (shadowed) {
+        if (!mShadows) {
+            mShadows = std::make_unique<ShadowMaps>();
+        }
+        // Writes each casting light's shadow record into its cone.z.
+        mShadows->prepare(
+            layoutShadows(shadows, lights, in.camera, aspect, options.shadows, in.scene->bounds()));
+    } else if (mShadows) {
+        mShadows->release(); // no casting light: no shadow texture held
+    }
+    ff.shadows = shadowed ? mShadows.get() : nullptr;
+    mLights.upload(lights);
     ff.lights = &mLights;
     if (mPlan.runs("deform")) {
         if (!mDeform) {
             mDeform = std::make_unique<DeformPass>();
         }
         mDeform->add(graph, *in.scene, *in.gpu, mPlan.reason("deform"));
+    }
+    if (shadowed) {
+        mShadows->addPasses(graph, *in.scene, *in.gpu, options.shadows.depthBias,
+                            mPlan.reason("shadow-cascades"), mPlan.reason("shadow-spots"));
     }
     if (mPlan.runs("env-prefilter")) {
         graph.addPass("env-prefilter", mPlan.reason("env-prefilter"), [&](PassBuilder& b) {
@@ -271,6 +309,12 @@ void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const 
     mStats.poolBytes = mPool.byteSize() + mSsr.historyBytes();
     mStats.textureBytes = in.gpu->textureBytes();
     mStats.environmentBytes = mEnvironment.byteSize();
+    if (mShadows) {
+        mStats.shadowBytes = mShadows->byteSize();
+        mStats.shadowTextures = mShadows->textureCount();
+        mStats.shadowViews =
+            int(mShadows->layout().cascades.size() + mShadows->layout().spots.size());
+    }
     mStats.drawsVisible = int(cull.visibleDraws.size());
     mStats.drawsCulled = cull.culled;
     mStats.instanceBytes = in.gpu->instanceBytes();

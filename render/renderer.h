@@ -19,6 +19,7 @@
 #include "render/passes/transmission_copy_pass.h"
 #include "render/render_target.h"
 #include "render/scene/gpu_scene.h"
+#include "render/shadows/shadow_maps.h"
 #include "render/options.h"
 
 #include <functional>
@@ -67,6 +68,8 @@ public:
     const FramePlan& plan() const { return mPlan; }
     // The prefiltered environment (tests and benchmarks read its textures back).
     const EnvironmentLighting& environment() const { return mEnvironment; }
+    // The shadow maps (null before the first frame that casts); tests read them back.
+    const ShadowMaps* shadows() const { return mShadows.get(); }
 
 private:
     // The lit frame's single-sample targets, as the passes after the forward pass read them.
@@ -86,6 +89,7 @@ private:
 
     std::unique_ptr<DeformPass> mDeform; // made on the first frame that plans it
     std::unique_ptr<TransmissionCopyPass> mTransmissionCopy; // likewise
+    std::unique_ptr<ShadowMaps> mShadows; // likewise; its maps freed when no light casts
     EnvironmentLighting mEnvironment;
     LightBuffer mLights;
     ForwardPass mForward;

@@ -37,6 +37,8 @@ constexpr Words<EnvironmentSource> kEnvSourceWords = {{"sky", EnvironmentSource:
                                                       {"none", EnvironmentSource::None}};
 constexpr Words<IrradianceMethod> kIrradianceWords = {{"sh", IrradianceMethod::Sh},
                                                       {"map", IrradianceMethod::Map}};
+constexpr Words<ShadowLights> kShadowLightsWords = {
+    {"auto", ShadowLights::Auto}, {"all", ShadowLights::All}, {"none", ShadowLights::None}};
 constexpr Words<OcclusionMode> kOcclusionWords = {
     {"hide", OcclusionMode::Hide}, {"dim", OcclusionMode::Dim}, {"show", OcclusionMode::Show}};
 
@@ -129,6 +131,7 @@ std::vector<SettingSpec> makeTable() {
     using W = ViewOptions;
     using E = EnvironmentOptions;
     using L = LightingOptions;
+    using H = ShadowOptions;
     std::vector<SettingSpec> t = {
         row("render.msaa", &O::render, &R::msaa, 1, 8,
             "MSAA samples per pixel (1 = off): smoother edges for 2-8x the forward-pass memory",
@@ -227,6 +230,32 @@ std::vector<SettingSpec> makeTable() {
         row("lights.cutoff", &O::lights, &L::cutoff, 1e-6, 1.0,
             "light level where a light without a range stops (also the most it can be off by): "
             "lower reaches further and costs more lights per pixel"),
+        // shadows.*: shadow maps (render/shadows/).
+        choice("shadows.lights", &O::shadows, &H::lights, kShadowLightsWords,
+               "which lights cast shadows: auto (the file's castShadows flag, else the sun), "
+               "all directional and spot lights, or none (no shadow pass, no shadow memory)"),
+        row("shadows.cascades", &O::shadows, &H::cascades, 1, 4,
+            "shadow cascades of the sun over the view: more keeps near shadows sharp further out"),
+        row("shadows.mapSize", &O::shadows, &H::mapSize, 64, 8192,
+            "texels per side of each sun cascade: sharper edges for 4 bytes a texel"),
+        row("shadows.distance", &O::shadows, &H::distance, 1.0, 10000.0,
+            "metres from the eye that the sun's shadows reach"),
+        row("shadows.splitLambda", &O::shadows, &H::splitLambda, 0.0, 1.0,
+            "cascade split scheme: 0 uniform, 1 logarithmic (more resolution near the eye)"),
+        row("shadows.atlasSize", &O::shadows, &H::atlasSize, 64, 8192,
+            "texels per side of the spot-light shadow atlas"),
+        row("shadows.spotTileSize", &O::shadows, &H::spotTileSize, 16, 8192,
+            "texels per side of one spot light's shadow in the atlas (fewer fit when larger)"),
+        row("shadows.filter", &O::shadows, &H::filter, 0.0, 32.0,
+            "soft shadow edge width in texels (PCF); 0 or 1: one hardware-filtered tap"),
+        row("shadows.depthBias", &O::shadows, &H::depthBias, 0.0, 16.0,
+            "slope-scaled depth bias of the shadow maps: higher removes acne, too high detaches "
+            "shadows from their casters"),
+        row("shadows.normalOffset", &O::shadows, &H::normalOffset, 0.0, 16.0,
+            "receivers looked up this many texels along their normal (removes acne on slopes)"),
+        comparison(toggle("shadows.snap", &H::snap, &O::shadows,
+                          "snap cascades to whole texels so shadow edges hold still as the "
+                          "camera moves (off only to measure the shimmering)")),
         toggle("overlay.enabled", &V::enabled, &O::overlay,
                "draw the HUD markers for tracked objects"),
         toggle("overlay.arrows", &V::arrows, &O::overlay,
@@ -304,6 +333,9 @@ template <> const char* settingWord(SsrDebug v) {
 }
 template <> const char* settingWord(EnvironmentSource v) {
     return wordIn(kEnvSourceWords, v);
+}
+template <> const char* settingWord(ShadowLights v) {
+    return wordIn(kShadowLightsWords, v);
 }
 template <> const char* settingWord(IrradianceMethod v) {
     return wordIn(kIrradianceWords, v);

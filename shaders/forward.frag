@@ -55,6 +55,7 @@ layout(location = 2) out vec4 oSpecularChroma;
 #include "brdf.glsl"
 #include "environment.glsl"
 #include "punctual_lights.glsl"
+#include "shadows.glsl"
 
 vec2 texUv(int slot) {
     vec2 uv = uTexCoord[slot] == 1 ? vUv1 : vUv0;
@@ -148,6 +149,7 @@ void main() {
         if (!lightIncidence(i, vWorldPos, l, radiance)) {
             continue;
         }
+        radiance *= lightShadow(int(uLights[i].cone.z), vWorldPos, geometricNormal());
         float nDotL = max(dot(n, l), 0.0);
         if (nDotL <= 0.0) {
             continue;

@@ -36,5 +36,13 @@
 #define FORWARD_INSTANCES 0
 // Storage buffer binding of the punctual lights (PunctualLight, shaders/punctual_lights.glsl).
 #define FORWARD_LIGHTS 1
+// Storage buffer binding of the shadow records (ShadowRecord, shaders/shadows.glsl), and the
+// texture units of the shadow maps: the cascade array (sampler2DArrayShadow) and the spot-light
+// atlas (sampler2DShadow). GL guarantees only 16 fragment units; the forward pass checks that
+// the device has FORWARD_UNITS_NEEDED (llvmpipe and NVIDIA have 32).
+#define FORWARD_SHADOWS 4
+#define FORWARD_UNIT_SHADOW_CASCADES 20
+#define FORWARD_UNIT_SHADOW_ATLAS 21
+#define FORWARD_UNITS_NEEDED 22
 
 #endif

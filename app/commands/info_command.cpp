@@ -232,6 +232,10 @@ int runInfo(const std::vector<std::string>& args) {
     std::printf("tracked objects: %zu\n", tracked);
     std::printf("lights: %zu%s\n", scene.lights.size(),
                 scene.lights.empty() ? " (the built-in sun lights the scene)" : "");
+    for (const ShadowChoice& c : chooseShadowCasters(scene, settings.options().shadows).lights) {
+        std::printf("  %-16s %s shadows: %s\n", c.name.c_str(), c.casts ? "casts" : "no",
+                    c.why.c_str());
+    }
     std::printf("animations: %zu (%.2f s)%s\n", scene.animations.size(),
                 double(scene.animationDuration()),
                 scene.animations.empty()                 ? ""

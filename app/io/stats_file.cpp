@@ -89,6 +89,12 @@ void StatsFile::write() const {
                                {"vertices", f.deformedVertices},
                                {"bufferBytes", f.deformBufferBytes}};
         }
+        if (f.shadowTextures > 0) {
+            // Only a frame where some light casts onto a visible receiver holds shadow maps;
+            // their passes' times are in "passes" (shadow-cascades, shadow-spots).
+            frame["shadows"] = {
+                {"views", f.shadowViews}, {"textures", f.shadowTextures}, {"bytes", f.shadowBytes}};
+        }
         frame["settingsChanged"] = json::object();
         for (std::size_t r = 0; i > 0 && r < rows.size(); ++r) {
             if (mSettings[i][r] != mSettings[i - 1][r]) {

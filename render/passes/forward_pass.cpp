@@ -91,6 +91,7 @@ void endPass(bool withNormals) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, 0);
     glPointSize(1.0f);
     EnvironmentLighting::unbind();
+    ShadowMaps::unbind();
 }
 
 // Where no opaque draw wrote depth, the background: the environment (the built-in sky drawn with
@@ -146,6 +147,9 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     p.set("uHasSceneColour", 0); // the transmission stage sets it after binding the copy
     f.lights->bind(FORWARD_LIGHTS);
     p.set("uLightCount", f.lights->count());
+    if (f.shadows) {
+        f.shadows->bind();
+    }
 }
 
 const Material& materialOf(const Scene& scene, const GpuDraw& d) {
@@ -433,7 +437,8 @@ CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& v
 }
 
 ForwardPass::ForwardPass()
-    : mMaterial(gl::Program::graphics("forward.vert", "forward.frag")),
+    : mMaterial(
+          (requireForwardTextureUnits(), gl::Program::graphics("forward.vert", "forward.frag"))),
       mSky(gl::Program::graphics("fullscreen.vert", "sky.frag")) {
     GLuint vao = 0;
     glCreateVertexArrays(1, &vao);

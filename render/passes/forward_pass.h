@@ -17,6 +17,7 @@
 #include "render/lighting/light_list.h"
 #include "render/scene/gpu_scene.h"
 #include "render/scene/scene.h"
+#include "render/shadows/shadow_maps.h"
 
 namespace cliphud {
 
@@ -50,6 +51,8 @@ struct ForwardFrame {
     bool transmission = false;
     // The scene's punctual lights, packed and uploaded for this frame.
     const LightBuffer* lights = nullptr;
+    // This frame's shadow maps; null when no light casts (every light's record is then -1).
+    const ShadowMaps* shadows = nullptr;
     // Image-based lighting and the background (null: none, as env.source=none).
     const EnvironmentLighting* environment = nullptr;
     EnvironmentOptions env;

@@ -38,6 +38,9 @@ add_executable(test_render
     renderer_test.cpp
     road_scenes_test.cpp
     settings_test.cpp
+    shadow_cascades_test.cpp
+    shadow_casters_test.cpp
+    shadow_render_test.cpp
     transmission_golden_test.cpp
     transmission_import_test.cpp
     transmission_test.cpp

@@ -1,0 +1,156 @@
+// Which lights cast shadows (render/shadows/shadow_casters.h): the file's flag, else the sun by
+// default, shadows.lights overriding both; point lights never; a casting light renders only
+// with a visible receiver in its volume; and the frame plan's shadow passes follow (a scene
+// without a casting light plans none).
+
+#include "render/frame_plan.h"
+#include "render/shadows/shadow_casters.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <gtest/gtest.h>
+
+namespace cliphud {
+namespace {
+
+// A scene with `lights`, each on a node of its own at `at`, pointing straight down.
+Scene sceneWith(std::vector<Light> lights, glm::vec3 at = glm::vec3(0.0f, 5.0f, 0.0f)) {
+    Scene s;
+    for (Light& l : lights) {
+        Node n;
+        n.translation = at;
+        n.rotation = glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0));
+        n.light = int(s.lights.size());
+        l.node = int(s.nodes.size());
+        s.nodes.push_back(n);
+        s.lights.push_back(l);
+    }
+    s.updateWorldTransforms();
+    return s;
+}
+
+Light light(Light::Type type, std::optional<bool> casts = std::nullopt) {
+    Light l;
+    l.type = type;
+    l.name = type == Light::Type::Directional ? "sun"
+             : type == Light::Type::Point     ? "bulb"
+                                              : "lamp";
+    l.range = 10.0f;
+    l.castShadows = casts;
+    return l;
+}
+
+TEST(ShadowCasters, ByDefaultTheSunCastsAndTheOthersDoNot) {
+    Scene s = sceneWith(
+        {light(Light::Type::Directional), light(Light::Type::Point), light(Light::Type::Spot)});
+    ShadowSelection sel = chooseShadowCasters(s, ShadowOptions());
+    ASSERT_EQ(sel.lights.size(), 3u);
+    EXPECT_TRUE(sel.lights[0].casts);
+    EXPECT_EQ(sel.lights[0].why, "the default: the sun casts");
+    EXPECT_FALSE(sel.lights[1].casts);
+    EXPECT_FALSE(sel.lights[2].casts);
+    EXPECT_EQ(sel.lights[2].why, "the default: spot lights cast none");
+    EXPECT_EQ(sel.directional(), 1);
+    EXPECT_EQ(sel.spots(), 0);
+}
+
+TEST(ShadowCasters, TheBuiltInSunCastsInASceneWithoutLights) {
+    ShadowSelection sel = chooseShadowCasters(Scene(), ShadowOptions());
+    ASSERT_EQ(sel.lights.size(), 1u);
+    EXPECT_TRUE(sel.lights[0].casts);
+    EXPECT_EQ(sel.lights[0].type, Light::Type::Directional);
+    ShadowOptions none;
+    none.lights = ShadowLights::None;
+    EXPECT_FALSE(chooseShadowCasters(Scene(), none).lights[0].casts);
+}
+
+TEST(ShadowCasters, TheFilesFlagWinsOverTheDefault) {
+    Scene s = sceneWith({light(Light::Type::Directional, false), light(Light::Type::Spot, true)});
+    ShadowSelection sel = chooseShadowCasters(s, ShadowOptions());
+    EXPECT_FALSE(sel.lights[0].casts);
+    EXPECT_EQ(sel.lights[0].why, "the file's castShadows=false");
+    EXPECT_TRUE(sel.lights[1].casts);
+    EXPECT_EQ(sel.lights[1].why, "the file's castShadows=true");
+}
+
+TEST(ShadowCasters, TheSettingOverridesTheFile) {
+    Scene s = sceneWith({light(Light::Type::Directional, false), light(Light::Type::Spot),
+                         light(Light::Type::Point, true)});
+    ShadowOptions all;
+    all.lights = ShadowLights::All;
+    ShadowSelection sel = chooseShadowCasters(s, all);
+    EXPECT_TRUE(sel.lights[0].casts);
+    EXPECT_TRUE(sel.lights[1].casts);
+    EXPECT_EQ(sel.lights[1].why, "shadows.lights=all");
+    // Point lights have no cube-map shadows: said so, not silently dropped.
+    EXPECT_FALSE(sel.lights[2].casts);
+    EXPECT_NE(sel.lights[2].why.find("point lights cast none"), std::string::npos);
+    ShadowOptions none;
+    none.lights = ShadowLights::None;
+    for (const ShadowChoice& c : chooseShadowCasters(s, none).lights) {
+        EXPECT_FALSE(c.casts);
+        EXPECT_EQ(c.why, "shadows.lights=none");
+    }
+}
+
+Bounds box(glm::vec3 lo, glm::vec3 hi) {
+    Bounds b;
+    b.add(lo);
+    b.add(hi);
+    return b;
+}
+
+TEST(ShadowCasters, ASpotRendersOnlyWithAVisibleReceiverInItsCone) {
+    Scene s = sceneWith({light(Light::Type::Spot, true)});
+    const std::vector<GpuLight> lights = packLights(s, LightingOptions());
+    ShadowReceivers under;
+    under.visible = {box({-1, 0, -1}, {1, 0.1f, 1})}; // under the lamp, 5 m down, range 10
+    ShadowSelection sel = chooseShadowCasters(s, ShadowOptions());
+    findReceivers(sel, lights, under, ShadowOptions());
+    EXPECT_EQ(sel.spots(), 1);
+    ShadowReceivers aside;
+    aside.visible = {box({20, 0, -1}, {22, 0.1f, 1}), box({-1, 6, -1}, {1, 7, 1})};
+    sel = chooseShadowCasters(s, ShadowOptions());
+    findReceivers(sel, lights, aside, ShadowOptions());
+    EXPECT_EQ(sel.spots(), 0); // beside the cone, and above the lamp (behind it)
+    EXPECT_TRUE(sel.lights[0].casts);
+    EXPECT_FALSE(sel.lights[0].receivers);
+}
+
+TEST(ShadowCasters, TheSunRendersOnlyWithAReceiverWithinTheShadowDistance) {
+    Scene s = sceneWith({light(Light::Type::Directional)});
+    const std::vector<GpuLight> lights = packLights(s, LightingOptions());
+    ShadowOptions o;
+    o.distance = 50.0f;
+    ShadowReceivers far;
+    far.eye = glm::vec3(0.0f);
+    far.visible = {box({100, 0, 0}, {101, 1, 1})};
+    ShadowSelection sel = chooseShadowCasters(s, o);
+    findReceivers(sel, lights, far, o);
+    EXPECT_EQ(sel.directional(), 0);
+    far.visible.push_back(box({10, 0, 0}, {11, 1, 1}));
+    sel = chooseShadowCasters(s, o);
+    findReceivers(sel, lights, far, o);
+    EXPECT_EQ(sel.directional(), 1);
+}
+
+TEST(ShadowCasters, ThePlanHasNoShadowPassWithoutACastingLight) {
+    Scene s = sceneWith({light(Light::Type::Point), light(Light::Type::Spot)});
+    FramePlan plan = planFrame(s, Options(), nullptr, 0);
+    EXPECT_FALSE(plan.runs("shadow-cascades"));
+    EXPECT_FALSE(plan.runs("shadow-spots"));
+    EXPECT_EQ(plan.reason("shadow-cascades"), "no directional light casts shadows");
+    EXPECT_EQ(plan.reason("shadow-spots"), "no spot light casts shadows");
+
+    Scene lit = sceneWith({light(Light::Type::Directional), light(Light::Type::Spot, true)});
+    plan = planFrame(lit, Options(), nullptr, 0);
+    EXPECT_TRUE(plan.runs("shadow-cascades"));
+    EXPECT_TRUE(plan.runs("shadow-spots"));
+    Options none;
+    none.shadows.lights = ShadowLights::None;
+    plan = planFrame(lit, none, nullptr, 0);
+    EXPECT_FALSE(plan.runs("shadow-cascades"));
+    EXPECT_EQ(plan.reason("shadow-spots"), "shadows.lights=none");
+}
+
+} // namespace
+} // namespace cliphud
