@@ -199,16 +199,16 @@ void Renderer::render(const FrameInput& in) {
         }
         mDeform->add(graph, *in.scene, *in.gpu, mPlan.reason("deform"));
     }
-    if (shadowed) {
-        mShadows->addPasses(graph, *in.scene, *in.gpu, options.shadows.depthBias,
-                            mPlan.reason("shadow-cascades"), mPlan.reason("shadow-spots"));
-    }
     if (mPlan.runs("env-prefilter")) {
         graph.addPass("env-prefilter", mPlan.reason("env-prefilter"), [&](PassBuilder& b) {
             b.markOutput(); // its textures live outside the graph, for every later frame
             EnvironmentRequest request = mPlan.environment;
             return [this, request](PassContext&) { mEnvironment.update(request); };
         });
+    }
+    if (shadowed) {
+        mShadows->addPasses(graph, *in.scene, *in.gpu, options.shadows.depthBias,
+                            mPlan.reason("shadow-cascades"), mPlan.reason("shadow-spots"));
     }
     const Lit lit = addScene(graph, in, ff, cull);
 

@@ -40,8 +40,10 @@ Scene sceneWithRoughness(float roughness) {
     return s;
 }
 
-// A first frame (no environment prefiltered yet) filters the built-in sky once.
-const std::set<std::string> kBase{"env-prefilter", "forward", "tonemap", "present"};
+// A first frame (no environment prefiltered yet) filters the built-in sky once; the sun (the
+// built-in one of a scene without lights) casts shadows by default.
+const std::set<std::string> kBase{"env-prefilter", "shadow-cascades", "forward", "tonemap",
+                                  "present"};
 // The default SSR: Hi-Z at half resolution.
 const std::set<std::string> kDefaultSsr{"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"};
 
@@ -52,7 +54,7 @@ TEST(FramePlan, MatteSceneRunsNoSsr) {
     EXPECT_FALSE(plan.ssr);
     EXPECT_NE(plan.reason("ssr-composite").find("no used material is reflective"),
               std::string::npos);
-    EXPECT_EQ(plan.decisions.size(), 16u) << "every pass is named, running or not";
+    EXPECT_EQ(plan.decisions.size(), 18u) << "every pass is named, running or not";
 }
 
 TEST(FramePlan, WetSceneRunsSsrAndSaysWhy) {

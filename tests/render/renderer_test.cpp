@@ -53,7 +53,8 @@ TEST_F(RendererTest, MatteSceneRunsNoSsrAndAllocatesNoSsrTarget) {
     Settings s;
     const FrameStats& f = frame(*r, s);
     // The first frame filters the environment once (env-prefilter), then only looks it up.
-    EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "forward", "tonemap", "present"}));
+    EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "shadow-cascades", "forward",
+                                                "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(f, "normal+roughness"));
     EXPECT_FALSE(hasTarget(f, "hdr + reflections"));
 }
@@ -65,17 +66,17 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     // The default method is hiz: its pyramid pass runs before the trace; the default half
     // resolution resolves the trace's hits to full size before the composite. The car windows
     // are glass: the scene colour is copied for them to refract.
-    EXPECT_EQ(ran(on),
-              (std::vector<std::string>{"env-prefilter", "forward", "transmission-copy",
-                                        "transmission", "hiz-build", "ssr-trace", "ssr-resolve",
-                                        "ssr-composite", "tonemap", "present"}));
+    EXPECT_EQ(ran(on), (std::vector<std::string>{"env-prefilter", "shadow-cascades", "forward",
+                                                 "transmission-copy", "transmission", "hiz-build",
+                                                 "ssr-trace", "ssr-resolve", "ssr-composite",
+                                                 "tonemap", "present"}));
     EXPECT_TRUE(hasTarget(on, "hi-z pyramid"));
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
     std::size_t withSsr = on.poolBytes;
     s.set("ssr.enabled", "false");
     const FrameStats& off = frame(*r, s);
-    EXPECT_EQ(ran(off), (std::vector<std::string>{"forward", "transmission-copy", "transmission",
-                                                  "tonemap", "present"}));
+    EXPECT_EQ(ran(off), (std::vector<std::string>{"shadow-cascades", "forward", "transmission-copy",
+                                                  "transmission", "tonemap", "present"}));
     EXPECT_FALSE(hasTarget(off, "normal+roughness"));
     EXPECT_FALSE(hasTarget(off, "ssr reflection"));
     EXPECT_FALSE(hasTarget(off, "hi-z pyramid"));
@@ -92,10 +93,10 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
     Settings s;
     s.set("render.msaa", "4");
     const FrameStats& f = frame(*r, s);
-    EXPECT_EQ(ran(f),
-              (std::vector<std::string>{"env-prefilter", "forward", "transmission-copy",
-                                        "transmission", "msaa-resolve", "hiz-build", "ssr-trace",
-                                        "ssr-resolve", "ssr-composite", "tonemap", "present"}));
+    EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "shadow-cascades", "forward",
+                                                "transmission-copy", "transmission", "msaa-resolve",
+                                                "hiz-build", "ssr-trace", "ssr-resolve",
+                                                "ssr-composite", "tonemap", "present"}));
     for (const TargetRecord& t : f.targets) {
         if (t.name == "hdr colour" || t.name == "depth") {
             EXPECT_EQ(t.desc.samples, 4) << t.name;

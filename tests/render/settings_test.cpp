@@ -189,6 +189,7 @@ TEST(Settings, SettingWordIsTheRowsWord) {
                 {"overlay.occlusion", settingWord(o.overlay.occlusion)},
                 {"env.source", settingWord(o.env.source)},
                 {"env.irradiance", settingWord(o.env.irradiance)},
+                {"shadows.lights", settingWord(o.shadows.lights)},
             };
             ASSERT_EQ(words.count(spec.key), 1u) << spec.key << " has no settingWord here";
             EXPECT_EQ(words.at(spec.key), word) << spec.key;
