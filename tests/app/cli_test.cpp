@@ -186,11 +186,11 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
         }
     }
     // The road scene has tracked objects, so the HUD's depth test and overlay run too, and
-    // glass car windows, so the scene colour is copied for them.
-    EXPECT_EQ(ran, (std::vector<std::string>{"forward", "transmission-copy", "transmission",
-                                             "msaa-resolve", "hiz-build", "ssr-trace",
-                                             "ssr-resolve", "ssr-composite", "tonemap", "present",
-                                             "overlay-occlusion", "overlay"}));
+    // glass car windows, so the scene colour is copied for them; the sun casts shadows.
+    EXPECT_EQ(ran, (std::vector<std::string>{"shadow-cascades", "forward", "transmission-copy",
+                                             "transmission", "msaa-resolve", "hiz-build",
+                                             "ssr-trace", "ssr-resolve", "ssr-composite", "tonemap",
+                                             "present", "overlay-occlusion", "overlay"}));
     std::size_t bytes = 0;
     for (const auto& t : f["targets"]) {
         bytes += t["bytes"].get<std::size_t>();
@@ -249,7 +249,9 @@ TEST(Cli, RenderWithoutOutWritesStatsAndNoImages) {
     std::ifstream in(dir + "/stats.json");
     nlohmann::json doc = nlohmann::json::parse(in);
     ASSERT_EQ(doc["frames"].size(), 3u);
-    EXPECT_EQ(doc["frames"][2]["passes"][0]["name"], "forward");
+    EXPECT_EQ(doc["frames"][2]["passes"][0]["name"], "shadow-cascades"); // the sun's
+    EXPECT_EQ(doc["frames"][2]["passes"][1]["name"], "forward");
+    EXPECT_EQ(doc["frames"][2]["shadows"]["textures"], 1);
     int files = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
         files += e.path().filename() != "stats.json";

@@ -68,9 +68,11 @@ TEST(DeformCli, StatsShowTheDeformPassOnlyWhereItRuns) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     doc = nlohmann::json::parse(std::ifstream(dir + "/plain.json"));
     EXPECT_FALSE(doc["frames"][0].contains("deform"));
-    // The first frame prefilters the environment, then draws; no deform pass before either.
+    // The first frame prefilters the environment, draws the sun's shadows, then the scene; no
+    // deform pass before any of them.
     EXPECT_EQ(doc["frames"][0]["passes"][0]["name"], "env-prefilter");
-    EXPECT_EQ(doc["frames"][0]["passes"][1]["name"], "forward");
+    EXPECT_EQ(doc["frames"][0]["passes"][1]["name"], "shadow-cascades");
+    EXPECT_EQ(doc["frames"][0]["passes"][2]["name"], "forward");
 }
 
 } // namespace
