@@ -5,6 +5,7 @@
 
 #include "render/frame_plan.h"
 #include "render/shadows/shadow_casters.h"
+#include "render/shadows/shadow_layout.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <gtest/gtest.h>
@@ -150,6 +151,56 @@ TEST(ShadowCasters, ThePlanHasNoShadowPassWithoutACastingLight) {
     plan = planFrame(lit, none, nullptr, 0);
     EXPECT_FALSE(plan.runs("shadow-cascades"));
     EXPECT_EQ(plan.reason("shadow-spots"), "shadows.lights=none");
+}
+
+// Four 512^2 tiles fit a 1024^2 atlas: the fifth casting spot light gets no record (and the
+// log a warning); the sun's cascades take the first records, one per cascade.
+TEST(ShadowLayout, SpotsBeyondTheAtlasCastNone) {
+    std::vector<Light> lights{light(Light::Type::Directional)};
+    for (int i = 0; i < 5; ++i) {
+        lights.push_back(light(Light::Type::Spot, true));
+    }
+    Scene s = sceneWith(lights);
+    std::vector<GpuLight> packed = packLights(s, LightingOptions());
+    ShadowOptions o;
+    o.atlasSize = 1024;
+    o.spotTileSize = 512;
+    o.cascades = 2;
+    const ShadowSelection sel = chooseShadowCasters(s, o);
+    Camera camera;
+    const ShadowLayout layout = layoutShadows(sel, packed, camera, 1.0f, o, s.bounds());
+    EXPECT_EQ(layout.layers, 2);
+    EXPECT_EQ(layout.spots.size(), 4u);
+    EXPECT_EQ(layout.skippedSpots, 1);
+    EXPECT_EQ(layout.atlasSize, 1024);
+    EXPECT_EQ(layout.records.size(), 6u);
+    EXPECT_EQ(packed[0].cone.z, 0.0f); // the sun: records 0 and 1
+    for (int i = 1; i <= 4; ++i) {
+        EXPECT_EQ(packed[std::size_t(i)].cone.z, float(i + 1));
+        const GpuShadowRecord& r = layout.records[std::size_t(i + 1)];
+        EXPECT_EQ(r.info.x, -1.0f);
+        EXPECT_EQ(r.rect.z, 0.5f); // half the atlas per side
+    }
+    EXPECT_EQ(packed[5].cone.z, -1.0f);
+    // Tiles do not overlap.
+    for (std::size_t a = 0; a < layout.spots.size(); ++a) {
+        for (std::size_t b = a + 1; b < layout.spots.size(); ++b) {
+            EXPECT_NE(layout.spots[a].viewport, layout.spots[b].viewport);
+        }
+    }
+}
+
+TEST(ShadowLayout, NoCasterNoRecordsNoTextures) {
+    Scene s = sceneWith({light(Light::Type::Point), light(Light::Type::Spot)});
+    std::vector<GpuLight> packed = packLights(s, LightingOptions());
+    const ShadowLayout layout = layoutShadows(chooseShadowCasters(s, ShadowOptions()), packed,
+                                              Camera(), 1.0f, ShadowOptions(), s.bounds());
+    EXPECT_EQ(layout.layers, 0);
+    EXPECT_EQ(layout.atlasSize, 0);
+    EXPECT_TRUE(layout.records.empty());
+    for (const GpuLight& g : packed) {
+        EXPECT_EQ(g.cone.z, -1.0f);
+    }
 }
 
 } // namespace
