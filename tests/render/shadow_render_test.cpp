@@ -334,7 +334,7 @@ TEST_F(ShadowRender, GoldenBoxAndPoleUnderSunAndSpot) {
     n.light = 0;
     s.nodes.push_back(n);
     s.lights.push_back(sun);
-    addSpot(s, {2.0f, 4.0f, 1.0f}, 60.0f);
+    addSpot(s, {0.8f, 5.0f, 0.6f}, 60.0f); // the box shadows the middle of its pool
     const std::filesystem::path golden =
         std::filesystem::path(CLIPHUD_GOLDEN_DIR) / "shadows_320x180.png";
     EglContext& context = sharedContext();
