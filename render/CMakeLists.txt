@@ -16,6 +16,10 @@ add_library(cliphud_render STATIC
     lighting/light_list.cpp
     raycast/shadow_reference.cpp
     raycast/triangle_bvh.cpp
+    shadows/cascades.cpp
+    shadows/shadow_casters.cpp
+    shadows/shadow_layout.cpp
+    shadows/shadow_maps.cpp
     renderer.cpp
     settings.cpp
     settings_table.cpp

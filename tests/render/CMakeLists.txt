@@ -43,6 +43,9 @@ add_executable(test_render
     bloom_pass_test.cpp
     bloom_plan_test.cpp
     settings_test.cpp
+    shadow_cascades_test.cpp
+    shadow_casters_test.cpp
+    shadow_render_test.cpp
     transmission_golden_test.cpp
     transmission_import_test.cpp
     transmission_test.cpp

@@ -190,6 +190,7 @@ TEST(Settings, SettingWordIsTheRowsWord) {
                 {"env.source", settingWord(o.env.source)},
                 {"env.irradiance", settingWord(o.env.irradiance)},
                 {"bloom.enabled", settingWord(o.bloom.enabled)},
+                {"shadows.lights", settingWord(o.shadows.lights)},
             };
             ASSERT_EQ(words.count(spec.key), 1u) << spec.key << " has no settingWord here";
             EXPECT_EQ(words.at(spec.key), word) << spec.key;
