@@ -81,9 +81,12 @@ add_executable(cliphud
     bench/report_files.cpp
     bench/ibl_bench.cpp
     bench/ibl_report.cpp
+    bench/shadow_bench.cpp
+    bench/shadow_report.cpp
     bench/ssr_bench.cpp
     commands/bench_command.cpp
     commands/bench_ibl_command.cpp
+    commands/bench_shadows_command.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp

@@ -6,6 +6,7 @@ set(CLIPHUD_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
 
 # Shared helpers: headless GL fixture, image comparison, glTF samples, running the binary.
 add_library(cliphud_test_support STATIC
+    support/bench_csv.cpp
     support/deform_samples.cpp
     support/compressed_samples.cpp
     support/gl_test.cpp

@@ -114,11 +114,15 @@ int runBench(const std::vector<std::string>& args) {
     if (!args.empty() && args[0] == "ibl") {
         return runBenchIbl(std::vector<std::string>(args.begin() + 1, args.end()));
     }
+    if (!args.empty() && args[0] == "shadows") {
+        return runBenchShadows(std::vector<std::string>(args.begin() + 1, args.end()));
+    }
     CommandLine cl(
-        "cliphud bench", "[ssr|ibl]",
+        "cliphud bench", "[ssr|ibl|shadows]",
         "Measures what accuracy costs in time, headless. 'ssr': every reflection method\n"
         "and setting against the exact planar reference on the built-in road scene. 'ibl':\n"
-        "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).",
+        "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).\n"
+        "'shadows': the sun's shadow maps against ray-cast shadows (bench shadows --help).",
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
          {"only", "TEXT", "run only configurations whose name contains TEXT (repeatable: any)"},
@@ -132,13 +136,16 @@ int runBench(const std::vector<std::string>& args) {
         std::fputs(cl.help().c_str(), stdout);
         return kExitOk;
     }
-    if (!cl.positionals().empty() && cl.positionals()[0] == "ibl") {
-        throw UsageError("cliphud bench: name 'ibl' before its options, which differ from "
-                         "ssr's (cliphud bench ibl --help)");
+    for (const char* other : {"ibl", "shadows"}) {
+        if (!cl.positionals().empty() && cl.positionals()[0] == other) {
+            throw UsageError(std::string("cliphud bench: name '") + other +
+                             "' before its options, which differ from ssr's (cliphud bench " +
+                             other + " --help)");
+        }
     }
     if (!cl.positionals().empty() && cl.positionals()[0] != "ssr") {
         throw UsageError("cliphud bench: unknown benchmark '" + cl.positionals()[0] +
-                         "' (known: ssr, ibl; the projection benchmarks are tests/bench)");
+                         "' (known: ssr, ibl, shadows; the projection benchmarks are tests/bench)");
     }
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);

@@ -31,3 +31,11 @@ target_link_libraries(test_bench_ibl PRIVATE cliphud_test_support GTest::gtest_m
 add_dependencies(test_bench_ibl cliphud)
 cliphud_warnings(test_bench_ibl)
 gtest_discover_tests(test_bench_ibl DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
+
+# `cliphud bench shadows` on a tiny sweep: its files, and that a larger map comes closer to the
+# ray-cast reference.
+add_executable(test_bench_shadows bench_shadows_test.cpp)
+target_link_libraries(test_bench_shadows PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_bench_shadows cliphud)
+cliphud_warnings(test_bench_shadows)
+gtest_discover_tests(test_bench_shadows DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
