@@ -80,9 +80,12 @@ add_executable(cliphud
     bench/bench_report.cpp
     bench/ibl_bench.cpp
     bench/ibl_report.cpp
+    bench/light_bench.cpp
+    bench/light_report.cpp
     bench/ssr_bench.cpp
     commands/bench_command.cpp
     commands/bench_ibl_command.cpp
+    commands/bench_lights_command.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp

@@ -22,7 +22,7 @@ commands:
   view [SCENE]     open the viewer window (the default when no command is given)
   render [SCENE]   render frames headless into PNG files (no display needed)
   info [SCENE]     print what a scene holds and the passes it calls for
-  bench [ssr]      measure what accuracy costs in time (reflection methods vs the exact reference)
+  bench [ssr|ibl|lights]  measure what accuracy costs in time (reflections, IBL, many lights)
 
 SCENE is a .gltf or .glb file; without one, the built-in road scene is used.
 Run 'cliphud COMMAND --help' for a command's options.

@@ -14,6 +14,8 @@ add_library(cliphud_render STATIC
     environment/environment_prefilter.cpp
     environment/environment_request.cpp
     lighting/light_list.cpp
+    lighting/light_clusters.cpp
+    scene/lamp_road.cpp
     renderer.cpp
     settings.cpp
     settings_table.cpp
@@ -29,6 +31,7 @@ add_library(cliphud_render STATIC
     graph/target_pool.cpp
     graph/texture_desc.cpp
     passes/deform_pass.cpp
+    passes/light_cull_pass.cpp
     passes/forward_pass.cpp
     passes/hiz_pyramid.cpp
     passes/occlusion_pass.cpp

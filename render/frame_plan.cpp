@@ -107,6 +107,22 @@ bool materialReflects(const Material& m, float roughnessCutoff) {
     return m.alphaMode != AlphaMode::Blend && m.roughness < roughnessCutoff;
 }
 
+LightCounts countLights(const Scene& scene) {
+    LightCounts c;
+    for (const Light& l : scene.lights) {
+        if (l.node < 0 || std::size_t(l.node) >= scene.nodes.size()) {
+            ++c.unplaced;
+        } else if (l.type == Light::Type::Directional) {
+            ++c.directional;
+        } else if (l.type == Light::Type::Point) {
+            ++c.point;
+        } else {
+            ++c.spot;
+        }
+    }
+    return c;
+}
+
 bool FramePlan::runs(const std::string& pass) const {
     for (const PassDecision& d : decisions) {
         if (d.pass == pass) {
@@ -165,6 +181,18 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                 "environment " + env.name() + " changed: " + describePrefilter(env.knobs) +
                     " (once)");
     }
+    const LightCounts lights = countLights(scene);
+    const int threshold = options.lights.clusterThreshold;
+    const std::string culledLights =
+        std::to_string(lights.culled()) + " point/spot light" + (lights.culled() == 1 ? "" : "s");
+    plan.lightCulling = lights.culled() >= threshold;
+    add.add("light-cull", plan.lightCulling,
+            plan.lightCulling
+                ? culledLights + " (lights.clusterThreshold=" + std::to_string(threshold) +
+                      "): sorted into clusters of the view, each pixel shades only its "
+                      "cluster's and the directional ones"
+                : culledLights + ", under lights.clusterThreshold=" + std::to_string(threshold) +
+                      ": every pixel loops over all lights");
     add.add("forward", true, "draws the scene into HDR colour and depth");
     const Reflective glass = transmissiveMaterials(scene, view.visibleMaterials);
     plan.transmission = glass.count > 0;
@@ -212,6 +240,11 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
     const bool marching = ssr.method != SsrMethod::Planar;
     const bool difference = ssr.debug == SsrDebug::Difference;
     const std::string method = std::string("ssr.method=") + settingWord(ssr.method);
+    const bool planar = plan.ssr && (!marching || difference);
+    add.add("light-cull-planar", planar && plan.lightCulling,
+            !planar             ? "forward-planar does not run"
+            : plan.lightCulling ? "forward-planar runs: the mirrored view's own clusters"
+                                : "light-cull does not run: forward-planar loops over all lights");
     if (!plan.ssr) {
         add.add("forward-planar", false, noSsr);
     } else if (!marching) {

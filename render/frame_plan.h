@@ -6,11 +6,14 @@
 //                      every pass that draws them
 //   env-prefilter      the environment (env.source, its image, the prefilter knobs) differs
 //                      from the one the renderer holds: prefiltered once, on that frame only
+//   light-cull         the scene has at least lights.clusterThreshold point and spot lights:
+//                      they are sorted into clusters of the view for the forward pass
 //   forward            always: draws the scene
 //   transmission-copy  a visible transmissive material (KHR_materials_transmission): the opaque
 //                      scene's colour copied into a mip chain for the refraction to read
 //   transmission       the same: the transmissive draws (then the blended ones) over the copy
 //   msaa-resolve       render.msaa > 1
+//   light-cull-planar  light-cull and forward-planar run: the mirrored view's clusters
 //   forward-planar     SSR runs with ssr.method=planar or ssr.debug=difference: the scene mirrored
 //   hiz-build          SSR runs with ssr.method=hiz: the closest-depth pyramid
 //   ssr-trace          SSR runs with a marching method
@@ -43,6 +46,7 @@ struct FramePlan {
     bool transmission = false; // transmission-copy and transmission run
     bool overlay = false;
     bool overlayOcclusion = false;
+    bool lightCulling = false;           // light-cull runs
     EnvironmentRequest environment;      // what this frame lights with (no source: none)
     std::vector<PassDecision> decisions; // every pass the renderer knows, in order
     bool runs(const std::string& pass) const;
@@ -53,6 +57,16 @@ struct FramePlan {
 // a transmissive one never does (its pixels show the refraction, drawn after the copy), nor an
 // unlit one (KHR_materials_unlit).
 bool materialReflects(const Material& material, float roughnessCutoff);
+
+// The scene's lights by type; an unplaced one (no node) sheds no light and counts apart.
+struct LightCounts {
+    int directional = 0;
+    int point = 0;
+    int spot = 0;
+    int unplaced = 0;
+    int culled() const { return point + spot; }
+};
+LightCounts countLights(const Scene& scene);
 
 // What the plan knows of the view; without one (`cliphud info`) every used material counts.
 struct PlanView {

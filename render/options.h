@@ -113,6 +113,10 @@ struct LightingOptions {
     // scene's light units (the built-in sun gives 3). Also the largest error the cut-off makes
     // at any point (light_list.h); a lower one reaches further, so more lights overlap a pixel.
     float cutoff = 0.01f;
+    // Point and spot lights from which the light-cull pass sorts them into clusters of the view
+    // (each pixel then shades only its cluster's); with fewer, every pixel loops over all of
+    // them, which costs less than the pass and its buffers (measured: cliphud bench lights).
+    int clusterThreshold = 8;
 };
 
 struct StatsOptions {

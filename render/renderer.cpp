@@ -88,6 +88,18 @@ ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, con
         mf.mirrorHeight = sf.planeHeight;
         mf.writeNormals = false;
         mf.samples = 1;
+        mf.clusters = nullptr;
+        if (mPlan.runs("light-cull-planar") && mLightCull) {
+            // The mirrored view sees other parts of the scene from another eye: its own grid.
+            LightClusters& clusters = mLightCull->planar();
+            clusters.prepare(mPacked, in.camera.view() * mirrorAboutHeight(sf.planeHeight),
+                             in.camera.projection(ff.aspect), in.camera.orthographic,
+                             in.camera.zNear, in.camera.zFar, {ff.width, ff.height},
+                             kLightClusterGrid);
+            clusters.add(graph, mLightCull->program(), mLights, "light-cull-planar",
+                         mPlan.reason("light-cull-planar"));
+            mf.clusters = &clusters;
+        }
         const glm::mat4 viewProj = in.camera.projection(ff.aspect) * in.camera.view();
         // Kept as a member: the pass reads it when the graph runs.
         mMirroredCull = cullDraws(*in.scene, *in.gpu, viewProj * mirrorAboutHeight(sf.planeHeight),
@@ -157,8 +169,22 @@ void Renderer::render(const FrameInput& in) {
     ff.pointSize = std::max(1.0f, options.render.pointSize * float(target.height) / 720.0f);
     ff.environment = &mEnvironment;
     ff.env = options.env;
-    mLights.upload(packLights(*in.scene, options.lights));
+    mPacked = packLights(*in.scene, options.lights);
+    mLights.upload(mPacked);
     ff.lights = &mLights;
+    if (mPlan.lightCulling) {
+        if (!mLightCull) {
+            mLightCull = std::make_unique<LightCullPass>();
+        }
+        LightClusters& clusters = mLightCull->main();
+        clusters.prepare(mPacked, in.camera.view(), proj, in.camera.orthographic, in.camera.zNear,
+                         in.camera.zFar, {target.width, target.height}, kLightClusterGrid);
+        clusters.add(graph, mLightCull->program(), mLights, "light-cull",
+                     mPlan.reason("light-cull"));
+        ff.clusters = &clusters;
+    } else {
+        mLightCull.reset(); // a scene with few lights holds no cluster buffers
+    }
     if (mPlan.runs("deform")) {
         if (!mDeform) {
             mDeform = std::make_unique<DeformPass>();
@@ -277,6 +303,14 @@ void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const 
     for (int i : cull.visibleDraws) {
         const GpuDraw& d = in.gpu->draws()[std::size_t(i)];
         mStats.instancesDrawn += d.firstInstance >= 0 ? d.upright + d.mirrored : 0;
+    }
+    mStats.lightCount = mLights.count();
+    mStats.lightBufferBytes = mLights.byteSize();
+    if (mLightCull) {
+        const LightClusters& c = mLightCull->main();
+        mStats.clusterBufferBytes =
+            c.byteSize() + (mPlan.runs("light-cull-planar") ? mLightCull->planar().byteSize() : 0);
+        mStats.clusterIndicesDropped = c.droppedLastFrame();
     }
     if (mPlan.runs("deform") && in.gpu->deformation() != nullptr) {
         mStats.deformedDraws = int(in.gpu->deformation()->draws().size());

@@ -13,6 +13,7 @@
 #include "render/graph/target_pool.h"
 #include "render/passes/deform_pass.h"
 #include "render/passes/forward_pass.h"
+#include "render/passes/light_cull_pass.h"
 #include "render/passes/occlusion_pass.h"
 #include "render/passes/screen_passes.h"
 #include "render/passes/ssr_pass.h"
@@ -65,6 +66,10 @@ public:
 
     const FrameStats& stats() const { return mStats; }
     const FramePlan& plan() const { return mPlan; }
+    // The light-cull pass's clusters of the main view; null when the last frame had none.
+    const LightClusters* lightClusters() const {
+        return mLightCull ? &mLightCull->main() : nullptr;
+    }
     // The prefiltered environment (tests and benchmarks read its textures back).
     const EnvironmentLighting& environment() const { return mEnvironment; }
 
@@ -88,6 +93,9 @@ private:
     std::unique_ptr<TransmissionCopyPass> mTransmissionCopy; // likewise
     EnvironmentLighting mEnvironment;
     LightBuffer mLights;
+    std::vector<GpuLight> mPacked; // this frame's lights, as mLights holds them
+    // Made on a frame that plans light-cull, dropped (with its buffers) on one that does not.
+    std::unique_ptr<LightCullPass> mLightCull;
     ForwardPass mForward;
     MsaaResolvePass mResolve;
     OcclusionPass mOcclusion;

@@ -227,6 +227,10 @@ std::vector<SettingSpec> makeTable() {
         row("lights.cutoff", &O::lights, &L::cutoff, 1e-6, 1.0,
             "light level where a light without a range stops (also the most it can be off by): "
             "lower reaches further and costs more lights per pixel"),
+        row("lights.clusterThreshold", &O::lights, &L::clusterThreshold, 1, 1000000,
+            "point and spot lights from which a compute pass sorts them into clusters of the "
+            "view, so each pixel shades only the lights that reach it (fewer: every pixel "
+            "loops over all)"),
         toggle("overlay.enabled", &V::enabled, &O::overlay,
                "draw the HUD markers for tracked objects"),
         toggle("overlay.arrows", &V::arrows, &O::overlay,

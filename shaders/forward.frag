@@ -55,6 +55,7 @@ layout(location = 2) out vec4 oSpecularChroma;
 #include "brdf.glsl"
 #include "environment.glsl"
 #include "punctual_lights.glsl"
+#include "light_clusters.glsl"
 
 vec2 texUv(int slot) {
     vec2 uv = uTexCoord[slot] == 1 ? vUv1 : vUv0;
@@ -142,7 +143,10 @@ void main() {
     }
 
     vec3 direct = vec3(0.0);
-    for (int i = 0; i < uLightCount; ++i) {
+    // Every light, or only the directional ones and those of this pixel's cluster.
+    LightLoop lights = lightLoop(-(uView * vec4(vWorldPos, 1.0)).z);
+    for (int k = 0; k < lights.count; ++k) {
+        int i = lightLoopIndex(lights, k);
         vec3 l;
         vec3 radiance;
         if (!lightIncidence(i, vWorldPos, l, radiance)) {

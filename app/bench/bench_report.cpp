@@ -201,4 +201,13 @@ bool runGnuplot(const std::string& dir, const std::string& script) {
     return std::system(command.c_str()) == 0;
 }
 
+std::string rendererName(const std::string& device) {
+    const std::size_t a = device.find(" | ");
+    if (a == std::string::npos) {
+        return device;
+    }
+    const std::size_t b = device.find(" | ", a + 3);
+    return device.substr(a + 3, b == std::string::npos ? std::string::npos : b - a - 3);
+}
+
 } // namespace cliphud

@@ -31,6 +31,9 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
 std::string ssrGnuplot(const std::vector<SsrBenchRow>& rows, const BenchInfo& info,
                        const std::string& pngName);
 
+// "EGL device 0 | NVIDIA H100 ... | OpenGL ..." -> "NVIDIA H100 ...": the renderer, for a title.
+std::string rendererName(const std::string& device);
+
 // Writes text to path atomically (path.partial, then rename).
 void writeTextFile(const std::string& path, const std::string& text);
 

@@ -1,5 +1,7 @@
 #include "app/bench/ibl_report.h"
 
+#include "app/bench/bench_report.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
@@ -19,16 +21,6 @@ std::string percent(double logError) {
 
 std::string mib(std::size_t bytes) {
     return format("%.2f", double(bytes) / (1024.0 * 1024.0));
-}
-
-// "EGL device 0 | NVIDIA H100 ... | OpenGL ..." -> "NVIDIA H100 ...": the renderer, for a title.
-std::string renderer(const std::string& device) {
-    const std::size_t a = device.find(" | ");
-    if (a == std::string::npos) {
-        return device;
-    }
-    const std::size_t b = device.find(" | ", a + 3);
-    return device.substr(a + 3, b == std::string::npos ? std::string::npos : b - a - 3);
 }
 
 } // namespace
@@ -116,7 +108,7 @@ std::string iblGnuplot(const std::vector<IblBenchRow>& rows, const IblBenchInfo&
     gp << "# Drawn by `cliphud bench ibl`: run `gnuplot ibl.gp` in this folder.\n"
        << "set terminal pngcairo size 1200,760 font 'Sans,11'\n"
        << "set output '" << pngName << "'\n"
-       << "set title \"IBL prefilter: specular error against time, " << renderer(info.device)
+       << "set title \"IBL prefilter: specular error against time, " << rendererName(info.device)
        << ", " << info.clock << "\" noenhanced\n"
        << "set xlabel 'prefilter time, ms (log scale)'\n"
        << "set ylabel 'specular log RMSE x100 vs Monte Carlo reference (log scale)'\n"

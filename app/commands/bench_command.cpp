@@ -112,11 +112,16 @@ int runBench(const std::vector<std::string>& args) {
     if (!args.empty() && args[0] == "ibl") {
         return runBenchIbl(std::vector<std::string>(args.begin() + 1, args.end()));
     }
+    if (!args.empty() && args[0] == "lights") {
+        return runBenchLights(std::vector<std::string>(args.begin() + 1, args.end()));
+    }
     CommandLine cl(
-        "cliphud bench", "[ssr|ibl]",
+        "cliphud bench", "[ssr|ibl|lights]",
         "Measures what accuracy costs in time, headless. 'ssr': every reflection method\n"
         "and setting against the exact planar reference on the built-in road scene. 'ibl':\n"
-        "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).",
+        "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).\n"
+        "'lights': frame time against the number of lamps, clustered light culling against\n"
+        "the plain loop over every light (bench lights --help).",
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
          {"only", "TEXT", "run only configurations whose name contains TEXT (repeatable: any)"},
@@ -136,7 +141,7 @@ int runBench(const std::vector<std::string>& args) {
     }
     if (!cl.positionals().empty() && cl.positionals()[0] != "ssr") {
         throw UsageError("cliphud bench: unknown benchmark '" + cl.positionals()[0] +
-                         "' (known: ssr, ibl; the projection benchmarks are tests/bench)");
+                         "' (known: ssr, ibl, lights; the projection benchmarks are tests/bench)");
     }
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);

@@ -11,6 +11,7 @@ int runView(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
-int runBenchIbl(const std::vector<std::string>& args); // `bench ibl`, from runBench
+int runBenchIbl(const std::vector<std::string>& args);    // `bench ibl`, from runBench
+int runBenchLights(const std::vector<std::string>& args); // `bench lights`, from runBench
 
 } // namespace cliphud

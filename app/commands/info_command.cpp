@@ -230,8 +230,20 @@ int runInfo(const std::vector<std::string>& args) {
         tracked += n.track ? 1 : 0;
     }
     std::printf("tracked objects: %zu\n", tracked);
+    const LightCounts lights = countLights(scene);
     std::printf("lights: %zu%s\n", scene.lights.size(),
                 scene.lights.empty() ? " (the built-in sun lights the scene)" : "");
+    if (!scene.lights.empty()) {
+        std::printf("  %d directional, %d point, %d spot%s\n", lights.directional, lights.point,
+                    lights.spot,
+                    lights.unplaced > 0
+                        ? (", " + std::to_string(lights.unplaced) + " on no node (off)").c_str()
+                        : "");
+    }
+    const int threshold = settings.options().lights.clusterThreshold;
+    std::printf("light culling: %s (%d point/spot light%s, lights.clusterThreshold=%d)\n",
+                lights.culled() >= threshold ? "yes, clustered" : "no, every pixel loops over all",
+                lights.culled(), lights.culled() == 1 ? "" : "s", threshold);
     std::printf("animations: %zu (%.2f s)%s\n", scene.animations.size(),
                 double(scene.animationDuration()),
                 scene.animations.empty()                 ? ""

@@ -84,6 +84,12 @@ void StatsFile::write() const {
             frame["draws"]["instances"] = f.instancesDrawn;
             frame["instanceBytes"] = f.instanceBytes;
         }
+        frame["lights"] = {{"count", f.lightCount}, {"bufferBytes", f.lightBufferBytes}};
+        if (f.clusterBufferBytes > 0) {
+            // Only a frame that ran light-cull holds the clusters.
+            frame["lights"]["clusterBytes"] = f.clusterBufferBytes;
+            frame["lights"]["clusterIndicesDropped"] = f.clusterIndicesDropped;
+        }
         if (f.deformedDraws > 0) {
             frame["deform"] = {{"draws", f.deformedDraws},
                                {"vertices", f.deformedVertices},

@@ -4,6 +4,7 @@
 #include "render/frustum.h"
 #include "shaders/environment_interface.h"
 #include "shaders/forward_interface.h"
+#include "shaders/light_cluster_interface.h"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -89,6 +90,8 @@ void endPass(bool withNormals) {
     glBindTextureUnit(FORWARD_UNIT_SCENE_COLOUR, 0);
     glBindVertexArray(0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_GRID, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_INDICES, 0);
     glPointSize(1.0f);
     EnvironmentLighting::unbind();
 }
@@ -146,6 +149,11 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     p.set("uHasSceneColour", 0); // the transmission stage sets it after binding the copy
     f.lights->bind(FORWARD_LIGHTS);
     p.set("uLightCount", f.lights->count());
+    if (f.clusters) {
+        f.clusters->bind(p);
+    } else {
+        p.set("uClustered", 0);
+    }
 }
 
 const Material& materialOf(const Scene& scene, const GpuDraw& d) {

@@ -15,6 +15,7 @@
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
 #include "render/lighting/light_list.h"
+#include "render/passes/light_cull_pass.h"
 #include "render/scene/gpu_scene.h"
 #include "render/scene/scene.h"
 
@@ -50,6 +51,9 @@ struct ForwardFrame {
     bool transmission = false;
     // The scene's punctual lights, packed and uploaded for this frame.
     const LightBuffer* lights = nullptr;
+    // This view's light clusters (the light-cull pass ran for it); null: every pixel loops
+    // over every light.
+    const LightClusters* clusters = nullptr;
     // Image-based lighting and the background (null: none, as env.source=none).
     const EnvironmentLighting* environment = nullptr;
     EnvironmentOptions env;

@@ -30,6 +30,7 @@ add_executable(test_render
     ssr_colour_test.cpp
     instancing_test.cpp
     light_list_test.cpp
+    light_culling_test.cpp
     msaa_resolve_test.cpp
     occlusion_pass_test.cpp
     orbit_camera_test.cpp
