@@ -37,14 +37,22 @@ void LightClusters::prepare(const std::vector<GpuLight>& lights, const glm::mat4
     mCandidates = int(inView.size());
     mHead.insert(mHead.end(), inView.begin(), inView.end());
 
-    // What the previous frame wanted (the GPU finished it long ago, so this does not stall it).
+    // What the last cull wanted, once the GPU has finished it: reading the counters before
+    // then would stall the CPU on it, so a frame still in flight is read by a later frame.
     mDropped = 0;
     std::size_t wanted = 0;
-    if (mGridBuffer) {
+    if (mGridBuffer && mFence && glClientWaitSync(mFence, 0, 0) != GL_TIMEOUT_EXPIRED) {
         glm::uvec4 header(0u);
         glGetNamedBufferSubData(mGridBuffer.get(), 0, sizeof header, &header);
         mDropped = header.y;
         wanted = header.x;
+        glDeleteSync(mFence);
+        mFence = nullptr;
+    }
+    if (mFence) {
+        // Still running: the counters are reset below for this frame's cull all the same.
+        glDeleteSync(mFence);
+        mFence = nullptr;
     }
     const std::size_t everyLightEverywhere =
         std::size_t(mCandidates) * std::size_t(mGrid.clusters()) + mHead.size();
@@ -90,7 +98,13 @@ void LightClusters::add(FrameGraph& graph, const gl::Program& cull, const LightB
     });
 }
 
-void LightClusters::run(const gl::Program& cull, const LightBuffer& lights) const {
+LightClusters::~LightClusters() {
+    if (mFence) {
+        glDeleteSync(mFence);
+    }
+}
+
+void LightClusters::run(const gl::Program& cull, const LightBuffer& lights) {
     cull.use();
     lights.bind(FORWARD_LIGHTS);
     cull.set("uCandidateFirst", int(mDirectional));
@@ -106,7 +120,8 @@ void LightClusters::run(const gl::Program& cull, const LightBuffer& lights) cons
     const GLuint groups =
         GLuint((mGrid.clusters() + LIGHT_CLUSTER_GROUP - 1) / LIGHT_CLUSTER_GROUP);
     glDispatchCompute(groups, 1, 1);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    mFence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_GRID, 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_INDICES, 0);
 }

@@ -8,8 +8,9 @@
 //
 // The index list is sized from the light and cluster counts (every light in every cluster, at
 // most kInitialIndices to start). A frame whose clusters want more gets what is left, the rest
-// counted as dropped: the next frame reads the count back, logs it once and grows the list (at
-// most kMaxIndices). The cull never writes out of bounds.
+// counted as dropped: a later frame reads the count back (the first whose start finds that cull
+// finished, so the CPU never waits on the GPU for it), logs it once and grows the list (at most
+// kMaxIndices). The cull never writes out of bounds.
 
 #include "render/gl/handle.h"
 #include "render/gl/program.h"
@@ -26,6 +27,11 @@ namespace cliphud {
 // The clusters of one view as the forward pass reads them.
 class LightClusters {
 public:
+    LightClusters() = default;
+    ~LightClusters();
+    LightClusters(const LightClusters&) = delete;
+    LightClusters& operator=(const LightClusters&) = delete;
+
     static constexpr std::size_t kInitialIndices = std::size_t(1) << 20; // 4 MiB
     static constexpr std::size_t kMaxIndices = std::size_t(1) << 24;     // 64 MiB
 
@@ -49,7 +55,7 @@ public:
     void readBack(std::vector<glm::uvec2>& cells, std::vector<std::uint32_t>& indices) const;
 
 private:
-    void run(const gl::Program& cull, const LightBuffer& lights) const;
+    void run(const gl::Program& cull, const LightBuffer& lights);
     ClusterGrid mGrid;
     glm::mat4 mView{1.0f};
     glm::ivec2 mViewport{1, 1};
@@ -60,6 +66,7 @@ private:
     std::size_t mIndexCapacity = 0;
     std::uint32_t mDirectional = 0;
     std::size_t mDropped = 0;
+    GLsync mFence = nullptr; // the last cull's end: its counters can be read without a stall
     bool mWarned = false;
     // This frame's head of the index list: the directional lights, then the candidates.
     std::vector<std::uint32_t> mHead;

@@ -31,3 +31,11 @@ target_link_libraries(test_bench_ibl PRIVATE cliphud_test_support GTest::gtest_m
 add_dependencies(test_bench_ibl cliphud)
 cliphud_warnings(test_bench_ibl)
 gtest_discover_tests(test_bench_ibl DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
+
+# `cliphud bench lights` at a tiny size: its files, its rows, and the clustered image equal to
+# the plain loop's.
+add_executable(test_bench_lights bench_lights_test.cpp)
+target_link_libraries(test_bench_lights PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_bench_lights cliphud)
+cliphud_warnings(test_bench_lights)
+gtest_discover_tests(test_bench_lights DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
