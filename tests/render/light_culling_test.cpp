@@ -235,6 +235,21 @@ TEST_F(LightCulling, ClusteredEqualsThePlainLoopOrthographic) {
     expectClusteredEqualsPlain(randomLights(300, 2), c, 160, 90);
 }
 
+TEST_F(LightCulling, ClusteredEqualsThePlainLoopThroughGlass) {
+    // Glass facades: the transmission stage draws them with the same clusters (same view).
+    sharedContext().resize(96, 54);
+    Scene scene = randomLights(200, 5);
+    scene.materials[2].transmission.factor = 0.8f;
+    auto plainSession = testSession(scene);
+    auto clusteredSession = testSession(std::move(scene));
+    const Camera c = lampRoadCamera(0);
+    const Frame a = draw(*plainSession, c, withThreshold(1000000));
+    const Frame b = draw(*clusteredSession, c, withThreshold(1));
+    ASSERT_TRUE(clusteredSession->plan().runs("transmission"));
+    ASSERT_TRUE(clusteredSession->plan().runs("light-cull"));
+    EXPECT_LT(compare(b.hdr, a.hdr).relative, 1e-5);
+}
+
 TEST_F(LightCulling, ClusteredEqualsThePlainLoopWithMsaa) {
     sharedContext().resize(96, 54);
     Scene scene = randomLights(200, 3);
