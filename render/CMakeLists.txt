@@ -14,6 +14,7 @@ add_library(cliphud_render STATIC
     environment/environment_prefilter.cpp
     environment/environment_request.cpp
     lighting/light_list.cpp
+    lighting/light_clusters.cpp
     raycast/shadow_reference.cpp
     raycast/triangle_bvh.cpp
     shadows/cascades.cpp
@@ -35,6 +36,7 @@ add_library(cliphud_render STATIC
     graph/target_pool.cpp
     graph/texture_desc.cpp
     passes/deform_pass.cpp
+    passes/light_cull_pass.cpp
     passes/forward_pass.cpp
     passes/hiz_pyramid.cpp
     passes/occlusion_pass.cpp
@@ -77,6 +79,7 @@ add_library(cliphud_render STATIC
     scene/gpu_deformation.cpp
     scene/gpu_scene.cpp
     scene/mikktspace.cpp
+    scene/lamp_road.cpp
     scene/road_scenes.cpp
     scene/scene.cpp
 )

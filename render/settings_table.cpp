@@ -271,6 +271,10 @@ std::vector<SettingSpec> makeTable() {
         comparison(toggle("shadows.snap", &H::snap, &O::shadows,
                           "snap cascades to whole texels so shadow edges hold still as the "
                           "camera moves (off only to measure the shimmering)")),
+        row("lights.clusterThreshold", &O::lights, &L::clusterThreshold, 1, 1000000,
+            "point and spot lights from which a compute pass sorts them into clusters of the "
+            "view, so each pixel shades only the lights that reach it (fewer: every pixel "
+            "loops over all)"),
         toggle("overlay.enabled", &V::enabled, &O::overlay,
                "draw the HUD markers for tracked objects"),
         toggle("overlay.arrows", &V::arrows, &O::overlay,

@@ -12,6 +12,7 @@ int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
 int runBenchIbl(const std::vector<std::string>& args);     // `bench ibl`, from runBench
+int runBenchLights(const std::vector<std::string>& args);  // `bench lights`, likewise
 int runBenchShadows(const std::vector<std::string>& args); // `bench shadows`, likewise
 
 } // namespace cliphud

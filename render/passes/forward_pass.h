@@ -15,6 +15,7 @@
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
 #include "render/lighting/light_list.h"
+#include "render/passes/light_cull_pass.h"
 #include "render/scene/gpu_scene.h"
 #include "render/scene/scene.h"
 #include "render/shadows/shadow_maps.h"
@@ -53,6 +54,9 @@ struct ForwardFrame {
     const LightBuffer* lights = nullptr;
     // This frame's shadow maps; null when no light casts (every light's record is then -1).
     const ShadowMaps* shadows = nullptr;
+    // This view's light clusters (the light-cull pass ran for it); null: every pixel loops
+    // over every light.
+    const LightClusters* clusters = nullptr;
     // Image-based lighting and the background (null: none, as env.source=none).
     const EnvironmentLighting* environment = nullptr;
     EnvironmentOptions env;

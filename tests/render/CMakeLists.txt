@@ -31,6 +31,7 @@ add_executable(test_render
     instancing_test.cpp
     light_list_test.cpp
     triangle_bvh_test.cpp
+    light_culling_test.cpp
     msaa_resolve_test.cpp
     occlusion_pass_test.cpp
     orbit_camera_test.cpp
