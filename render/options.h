@@ -141,15 +141,19 @@ enum class ShadowLights {
 };
 
 // Shadow maps (render/shadows/): cascades for directional lights, an atlas for spot lights.
+// Map size, cascades and filter from `cliphud bench shadows` (assets/bench/shadows.md, against
+// ray-cast shadows of the sun's disc): 1024 px, 3 cascades, filter 1 is on the error/time front
+// at 0.45% mean error, against 0.43% for 2048 px with filter 3 at twice the time and four times
+// the memory; a wider filter buys no accuracy (the sun's own penumbra is narrower).
 struct ShadowOptions {
     ShadowLights lights = ShadowLights::Auto;
     int cascades = 3;          // view-fitted cascades per directional light, 1-4
-    int mapSize = 2048;        // texels per side of each cascade
+    int mapSize = 1024;        // texels per side of each cascade
     float distance = 80.0f;    // metres from the eye the sun's shadows reach
     float splitLambda = 0.75f; // 0: uniform splits, 1: logarithmic
     int atlasSize = 2048;      // texels per side of the spot-light atlas
     int spotTileSize = 512;    // texels per side of one spot light's tile in the atlas
-    float filter = 3.0f;       // PCF width in texels; 0 or 1: one hardware-filtered tap
+    float filter = 1.0f;       // PCF width in texels; 0 or 1: one hardware-filtered tap
     float depthBias = 1.5f;    // glPolygonOffset factor and units of the depth passes
     float normalOffset = 1.0f; // receivers moved along their normal, in shadow-map texels
     bool snap = true;          // cascades snapped to whole texels (off: to measure shimmering)

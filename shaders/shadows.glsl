@@ -66,7 +66,10 @@ float lightShadow(int record, vec3 worldPos, vec3 normal) {
         return 1.0;
     }
     ShadowRecord r = uShadowRecords[record];
-    float normalOffset = uShadowForward.w;
+    // The receiver is moved off its surface by the offset times the filter's radius: a wide
+    // filter's taps reach further along a sloped receiver, and taps on the light's side of it
+    // would otherwise read the surface itself (acne that grows with the filter).
+    float normalOffset = uShadowForward.w * max(1.0, 0.5 * uShadowEye.w);
     if (r.info.x < 0.0) {
         // Spot light: a texel grows with the depth from the light (clip w).
         float lightDepth = max((r.viewProj * vec4(worldPos, 1.0)).w, 0.0);

@@ -102,6 +102,7 @@ struct ShadowBench::State {
         ReferenceLight sun;
         sun.directional = true;
         sun.direction = sky.sunDirection;
+        sun.angularRadius = 0.00466f; // the sun's: its penumbra is real, so soft edges can be right
         const auto start = std::chrono::steady_clock::now();
         ref.exact = referenceShadows(*bvh, ssrBenchCamera(scene, f), width, height, sun);
         referenceSeconds +=

@@ -1,17 +1,18 @@
 #pragma once
 // `cliphud bench shadows`: what the sun's cascaded shadow maps cost in time and memory against
-// how far they are from exact hard shadows, on the dry road scene driven along the bench path.
+// how far they are from exact shadows, on the dry road scene driven along the bench path.
 //
-// Reference: per frame and pixel, the camera ray's nearest surface and a ray from it to the sun
-// against every triangle of the scene (render/raycast/shadow_reference.h, on the CPU), so the
-// reference shares no code with the shadow maps it judges.
+// Reference: per frame and pixel, the camera ray's nearest surface and 64 stratified rays from it
+// to the sun's disc (0.267 degrees in radius, so its penumbra is in the reference) against every
+// triangle of the scene (render/raycast/shadow_reference.h, on the CPU), so the reference shares
+// no code with the shadow maps it judges.
 // The shadow maps' answer is what the user sees: the frame's HDR colour with shadows over the
 // same frame without them, with the environment and SSR off so the sun is the only light; that
 // ratio is the shadow factor at every pixel the sun reaches at all.
 //
 // Per configuration (ShadowBenchRow), over the pixels where both answers exist:
-//  * meanError: mean |factor - reference| (0 exact; PCF's soft edge counts against it, the
-//    reference being a hard shadow of a point-like sun);
+//  * meanError: mean |factor - reference| (0 exact; an edge softer or harder than the sun's
+//    own penumbra counts against it);
 //  * wrongShare: the share of pixels where they disagree by more than a half (acne, holes,
 //    light leaks, peter-panning, blocky edges);
 //  * medianMs: the shadow passes' time, median over the timed frames, on the pass timer's clock

@@ -31,17 +31,18 @@ std::string shadowCsv(const std::vector<ShadowBenchRow>& rows) {
 
 std::string shadowMarkdown(const std::vector<ShadowBenchRow>& rows, const ShadowBenchInfo& info) {
     std::ostringstream out;
-    out << "The sun's cascaded shadow maps against exact ray-cast hard shadows, on the dry road "
+    out << "The sun's cascaded shadow maps against exact ray-cast shadows, on the dry road "
            "driven along the bench path, "
         << info.width << "x" << info.height << ", " << info.frames << " frames, on " << info.device
         << ", clock " << info.clock << ".\n\n"
         << "Error over the " << formatNumber("%.0f", info.comparedPixels)
         << " pixels a frame (mean) where the sun reaches a surface facing it: the shadow factor "
            "the frame shows (its colour with shadows over the same frame without, the sun the "
-           "only light) against the reference's 0 or 1, from rays cast to the sun against every "
-           "triangle on the CPU ("
+           "only light) against the reference's, the share of 64 stratified rays to the sun's disc "
+           "(0.267 degrees in radius) that pass every triangle, cast on the CPU ("
         << formatNumber("%.1f", info.referenceSeconds)
-        << " s for all frames). Mean error counts soft edges too; wrong pixels are those off by "
+        << " s for all frames). Mean error counts an edge softer or harder than the sun's "
+           "penumbra; wrong pixels are those off by "
            "more than a half (acne, light leaks, blocky or missing shadows). Time: the shadow "
            "passes, and the forward pass that looks the maps up and filters them, medians over "
            "the frames after warm-up; the Pareto front is over their sum. Memory: the shadow "

@@ -1,6 +1,7 @@
 #include "render/raycast/shadow_reference.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 namespace cliphud {
@@ -54,9 +55,39 @@ ReferenceShadows referenceShadows(const TriangleBvh& bvh, const Camera& camera, 
             }
             // Off the surface by a hair that grows with distance (float precision of p).
             const float eps = 1e-4f * (1.0f + hit.t);
-            const bool shadowed = bvh.occluded(p + n * eps, toLight, 0.0f, tMax - eps);
-            out.visibility[std::size_t(y) * std::size_t(width) + std::size_t(x)] =
-                shadowed ? 0.0f : 1.0f;
+            float lit = 0.0f;
+            if (!light.directional || light.angularRadius <= 0.0f) {
+                lit = bvh.occluded(p + n * eps, toLight, 0.0f, tMax - eps) ? 0.0f : 1.0f;
+            } else {
+                // 8 x 8 strata over the disc (concentric mapping), each ray toward its centre.
+                const glm::vec3 t = glm::normalize(glm::cross(
+                    std::fabs(toLight.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0),
+                    toLight));
+                const glm::vec3 bt = glm::cross(toLight, t);
+                const float spread = std::tan(light.angularRadius);
+                int through = 0;
+                for (int i = 0; i < 8; ++i) {
+                    for (int j = 0; j < 8; ++j) {
+                        const float u = (float(i) + 0.5f) / 4.0f - 1.0f;
+                        const float v = (float(j) + 0.5f) / 4.0f - 1.0f;
+                        float r, phi;
+                        if (std::fabs(u) > std::fabs(v)) {
+                            r = u;
+                            phi = 0.78539816f * v / u;
+                        } else {
+                            r = v;
+                            phi = 1.57079633f - 0.78539816f * u / v;
+                        }
+                        const glm::vec3 d = glm::normalize(
+                            toLight + spread * r * (std::cos(phi) * t + std::sin(phi) * bt));
+                        if (glm::dot(n, d) > 0.0f && !bvh.occluded(p + n * eps, d, 0.0f, tMax)) {
+                            ++through;
+                        }
+                    }
+                }
+                lit = float(through) / 64.0f;
+            }
+            out.visibility[std::size_t(y) * std::size_t(width) + std::size_t(x)] = lit;
         }
     };
     const int workers = std::max(1, int(std::min(8u, std::thread::hardware_concurrency())));

@@ -1,17 +1,11 @@
 // The night road (assets/scenes/night_road.gltf as embedded) from its driver camera, with its
 // bloom, compared with a checked-in reference image, tests/golden/night_road_320x180.png.
 //
-// The reference shows only the first 16 of the file's 35 lights (the moon, the six headlights,
-// the nine nearest lamps): the forward shader's limit when it was rendered. When light culling
-// lifts that limit, the picture rightly changes: render it again with CLIPHUD_UPDATE_GOLDEN=1,
-// look at it, and commit it.
+// All 35 lights (clustered), the moon's cascades and the casting lamps' and headlights' atlas.
 //
-// Tolerances as the day road's golden (golden_render_test.cpp says why): mean channel difference
-// at most 0.5, at most 0.5% of pixels off by more than 8, no channel off by more than 96. The
-// night picture is mostly dark, where an off-by-one is a larger share of the value but not of
-// the 8-bit range these count in; a missing lamp pool, halo or tail light breaks the first two.
-//
-// On failure, the actual picture and a diff are written next to the test binary.
+// Tolerances as every golden's (tests/support/image_compare.h). The night picture is mostly dark,
+// where an off-by-one is a larger share of the value but not of the 8-bit range these count in;
+// a missing lamp pool, halo or tail light breaks them.
 
 #include "app/io/png_file.h"
 #include "render/gl/readback.h"
@@ -43,25 +37,7 @@ const std::filesystem::path& golden() {
 }
 
 TEST_F(NightGolden, NightRoadMatchesReference) {
-    Image actual = renderNight(Settings());
-    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
-        writePng(golden(), actual);
-        GTEST_SKIP() << "rewrote " << golden();
-    }
-    Image expected = readPng(golden());
-    ImageDifference d = compareImages(expected, actual);
-    bool ok = d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
-    if (!ok) {
-        std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
-        std::filesystem::create_directories(out);
-        writePng(out / "night_road_actual.png", actual);
-        if (d.sameSize) {
-            writePng(out / "night_road_diff.png", diffImage(expected, actual));
-        }
-        ADD_FAILURE() << "render differs from " << golden() << ": mean " << d.meanChannel
-                      << ", max " << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100
-                      << "%; actual and diff written to " << out;
-    }
+    expectMatchesGolden(golden(), renderNight(Settings()), "night_road");
 }
 
 TEST_F(NightGolden, ReferenceComparisonSeesTheBloom) {
@@ -72,6 +48,7 @@ TEST_F(NightGolden, ReferenceComparisonSeesTheBloom) {
     Settings noBloom;
     noBloom.set("bloom.enabled", "off");
     ImageDifference d = compareImages(readPng(golden()), renderNight(noBloom));
+    EXPECT_FALSE(withinGoldenTolerance(d));
     EXPECT_GT(d.meanChannel, 0.5);
 }
 

@@ -211,7 +211,9 @@ TEST_F(ShadowRender, SwitchingShadowsOffFreesTheMaps) {
     Settings settings;
     render(*session, settings, overview(), 64);
     EXPECT_EQ(session->stats().shadowTextures, 1);
-    EXPECT_GE(session->stats().shadowBytes, 3u * 2048u * 2048u * 4u);
+    const ShadowOptions& o = settings.options().shadows; // the default cascades, 32-bit depth
+    EXPECT_GE(session->stats().shadowBytes,
+              std::size_t(o.cascades) * std::size_t(o.mapSize) * std::size_t(o.mapSize) * 4u);
     settings.set("shadows.lights", "none");
     render(*session, settings, overview(), 64);
     EXPECT_EQ(session->stats().shadowTextures, 0);
@@ -348,24 +350,7 @@ TEST_F(ShadowRender, GoldenBoxAndPoleUnderSunAndSpot) {
     EXPECT_TRUE(session->plan().runs("shadow-cascades"));
     EXPECT_TRUE(session->plan().runs("shadow-spots"));
     RenderTarget t = context.target();
-    Image actual = gl::readPixels(t.framebuffer, t.width, t.height);
-    if (std::getenv("CLIPHUD_UPDATE_GOLDEN") != nullptr) {
-        writePng(golden, actual);
-        GTEST_SKIP() << "rewrote " << golden;
-    }
-    Image expected = readPng(golden);
-    ImageDifference d = compareImages(expected, actual);
-    bool ok = d.sameSize && d.meanChannel <= 0.5 && d.fractionOver <= 0.005 && d.maxChannel <= 96;
-    if (!ok) {
-        std::filesystem::path out = std::filesystem::path(CLIPHUD_TEST_OUTPUT_DIR);
-        std::filesystem::create_directories(out);
-        writePng(out / "shadows_actual.png", actual);
-        if (d.sameSize) {
-            writePng(out / "shadows_diff.png", diffImage(expected, actual));
-        }
-        ADD_FAILURE() << "render differs from " << golden << ": mean " << d.meanChannel << ", max "
-                      << d.maxChannel << ", pixels over 8: " << d.fractionOver * 100 << "%";
-    }
+    expectMatchesGolden(golden, gl::readPixels(t.framebuffer, t.width, t.height), "shadows");
 }
 
 } // namespace
