@@ -1,5 +1,6 @@
 #include "app/bench/ibl_bench.h"
 
+#include "app/bench/median.h"
 #include "app/platform/egl_context.h"
 #include "render/environment/environment_prefilter.h"
 #include "render/gl/program.h"
@@ -16,15 +17,6 @@ namespace cliphud {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double luminance(const float* rgba) {
     return 0.2126 * rgba[0] + 0.7152 * rgba[1] + 0.0722 * rgba[2];

@@ -1,5 +1,6 @@
 #include "app/bench/light_bench.h"
 
+#include "app/bench/median.h"
 #include "app/bench/image_metrics.h"
 #include "app/frame/frame_session.h"
 #include "app/io/png_file.h"
@@ -15,15 +16,6 @@
 
 namespace cliphud {
 namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 Settings benchSettings(bool clustered) {
     Settings s;

@@ -1,5 +1,6 @@
 #include "app/bench/shadow_bench.h"
 
+#include "app/bench/median.h"
 #include "app/bench/ssr_bench.h"
 #include "app/frame/frame_session.h"
 #include "app/platform/egl_context.h"
@@ -17,14 +18,6 @@ namespace cliphud {
 namespace {
 
 using Readback = std::map<std::string, std::vector<float>>;
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
 
 bool isShadowPass(const std::string& name) {
     return name.rfind("shadow", 0) == 0;

@@ -1,5 +1,6 @@
 #include "app/bench/ssr_bench.h"
 
+#include "app/bench/median.h"
 #include "app/frame/frame_session.h"
 #include "app/io/png_file.h"
 #include "app/platform/egl_context.h"
@@ -25,14 +26,6 @@ std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) {
-        return 0.0;
-    }
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
 using Readback = std::map<std::string, std::vector<float>>;

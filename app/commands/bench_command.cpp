@@ -179,15 +179,9 @@ int runBench(const std::vector<std::string>& args) {
             progress.step(label);
         }
     }
-    std::vector<double> cost, quality;
-    for (const SsrBenchRow& r : rows) {
-        cost.push_back(r.medianMs);
-        quality.push_back(r.psnrOnScreen);
-    }
-    const std::vector<bool> front = paretoFront(cost, quality);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        rows[i].pareto = front[i];
-    }
+    markParetoFront(
+        rows, [](const SsrBenchRow& r) { return r.medianMs; },
+        [](const SsrBenchRow& r) { return r.psnrOnScreen; });
     BenchInfo info;
     info.device = bench.device();
     info.clock = bench.clock();

@@ -59,15 +59,10 @@ int runBenchShadows(const std::vector<std::string>& args) {
             progress.step(label);
         }
     }
-    std::vector<double> cost, quality;
-    for (const ShadowBenchRow& r : rows) {
-        cost.push_back(r.medianMs + r.forwardMs);
-        quality.push_back(-r.meanError);
-    }
-    const std::vector<bool> front = paretoFront(cost, quality);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        rows[i].pareto = front[i];
-    }
+    // The lookups and the filter are paid in the forward pass: both times are the cost.
+    markParetoFront(
+        rows, [](const ShadowBenchRow& r) { return r.medianMs + r.forwardMs; },
+        [](const ShadowBenchRow& r) { return -r.meanError; });
     ShadowBenchInfo info;
     info.device = bench.device();
     info.clock = bench.clock();
