@@ -2,12 +2,13 @@
 // default camera (image-based lighting from the built-in sky, clear-coat paint, glass windows),
 // compared with a checked-in reference image.
 //
-// Tolerances (tests/support/image_compare.h): the reference was rendered by this renderer on Mesa llvmpipe. The same driver gives
-// the same bytes, but another Mesa/LLVM build may round the 8-bit UNORM conversion differently
-// (off by one) and rasterise a few edge pixels on the other side of a triangle (large single-pixel
-// differences along silhouettes). So: mean channel difference at most 0.5, at most 0.5% of pixels
-// differing by more than 8, and no channel further off than 96 (an edge pixel between asphalt and
-// lane paint); a wrong colour, a missing object or a shifted camera breaks all three at once.
+// Tolerances (tests/support/image_compare.h): the reference was rendered by this renderer on Mesa
+// llvmpipe. The same driver gives the same bytes, but another Mesa/LLVM build may round the 8-bit
+// UNORM conversion differently (off by one) and rasterise a few edge pixels on the other side of a
+// triangle (large single-pixel differences along silhouettes). So: mean channel difference at most
+// 0.5, at most 0.5% of pixels differing by more than 8, and no channel further off than 96 (an edge
+// pixel between asphalt and lane paint); a wrong colour, a missing object or a shifted camera
+// breaks all three at once.
 //
 // On failure, the actual picture and a diff (differences in red) are written next to the test
 // binary. CLIPHUD_UPDATE_GOLDEN=1 rewrites the reference instead, after a person has looked at it.
