@@ -1,6 +1,6 @@
 // The default road scene (the wet road file, assets/scenes/wet_road.gltf as embedded) from its
-// default camera (image-based lighting from the built-in sky, the sun's cascaded shadows, clear-coat
-// paint, glass windows), compared with a checked-in reference image.
+// default camera (image-based lighting from the built-in sky, the sun's cascaded shadows,
+// clear-coat paint, glass windows), compared with a checked-in reference image.
 //
 // Tolerances (tests/support/image_compare.h): the reference was rendered by this renderer on Mesa
 // llvmpipe. The same driver gives the same bytes, but another Mesa/LLVM build may round the 8-bit
