@@ -1,5 +1,6 @@
 #include "app/bench/shadow_bench.h"
 
+#include "app/bench/gpu_warm_up.h"
 #include "app/bench/median.h"
 #include "app/bench/ssr_bench.h"
 #include "app/frame/frame_session.h"
@@ -168,10 +169,7 @@ ShadowBenchRow ShadowBench::run(const ShadowBenchConfig& config) {
     const bool backToBack = chooseTimerClock() == TimerClock::GpuTimerQuery;
     if (backToBack) {
         FrameSession burst = st.session();
-        const auto warmUntil = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-        for (int f = 0; std::chrono::steady_clock::now() < warmUntil || f < st.warmup(); ++f) {
-            st.draw(burst, timed, f % st.frames, nullptr);
-        }
+        warmUpGpu(st.frames, st.warmup(), [&](int f) { st.draw(burst, timed, f, nullptr); });
         for (int f = 0; f < st.frames; ++f) {
             st.draw(burst, timed, f, nullptr);
             record(burst);

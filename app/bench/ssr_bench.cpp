@@ -1,5 +1,6 @@
 #include "app/bench/ssr_bench.h"
 
+#include "app/bench/gpu_warm_up.h"
 #include "app/bench/median.h"
 #include "app/frame/frame_session.h"
 #include "app/io/png_file.h"
@@ -369,19 +370,13 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
         }
         times.push_back(ms);
     };
-    // On a GPU the timed frames are drawn back to back first, after half a second of drawing
-    // to warm the card up, with nothing read back and no metric computed between them: the
-    // card then runs at the clock a continuously drawing viewer keeps it at. Its clock follows
-    // its load within a tenth of a second: between the accuracy frames below it idles while
-    // the CPU computes the metrics, and an H200 was seen falling from 1980 to 345 MHz there.
-    // llvmpipe's clock is the CPU's: its frames are timed as they come.
+    // On a GPU the timed frames are drawn back to back first, after a warm-up (gpu_warm_up.h),
+    // with nothing read back and no metric computed between them. llvmpipe's clock is the
+    // CPU's: its frames are timed as they come.
     const bool timeBackToBack = chooseTimerClock() == TimerClock::GpuTimerQuery;
     if (timeBackToBack) {
         FrameSession burst = st.session();
-        const auto warmUntil = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
-        for (int f = 0; std::chrono::steady_clock::now() < warmUntil || f < st.warmup(); ++f) {
-            st.draw(burst, timed, f % st.frames, nullptr);
-        }
+        warmUpGpu(st.frames, st.warmup(), [&](int f) { st.draw(burst, timed, f, nullptr); });
         for (int f = 0; f < st.frames; ++f) {
             st.draw(burst, timed, f, nullptr);
             recordTimes(burst, f);
