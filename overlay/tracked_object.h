@@ -6,10 +6,12 @@
 // and, for node-following objects, moved every frame by the app from the node's world matrix.
 // `id` is unique among the tracked objects of a run; sources that update or remove an object
 // (the live feed) address it by id. Positions are world space in metres; a zero halfExtent
-// means a point marker, otherwise the marker frames the projected axis-aligned box
-// position +/- halfExtent. Ordering when markers compete for space: higher priority first, then
-// the nearer object, then id (so the order is deterministic).
+// means a point marker, otherwise the marker frames the projected box: position +/- halfExtent
+// along the object's own axes, turned by `orientation` (identity: axis-aligned). Ordering when
+// markers compete for space: higher priority first, then the nearer object, then id (so the order
+// is deterministic).
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -26,6 +28,9 @@ struct TrackedObject {
     glm::vec3 position{0.0f};
     glm::vec3 halfExtent{0.0f};
     int node = -1; // scene node it follows (index into Scene::nodes), -1 when free
+    glm::quat orientation{1.0f, 0.0f, 0.0f, 0.0f}; // object to world; w first (GLM order)
+    glm::vec3 velocity{0.0f};                      // metres per second, world
+    bool stale = false; // a feed object not updated for tracking.staleAfter seconds
 };
 
 } // namespace cliphud

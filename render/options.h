@@ -5,6 +5,7 @@
 // keys. The defaults here are the settings' defaults, and the reasons for them sit beside them.
 
 #include "overlay/overlay_options.h"
+#include "overlay/tracking_options.h"
 #include "shaders/ssr_interface.h"
 
 namespace cliphud {
@@ -180,6 +181,7 @@ struct Options {
     BloomOptions bloom;
     ShadowOptions shadows;
     OverlayOptions overlay;
+    TrackingOptions tracking;
     StatsOptions stats;
     SceneOptions scene;
 };

@@ -306,6 +306,15 @@ std::vector<SettingSpec> makeTable() {
         row("overlay.textScale", &O::overlay, &V::textScale, 0.5, 4.0,
             "label text size, times the font's"),
         row("overlay.opacity", &O::overlay, &V::opacity, 0.0, 1.0, "opacity of the whole HUD"),
+        row("tracking.delay", &O::tracking, &TrackingOptions::delay, 0.0, 10.0,
+            "seconds: timed feed objects are shown as they were this long ago, interpolated "
+            "between the updates around that time"),
+        row("tracking.maxExtrapolation", &O::tracking, &TrackingOptions::maxExtrapolation, 0.0,
+            10.0, "seconds past an object's last update that its motion is continued"),
+        row("tracking.staleAfter", &O::tracking, &TrackingOptions::staleAfter, 0.0, 3600.0,
+            "seconds without an update before a timed feed object is dimmed as stale"),
+        row("tracking.removeAfter", &O::tracking, &TrackingOptions::removeAfter, 0.0, 3600.0,
+            "seconds without an update before a timed feed object is removed"),
         toggle("stats.timing", &StatsOptions::timing, &O::stats,
                "time every pass (GPU timer queries, or glFinish + CPU clock on llvmpipe); costs a "
                "stall"),

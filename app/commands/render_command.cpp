@@ -73,7 +73,13 @@ int runRender(const std::vector<std::string>& args) {
              {"stats", "FILE.json", "write per-frame passes, times and target memory"},
              {"tracks", "FILE.json",
               "tracked objects to add to the scene's (README: Tracked objects)"},
-             {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"},
+             {"feed", "SOURCE",
+              "tracked-object updates: stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
+              "file:PATH (JSON lines or .osi trace, replayed) or ws://HOST:PORT[/TOPIC] "
+              "(Foxglove)"},
+             {"record-feed", "FILE",
+              "write every feed message with its arrival time (JSON "
+              "lines that --feed file:FILE replays)"},
              {"markers", "FILE.jsonl",
               "write every tracked object's HUD state per frame (README: HUD overlay)"}})),
         1);
@@ -124,7 +130,8 @@ int runRender(const std::vector<std::string>& args) {
     Scene scene = loadScene(scenePath, sceneLoadOptions(cl));
     applyVariantOption(cl, scene, settings);
     checkSceneChoices(scene, settings.options());
-    auto tracking = std::make_unique<TrackingSources>(scene, cl); // --tracks, --feed
+    auto tracking =
+        std::make_unique<TrackingSources>(scene, cl, FeedClock::Scene); // --tracks, --feed
     const float aspect = float(size.width) / float(size.height);
     Camera camera = defaultCamera(scene, aspect, settings.options().view);
     int cameraIndex = defaultCameraIndex(scene);
@@ -194,7 +201,7 @@ int runRender(const std::vector<std::string>& args) {
     for (int i = 0; i < frames; ++i) {
         const RenderTarget target = context.target();
         const double seconds = double(i) / double(fps);
-        session.advance(seconds, settings.options().scene.animation);
+        session.advance(seconds, settings.options().scene.animation, settings.options().tracking);
         FrameView view{camera, target, &settings.options()};
         if (cameraIndex >= 0) {
             view.camera = cameraFromScene(session.scene(), cameraIndex); // follows its node

@@ -104,7 +104,13 @@ int runView(const std::vector<std::string>& args) {
              {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
              {"tracks", "FILE.json",
               "tracked objects to add to the scene's (README: Tracked objects)"},
-             {"feed", "stdin|udp:PORT", "live feed of tracked-object updates as JSON lines"},
+             {"feed", "SOURCE",
+              "tracked-object updates: stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
+              "file:PATH (JSON lines or .osi trace, replayed) or ws://HOST:PORT[/TOPIC] "
+              "(Foxglove)"},
+             {"record-feed", "FILE",
+              "write every feed message with its arrival time (JSON "
+              "lines that --feed file:FILE replays)"},
              {"path", "PATH", "play a camera path: FILE.json, 'default', 'scene' or 'scene:N'"},
              {"step", "SECONDS",
               "advance the clocks by a fixed step per frame (tests, recordings)"},
@@ -272,7 +278,8 @@ int runView(const std::vector<std::string>& args) {
         }
 
         sceneClock += paused ? 0.0 : step;
-        session.advance(sceneClock, settings.options().scene.animation);
+        session.advance(sceneClock, settings.options().scene.animation,
+                        settings.options().tracking);
         Camera camera = orbit.camera();
         camera.fovY = glm::radians(panel.fovDegrees);
         if (panel.sceneCamera >= 0) {

@@ -10,7 +10,7 @@ FrameSession::FrameSession(Scene scene, HudHook::Mode hud,
       mRenderer(std::make_unique<Renderer>()), mTracking(std::move(tracking)), mHud(hud),
       mLoadedPose(mScene.nodes) {}
 
-void FrameSession::advance(double seconds, int animation) {
+void FrameSession::advance(double seconds, int animation, const TrackingOptions& tracking) {
     mSeconds = seconds;
     if (animation != mAnimation && mLoadedPose.size() == mScene.nodes.size()) {
         for (std::size_t n = 0; n < mScene.nodes.size(); ++n) {
@@ -23,7 +23,7 @@ void FrameSession::advance(double seconds, int animation) {
     mAnimation = animation;
     animateScene(mScene, float(seconds), true, animation);
     if (mTracking) {
-        mTracking->update(mScene);
+        mTracking->update(mScene, seconds, tracking);
     }
 }
 

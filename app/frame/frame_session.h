@@ -44,7 +44,10 @@ public:
     // `animation`: options.scene.animation), then the tracked objects. A change of animation
     // puts the nodes back in their loaded pose (TRS and morph weights) first, so the one left
     // off leaves no trace.
-    void advance(double seconds, int animation = -1);
+    // Timed feed objects are sampled at the feed clock's now minus tracking.delay (the feed
+    // clock is the scene clock for a replay in `cliphud render`, else the steady clock).
+    void advance(double seconds, int animation = -1,
+                 const TrackingOptions& tracking = kTrackingDefaults);
     // Renders the frame into view.target; the HUD is drawn into it when the options call for it.
     // The primitives take the materials of options.scene.variant (KHR_materials_variants).
     void draw(const FrameView& view);

@@ -1,6 +1,7 @@
 #include "app/tracking/feed_line.h"
 
 #include "app/io/file_bytes.h"
+#include "app/tracking/foxglove/scene_update.h"
 #include "app/tracking/track_json.h"
 
 #include <nlohmann/json.hpp>
@@ -32,7 +33,13 @@ FeedLine parseFeedLine(std::string_view line) {
         out.error = "expected a JSON object with an id";
         return out;
     }
-    out.error = readTrackUpdate(doc, true, out.update);
+    if (!doc.contains("id") && (doc.contains("entities") || doc.contains("deletions"))) {
+        out.error = readSceneUpdate(doc, out.updates);
+        out.kind = out.error.empty() ? FeedLine::Kind::Update : FeedLine::Kind::Error;
+        return out;
+    }
+    out.updates.resize(1);
+    out.error = readTrackUpdate(doc, true, out.updates[0]);
     out.kind = out.error.empty() ? FeedLine::Kind::Update : FeedLine::Kind::Error;
     return out;
 }

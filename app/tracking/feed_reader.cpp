@@ -2,6 +2,7 @@
 
 #include "app/exit_codes.h"
 #include "app/tracking/feed_line.h"
+#include "app/tracking/foxglove/foxglove_client.h"
 #include "render/log.h"
 
 #include <arpa/inet.h>
@@ -24,42 +25,27 @@ namespace {
 constexpr int kPollMs = 250; // also how soon the end of a flood of bad lines is reported
 constexpr std::size_t kChunkBytes = 65536;
 
-double secondsNow() {
+} // namespace
+
+double FeedReader::now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
 }
 
-} // namespace
-
-std::string FeedSpec::name() const {
-    if (source == Source::Udp) {
-        return "udp:" + std::to_string(port);
+FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue, FeedRecorder* recorder)
+    : mQueue(queue), mRecorder(recorder), mSpec(spec), mName(spec.name()) {
+    if (spec.source == FeedSpec::Source::File) {
+        throw std::logic_error("FeedReader: file feeds are replayed by FeedReplay");
     }
-    return fd == 0 ? "stdin" : "fd " + std::to_string(fd);
-}
-
-FeedSpec parseFeedSpec(const std::string& text) {
-    FeedSpec spec;
-    if (text == "stdin" || text == "-") {
-        return spec;
+    if (spec.source == FeedSpec::Source::WebSocket) {
+        mFoxglove = std::make_unique<FoxgloveClient>(spec, [this](std::string_view json) {
+            if (mRecorder) {
+                mRecorder->record(now(), FeedSpec::Format::Json, json);
+            }
+            handleLine(json);
+        });
+        return;
     }
-    const std::string prefix = "udp:";
-    if (text.rfind(prefix, 0) == 0) {
-        std::string digits = text.substr(prefix.size());
-        bool ok = !digits.empty() && digits.size() <= 5 &&
-                  digits.find_first_not_of("0123456789") == std::string::npos;
-        int port = ok ? std::stoi(digits) : 0;
-        if (ok && port >= 1 && port <= 65535) {
-            spec.source = FeedSpec::Source::Udp;
-            spec.port = port;
-            return spec;
-        }
-    }
-    throw UsageError("--feed: expected stdin or udp:PORT (PORT 1-65535), got '" + text + "'");
-}
-
-FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue)
-    : mQueue(queue), mName(spec.name()) {
     int wake[2];
     if (pipe2(wake, O_CLOEXEC | O_NONBLOCK) != 0) {
         throw std::runtime_error("feed " + mName + ": pipe: " + std::strerror(errno));
@@ -74,7 +60,8 @@ FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue)
         sockaddr_in addr{};
         addr.sin_family = AF_INET;
         addr.sin_port = htons(std::uint16_t(spec.port));
-        addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK); // local processes only, by design
+        // 127.0.0.1 (local processes only) unless the spec names another address.
+        inet_pton(AF_INET, spec.address.c_str(), &addr.sin_addr);
         socklen_t len = sizeof addr;
         if (mSourceFd < 0 || bind(mSourceFd, reinterpret_cast<sockaddr*>(&addr), len) != 0 ||
             getsockname(mSourceFd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
@@ -84,16 +71,21 @@ FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue)
             }
             close(mWakeRead);
             close(mWakeWrite);
-            throw std::runtime_error("feed " + mName + ": cannot listen on 127.0.0.1:" +
+            throw std::runtime_error("feed " + mName + ": cannot listen on " + spec.address + ":" +
                                      std::to_string(spec.port) + ": " + why);
         }
         mPort = ntohs(addr.sin_port);
-        mName = "udp:" + std::to_string(mPort);
+        mSpec.port = mPort;
+        mName = mSpec.name();
     }
     mThread = std::thread([this] { run(); });
 }
 
 FeedReader::~FeedReader() {
+    if (mFoxglove) {
+        mFoxglove.reset();
+        return;
+    }
     mStop.store(true);
     char byte = 1;
     // The pipe is non-blocking and only needs one byte in it; a full pipe is as good.
@@ -106,17 +98,52 @@ FeedReader::~FeedReader() {
     close(mWakeWrite);
 }
 
+void FeedReader::warn(const std::string& origin, const std::string& error) {
+    mMalformed.fetch_add(1);
+    if (mLimit.admit(now())) {
+        logWarning(origin + ": " + error + " (skipped)");
+    }
+}
+
 void FeedReader::handleLine(std::string_view line) {
+    const double arrival = now();
     std::size_t number = mLines.fetch_add(1) + 1;
+    if (mRecorder && !mFoxglove) {
+        mRecorder->record(arrival, FeedSpec::Format::Json, line);
+    }
     FeedLine parsed = parseFeedLine(line);
     std::string origin = "feed " + mName + " line " + std::to_string(number);
     if (parsed.kind == FeedLine::Kind::Update) {
-        mQueue.push({std::move(parsed.update), std::move(origin)});
-    } else if (parsed.kind == FeedLine::Kind::Error) {
-        mMalformed.fetch_add(1);
-        if (mLimit.admit(secondsNow())) {
-            logWarning(origin + ": " + parsed.error + " (skipped)");
+        for (TrackUpdate& u : parsed.updates) {
+            mQueue.push({std::move(u), origin, arrival});
         }
+    } else if (parsed.kind == FeedLine::Kind::Error) {
+        warn(origin, parsed.error);
+    }
+}
+
+void FeedReader::handleOsi(std::string_view datagram) {
+    const double arrival = now();
+    std::string message, error;
+    if (!mOsiDatagrams.add(datagram, message, error)) {
+        if (!error.empty()) {
+            warn("feed " + mName + " datagram", error);
+        }
+        return;
+    }
+    std::size_t number = mLines.fetch_add(1) + 1;
+    if (mRecorder) {
+        mRecorder->record(arrival, FeedSpec::Format::Osi, message);
+    }
+    std::vector<TrackUpdate> updates;
+    error = decodeOsiMessage(message, mSpec.osi, updates);
+    std::string origin = "feed " + mName + " message " + std::to_string(number);
+    if (!error.empty()) {
+        warn(origin, error);
+        return;
+    }
+    for (TrackUpdate& u : updates) {
+        mQueue.push({std::move(u), origin, arrival});
     }
 }
 
@@ -128,7 +155,7 @@ void FeedReader::run() {
     while (!mStop.load()) {
         pollfd fds[2] = {{mSourceFd, POLLIN, 0}, {mWakeRead, POLLIN, 0}};
         int ready = poll(fds, 2, kPollMs);
-        if (std::size_t n = mLimit.takeSuppressed(secondsNow())) {
+        if (std::size_t n = mLimit.takeSuppressed(now())) {
             logWarning("feed " + mName + ": " + std::to_string(n) +
                        " more malformed lines skipped without a message");
         }
@@ -160,6 +187,10 @@ void FeedReader::run() {
             break;
         }
         std::string_view chunk(buffer.data(), std::size_t(got));
+        if (!stream && mSpec.format == FeedSpec::Format::Osi) {
+            handleOsi(std::string_view(buffer.data(), std::size_t(got)));
+            continue;
+        }
         if (!stream) {
             // Each datagram is whole: its lines end at '\n' or at its end.
             while (!chunk.empty()) {

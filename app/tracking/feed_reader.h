@@ -1,7 +1,9 @@
 #pragma once
 // The live feed's reader: a background thread that reads JSON lines from standard input (or
-// any file descriptor) or from UDP datagrams on 127.0.0.1:PORT, parses them (feed_line.h) and
-// pushes the updates into an UpdateQueue for the frame loop.
+// any file descriptor), JSON lines or OSI messages from UDP datagrams on 127.0.0.1:PORT, or
+// Foxglove SceneUpdates from a WebSocket server (feed_spec.h), parses them (feed_line.h,
+// osi/osi_message.h) and pushes the updates, stamped with their arrival on the steady clock,
+// into an UpdateQueue for the frame loop. File replays are not read here (feed_replay.h).
 //
 // Malformed lines are logged as warnings, one line each naming the source and line
 // ("feed udp:9000 line 12: position: expected an array of 3 finite numbers"), at most 5 per
@@ -10,31 +12,24 @@
 // The destructor stops the thread promptly even while it waits for input (poll on the source
 // and a self-pipe), and closes what it opened (never the stream it was given).
 
+#include "app/tracking/feed_recorder.h"
+#include "app/tracking/feed_spec.h"
 #include "app/tracking/rate_limit.h"
 #include "app/tracking/update_queue.h"
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <thread>
 
 namespace cliphud {
 
-struct FeedSpec {
-    enum class Source { Stream, Udp };
-    Source source = Source::Stream;
-    int fd = 0;   // Stream: the descriptor to read (0: standard input)
-    int port = 0; // Udp: 1..65535, or 0 for any free port (tests; see FeedReader::port())
-    std::string name() const; // "stdin", "fd 5" or "udp:9000"
-};
-
-// "stdin" or "udp:PORT" (1..65535), from --feed. Throws UsageError naming --feed.
-FeedSpec parseFeedSpec(const std::string& text);
-
 class FeedReader {
 public:
     // Opens the source and starts the thread. Throws std::runtime_error when the UDP port
     // cannot be bound ("feed udp:9000: cannot listen on 127.0.0.1:9000: Address in use").
-    FeedReader(const FeedSpec& spec, UpdateQueue& queue);
+    // `recorder` (may be null) gets every message received, on the reader's thread.
+    FeedReader(const FeedSpec& spec, UpdateQueue& queue, FeedRecorder* recorder = nullptr);
     ~FeedReader();
     FeedReader(const FeedReader&) = delete;
     FeedReader& operator=(const FeedReader&) = delete;
@@ -48,11 +43,19 @@ public:
     std::size_t lines() const { return mLines.load(); }
     std::size_t malformed() const { return mMalformed.load(); }
 
+    // Seconds on the steady clock, the clock of FeedItem::arrival.
+    static double now();
+
 private:
     void run();
     void handleLine(std::string_view line);
+    void handleOsi(std::string_view datagram);
+    void warn(const std::string& origin, const std::string& error);
 
     UpdateQueue& mQueue;
+    FeedRecorder* mRecorder;
+    FeedSpec mSpec;
+    OsiDatagrams mOsiDatagrams;
     std::string mName;
     int mSourceFd = -1;
     bool mOwnsSource = false;
@@ -65,6 +68,7 @@ private:
     std::atomic<std::size_t> mMalformed{0};
     RateLimit mLimit{5, 1.0}; // used by the reader thread only
     std::thread mThread;
+    std::unique_ptr<class FoxgloveClient> mFoxglove; // WebSocket feeds, instead of mThread
 };
 
 } // namespace cliphud

@@ -2,6 +2,8 @@
 
 #include "render/printable.h"
 
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -58,17 +60,20 @@ std::string readTrackUpdate(const json& object, bool allowRemove, TrackUpdate& o
     if (!object.is_object()) {
         return "expected a JSON object";
     }
-    static const char* const kFields[] = {"id",       "label",      "kind", "priority", "colour",
-                                          "position", "halfExtent", "node", "remove"};
+    static const char* const kFields[] = {
+        "id",   "label",       "kind",    "priority", "colour", "position", "halfExtent", "size",
+        "node", "orientation", "heading", "pitch",    "roll",   "velocity", "t",          "remove"};
     for (const auto& item : object.items()) {
         bool known = false;
         for (const char* f : kFields) {
-            known = known || (item.key() == f && (allowRemove || item.key() != "remove"));
+            bool feedOnly = item.key() == "remove" || item.key() == "t";
+            known = known || (item.key() == f && (allowRemove || !feedOnly));
         }
         if (!known) {
             return printable(item.key()) +
-                   ": unknown field (known: id, label, kind, priority, colour, " +
-                   "position, halfExtent, node" + (allowRemove ? ", remove)" : ")");
+                   ": unknown field (known: id, label, kind, priority, colour, position, " +
+                   "halfExtent, size, node, orientation, heading, pitch, roll, velocity" +
+                   (allowRemove ? ", t, remove)" : ")");
         }
     }
     auto it = object.find("id");
@@ -147,7 +152,62 @@ std::string readTrackUpdate(const json& object, bool allowRemove, TrackUpdate& o
         }
         out.node = s;
     }
+    if ((it = object.find("size")) != object.end()) {
+        glm::vec3 e;
+        if (out.halfExtent) {
+            return "size: give a size or a halfExtent, not both";
+        }
+        if (!readFloats(*it, e) || e.x < 0.0f || e.y < 0.0f || e.z < 0.0f) {
+            return "size: expected an array of 3 finite numbers >= 0 (the box's full extent)";
+        }
+        out.halfExtent = 0.5f * e;
+    }
+    if ((it = object.find("orientation")) != object.end()) {
+        glm::vec4 q;
+        if (!readFloats(*it, q) || !(glm::length(q) > 1e-6f)) {
+            return "orientation: expected a quaternion [x, y, z, w] of finite numbers, not all 0";
+        }
+        q = glm::normalize(q);
+        out.orientation = glm::quat(q.w, q.x, q.y, q.z);
+    }
+    const bool angles =
+        object.contains("heading") || object.contains("pitch") || object.contains("roll");
+    if (angles) {
+        if (out.orientation) {
+            return "heading: give an orientation or heading/pitch/roll, not both";
+        }
+        float hpr[3] = {0.0f, 0.0f, 0.0f};
+        const char* const names[3] = {"heading", "pitch", "roll"};
+        for (int k = 0; k < 3; ++k) {
+            if ((it = object.find(names[k])) != object.end() &&
+                (!finiteFloat(*it, hpr[k]) || std::fabs(hpr[k]) > 1e6f)) {
+                return std::string(names[k]) + ": expected a finite number of degrees";
+            }
+        }
+        out.orientation = orientationFromHeadingPitchRoll(hpr[0], hpr[1], hpr[2]);
+    }
+    if ((it = object.find("velocity")) != object.end()) {
+        glm::vec3 v;
+        if (!readFloats(*it, v)) {
+            return "velocity: expected an array of 3 finite numbers (metres per second)";
+        }
+        out.velocity = v;
+    }
+    if ((it = object.find("t")) != object.end()) {
+        double t = it->is_number() ? it->get<double>() : NAN;
+        if (!std::isfinite(t) || std::fabs(t) > 1e12) {
+            return "t: expected a finite number of seconds on the sender's clock";
+        }
+        out.time = t;
+    }
     return "";
+}
+
+glm::quat orientationFromHeadingPitchRoll(float headingDeg, float pitchDeg, float rollDeg) {
+    const glm::quat h = glm::angleAxis(glm::radians(headingDeg), glm::vec3(0.0f, 1.0f, 0.0f));
+    const glm::quat p = glm::angleAxis(glm::radians(pitchDeg), glm::vec3(1.0f, 0.0f, 0.0f));
+    const glm::quat r = glm::angleAxis(glm::radians(rollDeg), glm::vec3(0.0f, 0.0f, 1.0f));
+    return glm::normalize(h * p * r);
 }
 
 } // namespace cliphud

@@ -20,7 +20,9 @@ double secondsNow() {
 } // namespace
 
 TrackingSources::TrackingSources(const Scene& scene, const std::optional<std::string>& tracksPath,
-                                 const std::optional<FeedSpec>& feed) {
+                                 const std::optional<FeedSpec>& feed, FeedClock clock,
+                                 const std::optional<std::string>& recordPath)
+    : mClock(clock) {
     if (tracksPath) {
         mFileEntries = loadTracksFile(*tracksPath);
     }
@@ -28,17 +30,22 @@ TrackingSources::TrackingSources(const Scene& scene, const std::optional<std::st
     if (!errors.empty()) {
         throw BadInputError(errors.front());
     }
+    if (recordPath) {
+        mRecorder = std::make_unique<FeedRecorder>(*recordPath);
+    }
     if (feed) {
-        mFeed = std::make_unique<FeedReader>(*feed, mQueue);
-        logInfo("feed " + mFeed->name() + ": listening for JSON lines");
+        mFeed = std::make_unique<FeedReader>(*feed, mQueue, mRecorder.get());
+        logInfo("feed " + mFeed->name() + ": listening");
     }
 }
 
-TrackingSources::TrackingSources(const Scene& scene, const CommandLine& commandLine)
+TrackingSources::TrackingSources(const Scene& scene, const CommandLine& commandLine,
+                                 FeedClock clock)
     : TrackingSources(scene, optionalValue(commandLine, "tracks"),
                       commandLine.has("feed")
                           ? std::optional<FeedSpec>(parseFeedSpec(commandLine.value("feed")))
-                          : std::nullopt) {}
+                          : std::nullopt,
+                      clock, optionalValue(commandLine, "record-feed")) {}
 
 TrackingSources::~TrackingSources() = default;
 
@@ -52,7 +59,9 @@ std::string TrackingSources::sceneChanged(const Scene& scene) {
     return joined;
 }
 
-const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene) {
+const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene, double,
+                                                          const TrackingOptions&) {
+    mNow = FeedReader::now();
     if (mFeed && mQueue.tryTakeAll(mTaken)) {
         for (const FeedItem& item : mTaken) {
             std::string error = mRegistry.apply(scene, item.update);

@@ -1,8 +1,13 @@
 #pragma once
 // The three sources of tracked objects behind one object, for `cliphud view` and `render`:
-// the scene's node extras, an optional tracks file (--tracks) and an optional live feed
-// (--feed stdin|udp:PORT). The frame loop calls update() once per frame after animating the
-// scene; it never waits on the feed.
+// the scene's node extras, an optional tracks file (--tracks) and an optional feed (--feed,
+// feed_spec.h: live, or a file replayed), whose messages may be recorded (--record-feed).
+// The frame loop calls update() once per frame after animating the scene; it never waits on a
+// live feed.
+//
+// The feed clock: a live feed's arrivals and a replay's recorded arrivals are compared with
+// the feed clock's now, which is the steady clock, except for a replay under FeedClock::Scene
+// (`cliphud render`), where it is the scene clock, so a replayed feed renders the same twice.
 //
 //   TrackingSources tracking(scene, commandLine);    // before opening a window
 //   ... each frame, after animateScene():
@@ -13,9 +18,11 @@
 
 #include "app/cli/command_line.h"
 #include "app/tracking/feed_reader.h"
+#include "app/tracking/feed_recorder.h"
 #include "app/tracking/tracked_objects.h"
 #include "app/tracking/tracks_file.h"
 #include "app/tracking/update_queue.h"
+#include "overlay/tracking_options.h"
 
 #include <memory>
 #include <optional>
@@ -24,15 +31,21 @@
 
 namespace cliphud {
 
+enum class FeedClock { Steady, Scene };
+
 class TrackingSources {
 public:
-    // Throws BadInputError (the tracks file: bad field, unknown node) or std::runtime_error
-    // (the UDP port cannot be bound).
+    // Throws BadInputError (the tracks file: bad field, unknown node; a feed file that cannot
+    // be read; a record file that cannot be written) or std::runtime_error (the UDP port
+    // cannot be bound).
     TrackingSources(const Scene& scene, const std::optional<std::string>& tracksPath,
-                    const std::optional<FeedSpec>& feed);
-    // The same from the values of --tracks and --feed (options "tracks" and "feed" of
-    // `commandLine`); a bad --feed value throws UsageError, before any file is read.
-    TrackingSources(const Scene& scene, const CommandLine& commandLine);
+                    const std::optional<FeedSpec>& feed, FeedClock clock = FeedClock::Steady,
+                    const std::optional<std::string>& recordPath = std::nullopt);
+    // The same from the values of --tracks, --feed and --record-feed (options "tracks", "feed"
+    // and "record-feed" of `commandLine`); a bad --feed value throws UsageError, before any
+    // file is read.
+    TrackingSources(const Scene& scene, const CommandLine& commandLine,
+                    FeedClock clock = FeedClock::Steady);
     ~TrackingSources();
 
     // Another scene was loaded (the viewer's drag and drop): rebuilds the scene's and the
@@ -40,8 +53,13 @@ public:
     // Returns the file entries that no longer apply, as one line ("" when all do); also logged.
     std::string sceneChanged(const Scene& scene);
 
-    // Applies the feed's pending updates, then moves node-following objects. Never blocks.
-    const std::vector<TrackedObject>& update(const Scene& scene);
+    // Applies the feed's pending updates (a replay's up to the feed clock's now), samples the
+    // timed objects at now - options.delay, then moves node-following objects. Never blocks.
+    // `sceneSeconds` is the scene clock (the feed clock under FeedClock::Scene).
+    const std::vector<TrackedObject>& update(const Scene& scene, double sceneSeconds = 0.0,
+                                             const TrackingOptions& options = kTrackingDefaults);
+    // The feed clock's now at the last update().
+    double feedNow() const { return mNow; }
     const std::vector<TrackedObject>& objects() const { return mRegistry.objects(); }
     const TrackedObjects& registry() const { return mRegistry; }
     // Null without --feed.
@@ -53,6 +71,9 @@ private:
     UpdateQueue mQueue;
     std::vector<FeedItem> mTaken;
     RateLimit mLimit{5, 1.0};
+    FeedClock mClock;
+    double mNow = 0.0;
+    std::unique_ptr<FeedRecorder> mRecorder;
     std::unique_ptr<FeedReader> mFeed; // last: its thread stops before the queue goes
 };
 

@@ -17,6 +17,7 @@ namespace cliphud {
 struct FeedItem {
     TrackUpdate update;
     std::string origin; // "feed udp:9000 line 12", for messages about this update
+    double arrival = 0; // seconds on the feed's clock (FeedReader::now() for live feeds)
 };
 
 class UpdateQueue {

@@ -27,7 +27,7 @@ void checkInvariants(const std::string& line) {
         EXPECT_EQ(l.error.find('\n'), std::string::npos) << line << " -> " << l.error;
         break;
     case FeedLine::Kind::Update: {
-        const TrackUpdate& u = l.update;
+        const TrackUpdate& u = l.updates.at(0);
         EXPECT_FALSE(u.id.empty()) << line;
         if (u.position) {
             EXPECT_TRUE(finite(*u.position)) << line;

@@ -14,7 +14,7 @@ TEST(FeedLine, CreateWithEveryField) {
         "priority": 3, "colour": [1, 0.5, 0], "position": [1.5, 0, -40],
         "halfExtent": [0.9, 0.7, 2.2]})");
     ASSERT_EQ(l.kind, FeedLine::Kind::Update) << l.error;
-    const TrackUpdate& u = l.update;
+    const TrackUpdate& u = l.updates.at(0);
     EXPECT_EQ(u.id, "car7");
     EXPECT_FALSE(u.remove);
     EXPECT_EQ(u.label, "Car 7");
@@ -29,27 +29,27 @@ TEST(FeedLine, CreateWithEveryField) {
 TEST(FeedLine, PartialUpdateSetsOnlyWhatItNames) {
     FeedLine l = parseFeedLine(R"({"id": "car7", "position": [1, 2, 3]})");
     ASSERT_EQ(l.kind, FeedLine::Kind::Update) << l.error;
-    EXPECT_EQ(l.update.position, glm::vec3(1, 2, 3));
-    EXPECT_FALSE(l.update.label || l.update.kind || l.update.priority || l.update.colour ||
-                 l.update.halfExtent || l.update.node);
+    EXPECT_EQ(l.updates.at(0).position, glm::vec3(1, 2, 3));
+    EXPECT_FALSE(l.updates.at(0).label || l.updates.at(0).kind || l.updates.at(0).priority ||
+                 l.updates.at(0).colour || l.updates.at(0).halfExtent || l.updates.at(0).node);
     FeedLine colour = parseFeedLine(R"({"id": "x", "colour": [0.1, 0.2, 0.3, 0.4]})");
     ASSERT_EQ(colour.kind, FeedLine::Kind::Update) << colour.error;
-    EXPECT_EQ(colour.update.colour, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f));
+    EXPECT_EQ(colour.updates.at(0).colour, glm::vec4(0.1f, 0.2f, 0.3f, 0.4f));
     FeedLine node = parseFeedLine(R"({"id": "x", "node": "van white", "priority": 2.0})");
     ASSERT_EQ(node.kind, FeedLine::Kind::Update) << node.error;
-    EXPECT_EQ(node.update.node, "van white");
-    EXPECT_EQ(node.update.priority, 2);
+    EXPECT_EQ(node.updates.at(0).node, "van white");
+    EXPECT_EQ(node.updates.at(0).priority, 2);
 }
 
 TEST(FeedLine, Remove) {
     FeedLine l = parseFeedLine(R"({"id": "car7", "remove": true})");
     ASSERT_EQ(l.kind, FeedLine::Kind::Update) << l.error;
-    EXPECT_TRUE(l.update.remove);
-    EXPECT_EQ(l.update.id, "car7");
+    EXPECT_TRUE(l.updates.at(0).remove);
+    EXPECT_EQ(l.updates.at(0).id, "car7");
     FeedLine notRemoved = parseFeedLine(R"({"id": "car7", "remove": false, "label": "x"})");
     ASSERT_EQ(notRemoved.kind, FeedLine::Kind::Update) << notRemoved.error;
-    EXPECT_FALSE(notRemoved.update.remove);
-    EXPECT_EQ(notRemoved.update.label, "x");
+    EXPECT_FALSE(notRemoved.updates.at(0).remove);
+    EXPECT_EQ(notRemoved.updates.at(0).label, "x");
 }
 
 TEST(FeedLine, BlankLinesAreSkippedNotErrors) {
