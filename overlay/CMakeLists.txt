@@ -1,8 +1,10 @@
 # overlay: pure math and layout for the HUD. GLM only: no GL, no ImGui, no GLFW.
 add_library(cliphud_overlay STATIC
     camera_relative.cpp
+    clock_offset.cpp
     hysteresis.cpp
     marker_layout.cpp
+    motion_track.cpp
     projection.cpp
     projection_batch.cpp
     projection_double.cpp

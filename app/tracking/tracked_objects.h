@@ -6,10 +6,22 @@
 // Not thread-safe: the feed's reader thread never touches it; the frame loop drains the feed's
 // queue into apply() (see tracking_sources.h). Removing an object may reorder the rest (the HUD
 // orders markers by priority, distance and id, never by position in this list).
+//
+// Timed updates (TrackUpdate::time) with a position are motion samples (overlay/motion_track.h):
+// frame() shows each timed object at the sender time it is given, interpolated or continued.
+// When a sample arrives for a time the object was already being continued past, the pose
+// would jump to the corrected path: the difference is kept as an offset that fades over
+// kCorrectionSeconds, so the marker glides onto the new path instead. An untimed position
+// drops the object's samples and places it at once, as a scene or tracks-file object is.
+// A timed object not updated for staleAfter seconds (feed clock) is stale, and removed after
+// removeAfter. The host vehicle (TrackUpdate::ego) is tracked the same way but kept apart
+// from the objects: it gets no marker; ego() gives its pose.
 
 #include "app/tracking/track_update.h"
 #include "app/tracking/tracks_file.h"
+#include "overlay/motion_track.h"
 #include "overlay/tracked_object.h"
+#include "overlay/tracking_options.h"
 #include "render/scene/scene.h"
 
 #include <string>
@@ -17,6 +29,15 @@
 #include <vector>
 
 namespace cliphud {
+
+inline constexpr double kCorrectionSeconds = 0.2; // time constant of the correction's fade
+
+// What one frame samples timed objects with.
+struct TrackingFrame {
+    double now = 0.0;        // the feed clock (arrivals are on it)
+    double senderTime = 0.0; // the sender's time shown: now - clock offset - tracking.delay
+    TrackingOptions options;
+};
 
 class TrackedObjects {
 public:
@@ -28,19 +49,44 @@ public:
     // Creates, changes or removes one object. Returns "" or "field: problem" (an unknown node,
     // a new object with neither position nor node). Removing an unknown id is not an error:
     // a feed may repeat its removals.
-    std::string apply(const Scene& scene, const TrackUpdate& update);
+    // `arrival`: when it arrived, on the feed clock (staleness of timed objects).
+    std::string apply(const Scene& scene, const TrackUpdate& update, double arrival = 0.0);
 
-    // Moves node-following objects to their nodes' current world bounds; the objects.
-    const std::vector<TrackedObject>& frame(const Scene& scene);
+    // Moves node-following objects to their nodes' current world bounds and timed objects to
+    // their pose at frame.senderTime; marks and removes the stale ones. The objects.
+    const std::vector<TrackedObject>& frame(const Scene& scene, const TrackingFrame& frame);
+    const std::vector<TrackedObject>& frame(const Scene& scene) { return this->frame(scene, {}); }
+    // Forgets every motion sample (the sender's clock restarted): objects stay where they are
+    // shown until new samples come.
+    void clearMotion();
 
     const std::vector<TrackedObject>& objects() const { return mObjects; }
     // nullptr when there is no object with this id.
     const TrackedObject* find(const std::string& id) const;
+    // The host vehicle at the last frame(); nullptr when no update marked one.
+    const TrackedObject* ego() const { return mHasEgo ? &mEgo : nullptr; }
 
 private:
+    struct Motion {
+        MotionTrack track;
+        glm::vec3 correction{0.0f};
+        double lastArrival = 0.0;
+        bool timed = false;
+    };
+    void addSample(TrackedObject& o, Motion& m, const TrackUpdate& u, double arrival);
+    void place(TrackedObject& o, Motion& m, const TrackingFrame& frame, double dt);
+    void removeAt(std::size_t i);
+
     std::vector<TrackedObject> mObjects;
     std::vector<char> mExtentFromNode; // parallel to mObjects
+    std::vector<Motion> mMotion;       // parallel to mObjects
     std::unordered_map<std::string, std::size_t> mIndex;
+    TrackedObject mEgo;
+    Motion mEgoMotion;
+    bool mHasEgo = false;
+    double mLastSenderTime = 0.0;
+    double mLastMaxExtrapolation = 0.0;
+    bool mFramed = false; // frame() has run with timed objects since the last clearMotion()
 };
 
 } // namespace cliphud

@@ -12,11 +12,6 @@ std::optional<std::string> optionalValue(const CommandLine& cl, const std::strin
     return cl.has(name) ? std::optional<std::string>(cl.value(name)) : std::nullopt;
 }
 
-double secondsNow() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
-
 } // namespace
 
 TrackingSources::TrackingSources(const Scene& scene, const std::optional<std::string>& tracksPath,
@@ -29,6 +24,14 @@ TrackingSources::TrackingSources(const Scene& scene, const std::optional<std::st
     std::vector<std::string> errors = mRegistry.reset(scene, mFileEntries);
     if (!errors.empty()) {
         throw BadInputError(errors.front());
+    }
+    if (feed && feed->source == FeedSpec::Source::File) {
+        if (recordPath) {
+            throw UsageError("--record-feed: records a live feed; --feed " + feed->name() +
+                             " is a file already");
+        }
+        mReplay = std::make_unique<FeedReplay>(*feed);
+        return;
     }
     if (recordPath) {
         mRecorder = std::make_unique<FeedRecorder>(*recordPath);
@@ -59,26 +62,57 @@ std::string TrackingSources::sceneChanged(const Scene& scene) {
     return joined;
 }
 
-const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene, double,
-                                                          const TrackingOptions&) {
-    mNow = FeedReader::now();
-    if (mFeed && mQueue.tryTakeAll(mTaken)) {
-        for (const FeedItem& item : mTaken) {
-            std::string error = mRegistry.apply(scene, item.update);
-            if (!error.empty() && mLimit.admit(secondsNow())) {
-                logWarning(item.origin + ": " + error + " (skipped)");
+void TrackingSources::applyTaken(const Scene& scene) {
+    for (const FeedItem& item : mTaken) {
+        if (item.update.time) {
+            mOffset.observe(*item.update.time, item.arrival);
+            if (mOffset.restarts() != mOffsetRestarts) {
+                mOffsetRestarts = mOffset.restarts();
+                mRegistry.clearMotion();
+                logInfo("feed: the sender's clock restarted; following the new one");
             }
         }
-        if (std::size_t dropped = mQueue.takeDropped()) {
-            logWarning("feed " + mFeed->name() + ": " + std::to_string(dropped) +
-                       " updates dropped, the frame loop fell behind");
-        }
-        if (std::size_t n = mLimit.takeSuppressed(secondsNow())) {
-            logWarning("feed " + mFeed->name() + ": " + std::to_string(n) +
-                       " more updates skipped without a message");
+        std::string error = mRegistry.apply(scene, item.update, item.arrival);
+        if (!error.empty() && mLimit.admit(FeedReader::now())) {
+            logWarning(item.origin + ": " + error + " (skipped)");
         }
     }
-    return mRegistry.frame(scene);
+    if (std::size_t n = mLimit.takeSuppressed(FeedReader::now())) {
+        logWarning("feed: " + std::to_string(n) + " more updates skipped without a message");
+    }
+}
+
+const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene, double sceneSeconds,
+                                                          const TrackingOptions& options) {
+    if (mReplay) {
+        if (mClock == FeedClock::Scene) {
+            mNow = sceneSeconds;
+        } else {
+            if (!mReplayStart) {
+                mReplayStart = FeedReader::now();
+            }
+            mNow = FeedReader::now() - *mReplayStart;
+        }
+        mTaken.clear();
+        mReplay->release(mNow, mTaken);
+        applyTaken(scene);
+    } else if (mFeed) {
+        mNow = FeedReader::now();
+        if (mQueue.tryTakeAll(mTaken)) {
+            applyTaken(scene);
+            if (std::size_t dropped = mQueue.takeDropped()) {
+                logWarning("feed " + mFeed->name() + ": " + std::to_string(dropped) +
+                           " updates dropped, the frame loop fell behind");
+            }
+        }
+    } else {
+        mNow = sceneSeconds;
+    }
+    TrackingFrame frame;
+    frame.now = mNow;
+    frame.senderTime = mNow - mOffset.offset() - double(options.delay);
+    frame.options = options;
+    return mRegistry.frame(scene, frame);
 }
 
 } // namespace cliphud

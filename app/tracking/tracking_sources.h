@@ -19,9 +19,11 @@
 #include "app/cli/command_line.h"
 #include "app/tracking/feed_reader.h"
 #include "app/tracking/feed_recorder.h"
+#include "app/tracking/feed_replay.h"
 #include "app/tracking/tracked_objects.h"
 #include "app/tracking/tracks_file.h"
 #include "app/tracking/update_queue.h"
+#include "overlay/clock_offset.h"
 #include "overlay/tracking_options.h"
 
 #include <memory>
@@ -62,8 +64,12 @@ public:
     double feedNow() const { return mNow; }
     const std::vector<TrackedObject>& objects() const { return mRegistry.objects(); }
     const TrackedObjects& registry() const { return mRegistry; }
-    // Null without --feed.
+    // Null without a live --feed.
     const FeedReader* feed() const { return mFeed.get(); }
+    // Null without --feed file:PATH.
+    const FeedReplay* replay() const { return mReplay.get(); }
+    // The sender's clock offset estimate (ours minus the sender's), from timed updates.
+    const ClockOffset& clockOffset() const { return mOffset; }
 
 private:
     std::vector<TrackFileEntry> mFileEntries;
@@ -71,8 +77,14 @@ private:
     UpdateQueue mQueue;
     std::vector<FeedItem> mTaken;
     RateLimit mLimit{5, 1.0};
+    void applyTaken(const Scene& scene);
+
     FeedClock mClock;
     double mNow = 0.0;
+    std::optional<double> mReplayStart; // steady seconds at the first update() of a replay
+    ClockOffset mOffset;
+    std::size_t mOffsetRestarts = 0;
+    std::unique_ptr<FeedReplay> mReplay;
     std::unique_ptr<FeedRecorder> mRecorder;
     std::unique_ptr<FeedReader> mFeed; // last: its thread stops before the queue goes
 };

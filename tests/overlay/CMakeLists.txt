@@ -3,9 +3,11 @@
 add_executable(test_overlay
     batch_test.cpp
     camera_relative_test.cpp
+    clock_offset_test.cpp
     hard_cases_test.cpp
     hysteresis_test.cpp
     marker_layout_test.cpp
+    motion_track_test.cpp
     orthographic_test.cpp
     property_test.cpp
 )

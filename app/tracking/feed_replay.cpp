@@ -1,0 +1,199 @@
+#include "app/tracking/feed_replay.h"
+
+#include "app/exit_codes.h"
+#include "app/tracking/feed_line.h"
+#include "app/tracking/feed_reader.h"
+#include "app/tracking/feed_recorder.h"
+#include "app/tracking/osi/osi_message.h"
+#include "render/log.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace cliphud {
+namespace {
+
+constexpr std::uint32_t kMaxOsiMessageBytes = 64u << 20;
+
+} // namespace
+
+FeedReplay::FeedReplay(const FeedSpec& spec) : mSpec(spec), mName(spec.name()) {
+    mFile = std::fopen(spec.path.c_str(), "rb");
+    if (!mFile) {
+        throw BadInputError("feed " + mName + ": cannot read: " + std::strerror(errno));
+    }
+    logInfo("feed " + mName + ": replaying " +
+            (spec.format == FeedSpec::Format::Osi ? "an OSI trace" : "JSON lines"));
+    readNext();
+}
+
+FeedReplay::~FeedReplay() {
+    if (mFile) {
+        std::fclose(mFile);
+    }
+}
+
+void FeedReplay::warn(const std::string& origin, const std::string& error) {
+    ++mMalformed;
+    if (mLimit.admit(FeedReader::now())) {
+        logWarning(origin + ": " + error + " (skipped)");
+    }
+}
+
+bool FeedReplay::readLine(std::string& line) {
+    // A line over the limit is kept to one byte past it, which parseFeedLine reports.
+    line.clear();
+    int c;
+    while ((c = std::getc(mFile)) != EOF && c != '\n') {
+        if (line.size() <= kMaxFeedLineBytes) {
+            line += char(c);
+        }
+    }
+    return c != EOF || !line.empty();
+}
+
+bool FeedReplay::readOsi(std::string& message) {
+    unsigned char prefix[4];
+    std::size_t got = std::fread(prefix, 1, 4, mFile);
+    if (got == 0) {
+        return false;
+    }
+    const std::size_t number = mMessages + 1;
+    const std::string origin = "feed " + mName + " message " + std::to_string(number);
+    if (got < 4) {
+        warn(origin, "the file ends inside a length prefix");
+        return false;
+    }
+    const std::uint32_t length = std::uint32_t(prefix[0]) | std::uint32_t(prefix[1]) << 8 |
+                                 std::uint32_t(prefix[2]) << 16 | std::uint32_t(prefix[3]) << 24;
+    if (length > kMaxOsiMessageBytes) {
+        warn(origin, "length prefix " + std::to_string(length) + " is over the limit of " +
+                         std::to_string(kMaxOsiMessageBytes) + " bytes (not an OSI trace?)");
+        return false;
+    }
+    message.resize(length);
+    if (std::fread(message.data(), 1, length, mFile) != length) {
+        warn(origin,
+             "the file ends inside the message (" + std::to_string(length) + " bytes announced)");
+        return false;
+    }
+    return true;
+}
+
+void FeedReplay::schedule(std::vector<TrackUpdate> updates, std::optional<double> arrival,
+                          std::string origin) {
+    if (!arrival) {
+        // Arrives at its time relative to the file's first time, else with the line before.
+        for (const TrackUpdate& u : updates) {
+            if (u.time) {
+                if (!mFirstTime) {
+                    mFirstTime = *u.time;
+                }
+                arrival = *u.time - *mFirstTime;
+                break;
+            }
+        }
+    }
+    const double at = arrival.value_or(mLastArrival);
+    mLastArrival = at;
+    for (TrackUpdate& u : updates) {
+        mPending.push_back({std::move(u), origin, at});
+    }
+}
+
+void FeedReplay::decodeOsi(const std::string& message, std::optional<double> arrival,
+                           std::size_t number) {
+    std::vector<TrackUpdate> updates;
+    std::string origin = "feed " + mName + " message " + std::to_string(number);
+    std::string error = decodeOsiMessage(message, mSpec.osi, updates);
+    if (!error.empty()) {
+        warn(origin, error);
+        return;
+    }
+    schedule(std::move(updates), arrival, std::move(origin));
+}
+
+void FeedReplay::decodeLine(const std::string& line, std::size_t number) {
+    std::string origin = "feed " + mName + " line " + std::to_string(number);
+    // A record of --record-feed is an object with "arrival" and "line" or "osi"; anything
+    // else is a feed line.
+    if (line.find("\"arrival\"") != std::string::npos) {
+        nlohmann::json doc = nlohmann::json::parse(line, nullptr, false);
+        if (doc.is_object() && doc.contains("arrival") &&
+            (doc.contains("line") || doc.contains("osi"))) {
+            const nlohmann::json& a = doc["arrival"];
+            const double arrival = a.is_number() ? a.get<double>() : NAN;
+            if (!std::isfinite(arrival) || doc.size() != 2) {
+                warn(origin, "a record needs a finite \"arrival\" and one \"line\" or \"osi\"");
+                return;
+            }
+            if (doc.contains("osi")) {
+                std::string bytes;
+                if (!doc["osi"].is_string() ||
+                    !decodeBase64(doc["osi"].get_ref<const std::string&>(), bytes)) {
+                    warn(origin, "osi: expected the base64 of one OSI message");
+                    return;
+                }
+                decodeOsi(bytes, arrival, number);
+                return;
+            }
+            if (!doc["line"].is_string()) {
+                warn(origin, "line: expected the feed line as a string");
+                return;
+            }
+            FeedLine parsed = parseFeedLine(doc["line"].get_ref<const std::string&>());
+            if (parsed.kind == FeedLine::Kind::Error) {
+                warn(origin, parsed.error);
+            } else if (parsed.kind == FeedLine::Kind::Update) {
+                schedule(std::move(parsed.updates), arrival, std::move(origin));
+            }
+            return;
+        }
+    }
+    FeedLine parsed = parseFeedLine(line);
+    if (parsed.kind == FeedLine::Kind::Error) {
+        warn(origin, parsed.error);
+    } else if (parsed.kind == FeedLine::Kind::Update) {
+        schedule(std::move(parsed.updates), std::nullopt, std::move(origin));
+    }
+}
+
+void FeedReplay::readNext() {
+    std::string text;
+    while (mPending.empty() && !mFinished) {
+        const bool osi = mSpec.format == FeedSpec::Format::Osi;
+        if (!(osi ? readOsi(text) : readLine(text))) {
+            mFinished = true;
+            logInfo("feed " + mName + ": end of the replay after " + std::to_string(mMessages) +
+                    (osi ? " messages (" : " lines (") + std::to_string(mMalformed) +
+                    " malformed)");
+            break;
+        }
+        ++mMessages;
+        if (osi) {
+            decodeOsi(text, std::nullopt, mMessages);
+        } else {
+            decodeLine(text, mMessages);
+        }
+    }
+}
+
+void FeedReplay::release(double now, std::vector<FeedItem>& out) {
+    while (!mPending.empty() && mPending.front().arrival <= now) {
+        for (FeedItem& item : mPending) {
+            out.push_back(std::move(item));
+        }
+        mPending.clear();
+        readNext();
+    }
+    if (std::size_t n = mLimit.takeSuppressed(FeedReader::now())) {
+        logWarning("feed " + mName + ": " + std::to_string(n) +
+                   " more malformed lines skipped without a message");
+    }
+}
+
+} // namespace cliphud

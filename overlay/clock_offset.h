@@ -1,0 +1,42 @@
+#pragma once
+// The offset between a sender's clock and ours, from the messages' own times and their
+// arrival: offset = arrival - sent, so a sender time s is our time s + offset. Network and
+// scheduling delays only ever make a message later, so the estimate is the smallest
+// arrival - sent seen over the last kClockWindow seconds (the least-delayed message), which
+// late bursts and lost messages do not move, and which follows a slowly drifting clock.
+// A sender that restarts its clock (t back to 0, or to Unix time) shows as a run of
+// differences kClockJump or more away from the estimate: after kClockJumpMessages of them in a
+// row the estimate starts over from them. Works for any origin of the sender's clock.
+
+#include <cstddef>
+#include <deque>
+
+namespace cliphud {
+
+inline constexpr double kClockWindow = 10.0; // seconds of arrivals the minimum is over
+inline constexpr double kClockJump = 3.0;    // seconds: a difference this far is a new clock
+inline constexpr std::size_t kClockJumpMessages = 10;
+
+class ClockOffset {
+public:
+    // One message sent at `sent` (sender's clock) arrived at `arrival` (ours).
+    void observe(double sent, double arrival);
+    bool known() const { return !mWindow.empty(); }
+    // Our time minus the sender's; 0 until known().
+    double offset() const { return mWindow.empty() ? 0.0 : mWindow.front().difference; }
+    void reset();
+    // How many times the estimate started over (a new sender clock): samples taken before on
+    // the old clock no longer compare with new ones.
+    std::size_t restarts() const { return mRestarts; }
+
+private:
+    struct Entry {
+        double arrival;
+        double difference;
+    };
+    std::deque<Entry> mWindow; // monotone: differences increase from the front
+    std::size_t mJumps = 0;
+    std::size_t mRestarts = 0;
+};
+
+} // namespace cliphud
