@@ -9,7 +9,7 @@ struct TrackingOptions {
     // Seconds behind the newest sample that objects are shown at, so that the next update has
     // usually arrived and the position is interpolated rather than guessed.
     float delay = 0.1f;
-    float maxExtrapolation = 0.5f; // seconds past the last sample that motion is continued
+    float maxExtrapolation = 1.0f; // seconds past the last sample that motion is continued
     float staleAfter = 1.0f;       // seconds without an update before a feed object is stale
     float removeAfter = 5.0f;      // seconds without an update before it is removed
 };

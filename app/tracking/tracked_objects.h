@@ -30,7 +30,7 @@
 
 namespace cliphud {
 
-inline constexpr double kCorrectionSeconds = 0.2; // time constant of the correction's fade
+inline constexpr double kCorrectionSeconds = 0.25; // time constant of the correction's fade
 
 // What one frame samples timed objects with.
 struct TrackingFrame {

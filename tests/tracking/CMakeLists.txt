@@ -4,6 +4,8 @@ add_executable(test_tracking
     feed_line_property_test.cpp
     feed_line_test.cpp
     feed_reader_test.cpp
+    timed_feed_cli_test.cpp
+    timed_feed_test.cpp
     tracked_objects_test.cpp
     tracking_cli_test.cpp
     tracks_file_test.cpp
