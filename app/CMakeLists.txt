@@ -32,6 +32,7 @@ add_library(cliphud_appcore STATIC
     io/scene_file.cpp
     io/stats_file.cpp
     io/video_file.cpp
+    tracking/feed_latency.cpp
     tracking/feed_line.cpp
     tracking/feed_reader.cpp
     tracking/feed_recorder.cpp

@@ -14,6 +14,7 @@
 #include "app/io/scene_file.h"
 #include "app/platform/glfw_window.h"
 #include "app/frame/frame_session.h"
+#include "app/tracking/feed_latency.h"
 #include "app/tracking/tracking_sources.h"
 #include "app/viewer/camera_controls.h"
 #include "app/viewer/hotkeys.h"
@@ -183,6 +184,7 @@ int runView(const std::vector<std::string>& args) {
     Camera shown = start; // the camera of the last frame: what record mode adds
 
     auto last = std::chrono::steady_clock::now();
+    FeedLatency latency;
     double sceneClock = 0.0;
     bool paused = false;
     for (int frame = 0; !window.shouldClose(); ++frame) {
@@ -323,6 +325,9 @@ int runView(const std::vector<std::string>& args) {
         }
         gl::checkErrors("viewer frame");
         window.present();
+        if (const TrackingSources* sources = session.tracking()) {
+            latency.framePresented(FeedReader::now(), sources->appliedArrivals());
+        }
 
         auto now = std::chrono::steady_clock::now();
         panel.pushFrameTime(std::chrono::duration<float, std::milli>(now - last).count());
@@ -330,6 +335,9 @@ int runView(const std::vector<std::string>& args) {
         if (lastFrame) {
             break;
         }
+    }
+    if (latency.count() > 0) {
+        logInfo("feed " + session.tracking()->feed()->name() + ": " + latency.summary());
     }
     return gl::errorCount() > 0 && maxFrames > 0 ? kExitRuntime : kExitOk;
 }

@@ -64,6 +64,9 @@ std::string TrackingSources::sceneChanged(const Scene& scene) {
 
 void TrackingSources::applyTaken(const Scene& scene) {
     for (const FeedItem& item : mTaken) {
+        if (mFeed) {
+            mAppliedArrivals.push_back(item.arrival);
+        }
         if (item.update.time) {
             mOffset.observe(*item.update.time, item.arrival);
             if (mOffset.restarts() != mOffsetRestarts) {
@@ -84,6 +87,7 @@ void TrackingSources::applyTaken(const Scene& scene) {
 
 const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene, double sceneSeconds,
                                                           const TrackingOptions& options) {
+    mAppliedArrivals.clear();
     if (mReplay) {
         if (mClock == FeedClock::Scene) {
             mNow = sceneSeconds;

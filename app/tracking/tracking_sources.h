@@ -62,6 +62,9 @@ public:
                                              const TrackingOptions& options = kTrackingDefaults);
     // The feed clock's now at the last update().
     double feedNow() const { return mNow; }
+    // The arrivals (steady seconds) of the live updates the last update() applied: the
+    // viewer measures their latency to the presented frame (feed_latency.h).
+    const std::vector<double>& appliedArrivals() const { return mAppliedArrivals; }
     const std::vector<TrackedObject>& objects() const { return mRegistry.objects(); }
     const TrackedObjects& registry() const { return mRegistry; }
     // Null without a live --feed.
@@ -83,6 +86,7 @@ private:
     double mNow = 0.0;
     std::optional<double> mReplayStart; // steady seconds at the first update() of a replay
     ClockOffset mOffset;
+    std::vector<double> mAppliedArrivals;
     std::size_t mOffsetRestarts = 0;
     std::unique_ptr<FeedReplay> mReplay;
     std::unique_ptr<FeedRecorder> mRecorder;
