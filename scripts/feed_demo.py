@@ -5,8 +5,10 @@
     scripts/feed_demo.py --port 9000            # Ctrl-C to stop
 
 Every tick it sends one JSON line per object (a datagram each): a drone circling above the
-road, a cyclist riding along the verge, and a blinking hazard that is created and removed
-again every few seconds. Standard library only.
+road, a cyclist riding along the verge, a blinking hazard that is created and removed again
+every few seconds, and an oncoming truck whose lines carry their time ("t"), velocity,
+heading and size, sent at 20 Hz like a simulator's object list (the viewer interpolates it
+to its own frame rate and frames the truck's oriented box). Standard library only.
 """
 import argparse
 import json
@@ -41,6 +43,11 @@ def main():
             send({"id": "drone", "position": [12 * math.cos(t * 0.5), 12 + 2 * math.sin(t),
                                               -40 + 12 * math.sin(t * 0.5)]})
             send({"id": "cyclist", "position": [4.6, 0.9, -10 - (t * 5.0) % 200]})
+            if int(t * 20) != int((t - 1.0 / args.rate) * 20):  # 20 Hz, on the sender's clock
+                ride = (t * 12.0) % 140.0
+                send({"id": "truck", "label": "Truck", "kind": "vehicle", "t": time.time(),
+                      "position": [-3.6, 1.6, -120 + ride], "velocity": [0, 0, 12],
+                      "heading": 180 + 6 * math.sin(t), "size": [2.5, 3.2, 12.0]})
             want = int(t / 3.0) % 2 == 0
             if want and not hazard_on:
                 send({"id": "pothole", "label": "Pothole", "kind": "hazard", "priority": 4,
@@ -51,7 +58,7 @@ def main():
             time.sleep(1.0 / args.rate)
     except KeyboardInterrupt:
         pass
-    for obj_id in ("drone", "cyclist", "pothole"):
+    for obj_id in ("drone", "cyclist", "pothole", "truck"):
         send({"id": obj_id, "remove": True})
 
 
