@@ -61,11 +61,15 @@ TEST(TrackingCli, BadTracksFilesExitWith3AndNameFileAndField) {
 }
 
 TEST(TrackingCli, BadFeedIsAUsageError) {
-    for (const char* feed : {"tcp:9000", "udp:0", "udp:70000", "stdin2"}) {
+    for (const char* feed : {"tcp:9000", "udp:0", "udp:70000", "stdin2", "udp:1.2.3:9000",
+                             "osi+udp:", "file:", "ws://host", "ws://:80", "ws://h:99999/x"}) {
         for (const std::string cmd : {"render --out x --feed ", "view --feed "}) {
             CommandResult r = runCliphud(cmd + feed, kNoDisplay);
             EXPECT_EQ(r.exitCode, 2) << cmd << feed << ": " << r.err;
-            EXPECT_NE(r.err.find("--feed: expected stdin or udp:PORT"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("--feed: expected stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
+                                 "file:PATH or ws://HOST:PORT[/TOPIC]"),
+                      std::string::npos)
+                << r.err;
         }
     }
 }
