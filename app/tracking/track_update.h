@@ -35,6 +35,8 @@ struct TrackUpdate {
     std::optional<double> time;           // seconds on the sender's clock
     std::optional<glm::quat> orientation; // unit quaternion, object to world (scene axes)
     std::optional<glm::vec3> velocity;    // metres per second, world (scene axes)
+    std::optional<double>
+        lifetime; // seconds after `time` (else arrival) to remove it unless renewed
     bool ego = false;
 };
 
