@@ -11,6 +11,10 @@ set(CLIPHUD_FUZZ_LIBS_tracks_file cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_feed_line cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_settings cliphud_render)
 set(CLIPHUD_FUZZ_LIBS_hdr cliphud_appcore)
+# Foxglove: SceneUpdate JSON, and the WebSocket protocol's messages through a session.
+list(APPEND CLIPHUD_FUZZ_TARGETS foxglove_scene_update foxglove_ws)
+set(CLIPHUD_FUZZ_LIBS_foxglove_scene_update cliphud_appcore)
+set(CLIPHUD_FUZZ_LIBS_foxglove_ws cliphud_appcore)
 
 if(CLIPHUD_FUZZ)
     add_custom_target(fuzz)

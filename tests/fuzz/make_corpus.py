@@ -231,6 +231,57 @@ def hdr_seeds():
     write('hdr', 'huge_claim.hdr', hdr_header(16384, 8192) + bytes(64))
 
 
+def foxglove_seeds():
+    def pose(x, y, z, w=1.0):
+        return {'position': {'x': x, 'y': y, 'z': z},
+                'orientation': {'x': 0, 'y': 0, 'z': 0, 'w': w}}
+    car = {'timestamp': {'sec': 1700000000, 'nsec': 250000000}, 'frame_id': 'map', 'id': 'car',
+           'lifetime': {'sec': 2, 'nsec': 0}, 'frame_locked': False,
+           'metadata': [{'key': 'kind', 'value': 'vehicle'}],
+           'cubes': [{'pose': pose(30, -2, 0.75), 'size': {'x': 4.5, 'y': 1.8, 'z': 1.5},
+                      'color': {'r': 1, 'g': 0.3, 'b': 0.2, 'a': 1}}],
+           'texts': [{'pose': pose(30, -2, 2.2), 'text': 'Car 1', 'billboard': True}],
+           'arrows': [{'pose': pose(0, 0, 0), 'shaft_length': 3, 'shaft_diameter': 0.2,
+                       'head_length': 1, 'head_diameter': 0.5}],
+           'spheres': [], 'cylinders': [], 'lines': [], 'triangles': [], 'models': []}
+    updates = {
+        'car.json': {'deletions': [], 'entities': [car]},
+        'deletions.json': {'deletions': [{'timestamp': {'sec': 1, 'nsec': 0}, 'type': 0,
+                                          'id': 'car'}, {'type': 1}], 'entities': []},
+        'arrow_only.json': {'entities': [{'id': 'a', 'arrows': car['arrows']}]},
+        'bad_size.json': {'entities': [dict(car, cubes=[{'size': {'x': -1}}])]},
+        'zero_quaternion.json': {'entities': [dict(car, cubes=[{'pose': pose(0, 0, 0, 0)}])]},
+        'bad_stamp.json': {'entities': [dict(car, timestamp={'sec': -1, 'nsec': 2e9})]},
+    }
+    for name, update in updates.items():
+        write('foxglove_scene_update', name, json.dumps(update))
+    write('foxglove_scene_update', 'huge_number.json',
+          '{"entities": [{"cubes": [{"pose": {"position": {"x": 1e400}}}]}]}')
+
+    # The ws target: messages separated by 0xff, each led by 't' (text) or 'b' (binary).
+    def data(sub, body):
+        return b'b' + struct.pack('<BIQ', 1, sub, 1700000000000000000) + body.encode()
+    channels = [{'id': 1, 'topic': '/scene', 'encoding': 'json',
+                 'schemaName': 'foxglove.SceneUpdate', 'schema': '{}',
+                 'schemaEncoding': 'jsonschema'},
+                {'id': 2, 'topic': '/scene', 'encoding': 'protobuf',
+                 'schemaName': 'foxglove.SceneUpdate', 'schema': '', 'schemaEncoding': 'protobuf'}]
+    session = [b't' + json.dumps({'op': 'serverInfo', 'name': 'seed', 'capabilities': []}).encode(),
+               b't' + json.dumps({'op': 'advertise', 'channels': channels}).encode(),
+               data(1, json.dumps({'entities': [car]})),
+               b't' + json.dumps({'op': 'unadvertise', 'channelIds': [1]}).encode(),
+               data(1, '{}'),
+               b't' + json.dumps({'op': 'advertise', 'channels': channels[:1]}).encode(),
+               data(2, '{}')]
+    write('foxglove_ws', 'session.bin', b'\xff'.join(session))
+    write('foxglove_ws', 'short_frame.bin', b'b\x01\x01\x00')
+    write('foxglove_ws', 'time_frame.bin', b'b' + struct.pack('<BQ', 2, 5))
+    write('foxglove_ws', 'status.bin',
+          b't' + json.dumps({'op': 'status', 'level': 2, 'message': 'a\nb'}).encode())
+    write('foxglove_ws', 'bad_advertise.bin',
+          b't' + json.dumps({'op': 'advertise', 'channels': [{'id': -1}]}).encode())
+
+
 gltf_seeds()
 skin_morph_seed()
 path_seeds()
@@ -238,3 +289,4 @@ tracks_seeds()
 feed_seeds()
 settings_seeds()
 hdr_seeds()
+foxglove_seeds()

@@ -14,3 +14,18 @@ add_dependencies(test_tracking cliphud)
 target_compile_definitions(test_tracking PRIVATE CLIPHUD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cliphud_warnings(test_tracking)
 gtest_discover_tests(test_tracking DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
+
+# Foxglove: SceneUpdate JSON and the WebSocket protocol without a socket, and the client and
+# `cliphud render --feed ws://...` against a real server (scripts/node/foxglove_scene_server.mjs,
+# npm @foxglove/ws-protocol, which `./dev.sh install` puts into build/node).
+add_executable(test_foxglove
+    foxglove_cli_test.cpp
+    foxglove_client_test.cpp
+    foxglove_scene_update_test.cpp
+    foxglove_ws_protocol_test.cpp
+)
+target_link_libraries(test_foxglove PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_foxglove cliphud)
+target_compile_definitions(test_foxglove PRIVATE CLIPHUD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+cliphud_warnings(test_foxglove)
+gtest_discover_tests(test_foxglove DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
