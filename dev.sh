@@ -29,6 +29,7 @@ PACKAGES=(
     assimp-testmodels
     clang llvm libclang-rt-dev
     nodejs
+    libwebsocketpp-dev libasio-dev # the Foxglove WebSocket client: header-only, on standalone Asio
 )
 
 log() { printf 'dev.sh: %s\n' "$*" >&2; }

@@ -142,8 +142,17 @@ TEST(FoxgloveSession, SubscribesToSceneUpdateJsonChannelsOfTheTopic) {
     EXPECT_EQ(json::parse(r.send[0]), json::parse(foxgloveSubscribe({{1, 1}})));
     ASSERT_EQ(r.notes.size(), 2u);
     EXPECT_EQ(r.notes[0], "subscribed to /scene (channel 1)");
-    EXPECT_EQ(r.notes[1], "topic /scene carries foxglove.SceneUpdate in 'protobuf': only json is "
-                          "read, not subscribed");
+    EXPECT_EQ(r.notes[1], "topic /scene carries foxglove.SceneUpdate in 'protobuf': only "
+                          "foxglove.SceneUpdate in json is read, not subscribed");
+    // What ROS 2's foxglove_bridge advertises is named too.
+    r = session.onText(advertise({channel(5, "/scene", "cdr", "foxglove_msgs/msg/SceneUpdate")}));
+    EXPECT_TRUE(r.send.empty());
+    ASSERT_EQ(r.notes.size(), 0u) << "one note per topic";
+    FoxgloveSession ros("/ros_scene");
+    r = ros.onText(advertise({channel(5, "/ros_scene", "cdr", "foxglove_msgs/msg/SceneUpdate")}));
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_EQ(r.notes[0], "topic /ros_scene carries foxglove_msgs/msg/SceneUpdate in 'cdr': only "
+                          "foxglove.SceneUpdate in json is read, not subscribed");
     EXPECT_EQ(session.subscriptions(), 1u);
 
     std::string_view payload;

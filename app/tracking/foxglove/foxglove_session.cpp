@@ -13,6 +13,14 @@ bool topicMatches(const std::string& want, const std::string& topic) {
     return want.empty() || withoutSlash(want) == withoutSlash(topic);
 }
 
+// foxglove.SceneUpdate, and ROS's foxglove_msgs/msg/SceneUpdate (what foxglove_bridge sends,
+// in cdr): worth a note when it cannot be read, as the feed would otherwise just stay empty.
+bool looksLikeSceneUpdate(std::string_view schemaName) {
+    constexpr std::string_view kTail = "SceneUpdate";
+    return schemaName.size() >= kTail.size() &&
+           schemaName.substr(schemaName.size() - kTail.size()) == kTail;
+}
+
 } // namespace
 
 bool FoxgloveSession::wanted(const FoxgloveChannel& channel, const std::string& topic) {
@@ -65,11 +73,12 @@ FoxgloveSession::Reply FoxgloveSession::onText(std::string_view text) {
                 mChannelOf.erase(held->second);
                 mSubscriptionOf.erase(held);
             }
-            if (c.schemaName == kSceneUpdateSchema && topicMatches(mTopic, c.topic) &&
+            if (looksLikeSceneUpdate(c.schemaName) && topicMatches(mTopic, c.topic) &&
                 mNamedTopics.size() < 100 && mNamedTopics.insert(c.topic).second) {
                 reply.notes.push_back("topic " + printable(c.topic) + " carries " +
-                                      kSceneUpdateSchema + " in '" + printable(c.encoding) +
-                                      "': only json is read, not subscribed");
+                                      printable(c.schemaName) + " in '" + printable(c.encoding) +
+                                      "': only " + kSceneUpdateSchema +
+                                      " in json is read, not subscribed");
             }
         }
         if (!unsubscribe.empty()) {

@@ -7,8 +7,9 @@
 // on the one the feed names (matched with or without its leading '/': ws://h:p/scene picks
 // "/scene" or "scene"). Each is subscribed as soon as it is advertised, also when advertised
 // again later; an unadvertised channel's subscription is forgotten (the server has dropped it).
-// A SceneUpdate channel in another encoding (protobuf, ROS's cdr) is named once in a note, as
-// it would otherwise look like a silent server.
+// A SceneUpdate channel that cannot be read (protobuf; ROS 2's foxglove_bridge sends
+// foxglove_msgs/msg/SceneUpdate in cdr) is named once in a note, as the feed would otherwise
+// just stay empty.
 
 #include "app/tracking/foxglove/ws_protocol.h"
 
