@@ -12,7 +12,8 @@
 //
 // The script, from the first subscription on, repeated (Foxglove axes: x forward, y left, z up;
 // all at --rate messages per second, each entity stamped with the Unix time it was sent):
-//   hold   S s: entity "car" (a 4.5 x 1.8 x 1.5 m cube, text "Car 1", metadata kind=vehicle)
+//   hold   S s: entity "car" (a 4.5 x 1.8 x 1.5 m cube, text "Car 1 (cycle N)" with N the
+//          cycle from 0, metadata kind=vehicle)
 //          stands at x = 30, y = -2, z = 0.75, turned by nothing
 //   drive  S s: it drives along +x from x = 30 at --speed m/s
 //   gone   S s: a deletion (type MATCHING_ID, id "car"), then messages without the car
@@ -94,13 +95,13 @@ const stamp = (ms) => ({ sec: Math.floor(ms / 1000), nsec: Math.round((ms % 1000
 const pose = (x, y, z) => ({ position: { x, y, z }, orientation: { x: 0, y: 0, z: 0, w: 1 } });
 const cube = (x, y, z, size, color) => ({ pose: pose(x, y, z), size, color });
 
-function car(x, ms) {
+function car(x, ms, n) {
     return {
         timestamp: stamp(ms), frame_id: 'map', id: 'car', lifetime: { sec: 0, nsec: 0 },
         frame_locked: false, metadata: [{ key: 'kind', value: 'vehicle' }],
         cubes: [cube(x, -2, 0.75, { x: 4.5, y: 1.8, z: 1.5 }, { r: 1, g: 0.3, b: 0.2, a: 1 })],
         texts: [{ pose: pose(x, -2, 2.2), billboard: true, font_size: 12, scale_invariant: true,
-                  color: { r: 1, g: 1, b: 1, a: 1 }, text: 'Car 1' }],
+                  color: { r: 1, g: 1, b: 1, a: 1 }, text: `Car 1 (cycle ${n})` }],
         arrows: [], spheres: [], cylinders: [], lines: [], triangles: [], models: [],
     };
 }
@@ -140,7 +141,7 @@ function tick() {
     const update = { deletions: [], entities: [sign(ms)] };
     if (s < options.hold + options.drive) {
         const x = 30 + options.speed * Math.max(0, s - options.hold);
-        update.entities.unshift(car(x, ms));
+        update.entities.unshift(car(x, ms, n));
     } else if (!deleted) {
         update.deletions.push({ timestamp: stamp(ms), type: 0, id: 'car' });
         deleted = true;
@@ -148,7 +149,7 @@ function tick() {
     }
     publish(channel, update, ms);
     if (other !== null) {
-        publish(other, { deletions: [], entities: [{ ...car(40, ms), id: 'decoy' }] }, ms);
+        publish(other, { deletions: [], entities: [{ ...car(40, ms, n), id: 'decoy' }] }, ms);
     }
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -57,8 +58,9 @@ TEST(FoxgloveCli, RenderShowsTheScriptedCarWhereTheScriptPutItAndTheDeletionRemo
     std::ifstream in(dir + "/m.jsonl");
     std::string line;
     int frames = 0, held = 0, removedWhileSignStays = 0, backAfterRemoval = 0;
-    bool removed = false;
-    double last = -1.0, farthest = 0.0;
+    bool seen = false, removed = false;
+    int cycle = -1;
+    double last = 0.0, farthest = 0.0;
     double endDistance = 0.0, holdDistance = 0.0;
     while (std::getline(in, line)) {
         const nlohmann::json frame = nlohmann::json::parse(line);
@@ -72,25 +74,30 @@ TEST(FoxgloveCli, RenderShowsTheScriptedCarWhereTheScriptPutItAndTheDeletionRemo
         endDistance = end->distance;
         EXPECT_FALSE(find(frame, "fox:decoy")) << "frame " << frames << ": the /other topic";
         if (!car) {
-            removed = removed || last > 0.0;
-            removedWhileSignStays += last > 0.0 && sign.has_value();
-            last = removed ? 0.0 : last;
+            removedWhileSignStays += seen && sign.has_value();
+            removed = removed || seen;
             continue;
         }
-        EXPECT_EQ(car->label, "Car 1");
+        // The label names the script's cycle: a slow frame may skip from one cycle's drive
+        // into the next one's.
+        int now = -1;
+        ASSERT_EQ(std::sscanf(car->label.c_str(), "Car 1 (cycle %d)", &now), 1) << car->label;
         if (std::fabs(car->distance - hold->distance) < 0.01) {
             ++held;
             // The same point on screen as the reference at the mapped position.
             EXPECT_NEAR(car->screen[0], hold->screen[0], 0.01) << "frame " << frames;
             EXPECT_NEAR(car->screen[1], hold->screen[1], 0.01) << "frame " << frames;
             backAfterRemoval += removed;
-        } else if (last > 0.0) {
-            // Driving away from the camera, never past the drive's end.
+        } else if (now == cycle) {
+            // Driving away from the camera.
             EXPECT_GE(car->distance, last - 1e-3) << "frame " << frames;
         }
+        // Never past the drive's end.
         EXPECT_LE(car->distance, end->distance + 0.01) << "frame " << frames;
         farthest = std::max(farthest, car->distance);
         last = car->distance;
+        cycle = now;
+        seen = true;
     }
     EXPECT_EQ(frames, 300);
     EXPECT_GT(held, 0) << "the car never stood where the script put it";

@@ -119,7 +119,7 @@ TEST(FoxgloveClient, ScriptedServerDrivesUpdatesThroughTheFeedReader) {
         EXPECT_NEAR(u.position->x, 2.0f, 1e-4f);
         EXPECT_NEAR(u.position->y, 0.75f, 1e-4f);
         EXPECT_NEAR(u.halfExtent->z, 2.25f, 1e-5f);
-        EXPECT_EQ(u.label.value_or(""), "Car 1");
+        EXPECT_EQ(u.label.value_or(""), "Car 1 (cycle 0)");
         EXPECT_EQ(u.kind.value_or(""), "vehicle");
         held = held || std::fabs(u.position->z + 30.0f) < 1e-4f;
         if (u.position->z < -30.01f) {
