@@ -39,7 +39,9 @@ add_library(cliphud_appcore STATIC
     tracking/feed_replay.cpp
     tracking/feed_spec.cpp
     tracking/foxglove/foxglove_client.cpp
+    tracking/foxglove/foxglove_session.cpp
     tracking/foxglove/scene_update.cpp
+    tracking/foxglove/ws_protocol.cpp
     tracking/osi/osi_message.cpp
     tracking/rate_limit.cpp
     tracking/scene_tracks.cpp
@@ -51,8 +53,11 @@ add_library(cliphud_appcore STATIC
 )
 target_include_directories(cliphud_appcore PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
+# The Foxglove WebSocket client's transport (foxglove/foxglove_client.cpp): header-only, on
+# standalone Asio (libasio-dev).
+find_package(websocketpp REQUIRED CONFIG)
 target_link_libraries(cliphud_appcore PUBLIC cliphud_render cliphud_overlay Threads::Threads
-                      PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json)
+                      PRIVATE PkgConfig::STB nlohmann_json::nlohmann_json websocketpp::websocketpp)
 cliphud_warnings(cliphud_appcore)
 
 # One frame assembled in one place (scene, GPU scene, renderer, tracking, HUD, clock), for the

@@ -8,12 +8,12 @@
 
 namespace cliphud {
 
-FeedLine parseFeedLine(std::string_view line) {
+FeedLine parseFeedLine(std::string_view line, std::size_t maxBytes) {
     FeedLine out;
-    if (line.size() > kMaxFeedLineBytes) {
+    if (line.size() > maxBytes) {
         out.kind = FeedLine::Kind::Error;
         out.error = "line too long (" + std::to_string(line.size()) + " bytes, at most " +
-                    std::to_string(kMaxFeedLineBytes) + ")";
+                    std::to_string(maxBytes) + ")";
         return out;
     }
     std::size_t first = line.find_first_not_of(" \t\r\n");

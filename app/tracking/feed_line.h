@@ -30,6 +30,8 @@ struct FeedLine {
     std::string error; // Kind::Error: one line, "position: expected ..." or "not valid JSON: ..."
 };
 
-FeedLine parseFeedLine(std::string_view line);
+// `maxBytes`: the longest line taken; a Foxglove WebSocket message or a replayed recording of
+// one may be a SceneUpdate of up to kMaxSceneUpdateBytes (foxglove/scene_update.h).
+FeedLine parseFeedLine(std::string_view line, std::size_t maxBytes = kMaxFeedLineBytes);
 
 } // namespace cliphud

@@ -3,6 +3,7 @@
 #include "app/exit_codes.h"
 #include "app/tracking/feed_line.h"
 #include "app/tracking/foxglove/foxglove_client.h"
+#include "app/tracking/foxglove/scene_update.h"
 #include "render/log.h"
 
 #include <arpa/inet.h>
@@ -42,7 +43,7 @@ FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue, FeedRecorder* r
             if (mRecorder) {
                 mRecorder->record(now(), FeedSpec::Format::Json, json);
             }
-            handleLine(json);
+            handleLine(json, kMaxSceneUpdateBytes);
         });
         return;
     }
@@ -105,13 +106,13 @@ void FeedReader::warn(const std::string& origin, const std::string& error) {
     }
 }
 
-void FeedReader::handleLine(std::string_view line) {
+void FeedReader::handleLine(std::string_view line, std::size_t maxBytes) {
     const double arrival = now();
     std::size_t number = mLines.fetch_add(1) + 1;
     if (mRecorder && !mFoxglove) {
         mRecorder->record(arrival, FeedSpec::Format::Json, line);
     }
-    FeedLine parsed = parseFeedLine(line);
+    FeedLine parsed = parseFeedLine(line, maxBytes);
     std::string origin = "feed " + mName + " line " + std::to_string(number);
     if (parsed.kind == FeedLine::Kind::Update) {
         for (TrackUpdate& u : parsed.updates) {

@@ -12,6 +12,7 @@
 // The destructor stops the thread promptly even while it waits for input (poll on the source
 // and a self-pipe), and closes what it opened (never the stream it was given).
 
+#include "app/tracking/feed_line.h"
 #include "app/tracking/feed_recorder.h"
 #include "app/tracking/feed_spec.h"
 #include "app/tracking/rate_limit.h"
@@ -48,7 +49,7 @@ public:
 
 private:
     void run();
-    void handleLine(std::string_view line);
+    void handleLine(std::string_view line, std::size_t maxBytes = kMaxFeedLineBytes);
     void handleOsi(std::string_view datagram);
     void warn(const std::string& origin, const std::string& error);
 

@@ -4,6 +4,7 @@
 #include "app/tracking/feed_line.h"
 #include "app/tracking/feed_reader.h"
 #include "app/tracking/feed_recorder.h"
+#include "app/tracking/foxglove/scene_update.h"
 #include "app/tracking/osi/osi_message.h"
 #include "render/log.h"
 
@@ -18,6 +19,7 @@ namespace cliphud {
 namespace {
 
 constexpr std::uint32_t kMaxOsiMessageBytes = 64u << 20;
+constexpr std::size_t kMaxReplayLineBytes = 2 * kMaxSceneUpdateBytes + 4096;
 
 } // namespace
 
@@ -45,11 +47,12 @@ void FeedReplay::warn(const std::string& origin, const std::string& error) {
 }
 
 bool FeedReplay::readLine(std::string& line) {
-    // A line over the limit is kept to one byte past it, which parseFeedLine reports.
+    // A line over the limit is kept to one byte past it, which parseFeedLine reports. The
+    // limit is a recorded Foxglove message's (a SceneUpdate of up to 16 MiB, escaped).
     line.clear();
     int c;
     while ((c = std::getc(mFile)) != EOF && c != '\n') {
-        if (line.size() <= kMaxFeedLineBytes) {
+        if (line.size() <= kMaxReplayLineBytes) {
             line += char(c);
         }
     }
@@ -145,7 +148,8 @@ void FeedReplay::decodeLine(const std::string& line, std::size_t number) {
                 warn(origin, "line: expected the feed line as a string");
                 return;
             }
-            FeedLine parsed = parseFeedLine(doc["line"].get_ref<const std::string&>());
+            FeedLine parsed =
+                parseFeedLine(doc["line"].get_ref<const std::string&>(), kMaxSceneUpdateBytes);
             if (parsed.kind == FeedLine::Kind::Error) {
                 warn(origin, parsed.error);
             } else if (parsed.kind == FeedLine::Kind::Update) {
@@ -154,7 +158,7 @@ void FeedReplay::decodeLine(const std::string& line, std::size_t number) {
             return;
         }
     }
-    FeedLine parsed = parseFeedLine(line);
+    FeedLine parsed = parseFeedLine(line, kMaxSceneUpdateBytes);
     if (parsed.kind == FeedLine::Kind::Error) {
         warn(origin, parsed.error);
     } else if (parsed.kind == FeedLine::Kind::Update) {

@@ -35,7 +35,13 @@ struct TrackUpdate {
     std::optional<double> time;           // seconds on the sender's clock
     std::optional<glm::quat> orientation; // unit quaternion, object to world (scene axes)
     std::optional<glm::vec3> velocity;    // metres per second, world (scene axes)
+    // Seconds after its arrival that the object is removed unless a later update gives it a
+    // new lifetime (an update without one keeps the expiry it had).
+    std::optional<double> lifetime;
     bool ego = false;
+    // With remove: drops every object whose id starts with `id` (a Foxglove ALL deletion
+    // clears "fox:"), not only the one with that id.
+    bool removeAll = false;
 };
 
 } // namespace cliphud

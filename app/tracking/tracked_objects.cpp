@@ -85,6 +85,14 @@ std::string TrackedObjects::apply(const Scene& scene, const TrackUpdate& u, doub
         return "";
     }
     auto it = mIndex.find(u.id);
+    if (u.remove && u.removeAll) {
+        for (std::size_t i = mObjects.size(); i-- > 0;) {
+            if (mObjects[i].id.compare(0, u.id.size(), u.id) == 0) {
+                removeAt(i);
+            }
+        }
+        return "";
+    }
     if (u.remove) {
         if (it != mIndex.end()) {
             removeAt(it->second);
@@ -137,7 +145,9 @@ std::string TrackedObjects::apply(const Scene& scene, const TrackUpdate& u, doub
         addSample(o, m, u, arrival);
     } else {
         if (u.position || u.node) {
+            const double expiresAt = m.expiresAt;
             m = Motion{}; // placed by hand: no path to follow
+            m.expiresAt = expiresAt;
         }
         if (u.position) {
             o.position = *u.position;
@@ -153,6 +163,9 @@ std::string TrackedObjects::apply(const Scene& scene, const TrackUpdate& u, doub
         if (u.time) {
             m.lastArrival = arrival; // a timed update without motion still counts as one
         }
+    }
+    if (u.lifetime) {
+        m.expiresAt = arrival + *u.lifetime;
     }
     if (u.node) {
         o.node = node;
@@ -188,7 +201,8 @@ const std::vector<TrackedObject>& TrackedObjects::frame(const Scene& scene,
     const double dt = mFramed ? f.senderTime - mLastSenderTime : 0.0;
     for (std::size_t i = 0; i < mObjects.size();) {
         Motion& m = mMotion[i];
-        if (m.timed && f.now - m.lastArrival > double(f.options.removeAfter)) {
+        if ((m.timed && f.now - m.lastArrival > double(f.options.removeAfter)) ||
+            f.now > m.expiresAt) {
             removeAt(i);
             continue;
         }

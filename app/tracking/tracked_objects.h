@@ -14,7 +14,8 @@
 // kCorrectionSeconds, so the marker glides onto the new path instead. An untimed position
 // drops the object's samples and places it at once, as a scene or tracks-file object is.
 // A timed object not updated for staleAfter seconds (feed clock) is stale, and removed after
-// removeAfter. The host vehicle (TrackUpdate::ego) is tracked the same way but kept apart
+// removeAfter. An object given a lifetime is removed that long after the update that gave it,
+// timed or not. The host vehicle (TrackUpdate::ego) is tracked the same way but kept apart
 // from the objects: it gets no marker; ego() gives its pose.
 
 #include "app/tracking/track_update.h"
@@ -24,6 +25,7 @@
 #include "overlay/tracking_options.h"
 #include "render/scene/scene.h"
 
+#include <cmath>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -71,6 +73,7 @@ private:
         MotionTrack track;
         glm::vec3 correction{0.0f};
         double lastArrival = 0.0;
+        double expiresAt = INFINITY; // feed clock: a lifetime's end
         bool timed = false;
     };
     void addSample(TrackedObject& o, Motion& m, const TrackUpdate& u, double arrival);

@@ -293,3 +293,60 @@ TEST(TimedFeed, BadFilesAndRecordsAreOneLineErrors) {
 
 } // namespace
 } // namespace cliphud
+
+namespace cliphud {
+namespace {
+
+TEST(TrackedObjectsLifetime, AnObjectGoesALifetimeAfterItsUpdateUnlessRenewed) {
+    Scene scene = wetRoadScene();
+    TrackedObjects registry;
+    registry.reset(scene, {});
+    TrackUpdate sign;
+    sign.id = "fox:sign";
+    sign.position = glm::vec3(0, 1, -20);
+    sign.lifetime = 2.0;
+    ASSERT_EQ(registry.apply(scene, sign, 10.0), "");
+    TrackUpdate relabel; // no lifetime: keeps the expiry at 12 s
+    relabel.id = "fox:sign";
+    relabel.label = "Sign";
+    ASSERT_EQ(registry.apply(scene, relabel, 11.0), "");
+    TrackingFrame frame;
+    frame.now = 11.9;
+    registry.frame(scene, frame);
+    ASSERT_TRUE(registry.find("fox:sign"));
+    frame.now = 12.1;
+    registry.frame(scene, frame);
+    EXPECT_FALSE(registry.find("fox:sign"));
+
+    ASSERT_EQ(registry.apply(scene, sign, 20.0), "");
+    TrackUpdate renew = sign;
+    renew.lifetime = 5.0;
+    ASSERT_EQ(registry.apply(scene, renew, 21.0), "");
+    frame.now = 25.5;
+    registry.frame(scene, frame);
+    EXPECT_TRUE(registry.find("fox:sign"));
+}
+
+TEST(TrackedObjectsLifetime, RemoveAllDropsEveryObjectWithThePrefixOnly) {
+    Scene scene = wetRoadScene();
+    TrackedObjects registry;
+    registry.reset(scene, {});
+    const std::size_t sceneObjects = registry.objects().size();
+    for (const char* id : {"fox:a", "fox:b", "osi:7", "fox"}) {
+        TrackUpdate u;
+        u.id = id;
+        u.position = glm::vec3(0);
+        ASSERT_EQ(registry.apply(scene, u), "");
+    }
+    TrackUpdate all;
+    all.id = "fox:";
+    all.remove = true;
+    all.removeAll = true;
+    ASSERT_EQ(registry.apply(scene, all), "");
+    EXPECT_FALSE(registry.find("fox:a") || registry.find("fox:b"));
+    EXPECT_TRUE(registry.find("osi:7") && registry.find("fox"));
+    EXPECT_EQ(registry.objects().size(), sceneObjects + 2);
+}
+
+} // namespace
+} // namespace cliphud
