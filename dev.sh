@@ -18,12 +18,15 @@ cd "$(dirname "$0")"
 # taps at the viewer under Xvfb; clang, llvm and libclang-rt-dev: the libFuzzer build and
 # readable sanitizer stacks; libdraco-dev and libmeshoptimizer-dev: the decoders of glTF
 # files with KHR_draco_mesh_compression and EXT_meshopt_compression geometry; nodejs: runs the
-# Khronos glTF validator on assets/scenes/, see install_node_tools).
+# Khronos glTF validator on assets/scenes/, see install_node_tools; libprotobuf-dev and
+# protobuf-compiler: ASAM OSI messages, app/tracking/osi/proto; python3-protobuf: the OSI test
+# sender scripts/osi_sender.py).
 PACKAGES=(
     cmake g++ make pkgconf
     libglfw3-dev libglm-dev libimgui-dev libtinygltf-dev libepoxy-dev libstb-dev
     nlohmann-json3-dev libgtest-dev googletest libbenchmark-dev
     libdraco-dev libmeshoptimizer-dev
+    libprotobuf-dev protobuf-compiler python3-protobuf
     libegl-dev libegl1 libegl-mesa0 libgl1 libglx-mesa0 libgl1-mesa-dri
     xvfb xauth gnuplot-nox xdotool
     assimp-testmodels

@@ -5,6 +5,9 @@
 
 #include <arpa/inet.h>
 
+#include <utility>
+#include <vector>
+
 namespace cliphud {
 namespace {
 
@@ -33,6 +36,51 @@ bool startsWith(const std::string& text, const std::string& prefix) {
     return text.rfind(prefix, 0) == 0;
 }
 
+using OsiSuffixes = std::vector<std::pair<std::string, std::string>>;
+
+// Strips the trailing ",axes=...", ",message=..." suffixes (osi_options.h) off `text`, in the
+// order given.
+OsiSuffixes takeOsiSuffixes(std::string& text) {
+    OsiSuffixes found;
+    for (std::size_t comma; (comma = text.rfind(',')) != std::string::npos;) {
+        const std::string option = text.substr(comma + 1);
+        const std::size_t equals = option.find('=');
+        const std::string key = option.substr(0, equals);
+        if (equals == std::string::npos || (key != "axes" && key != "message")) {
+            break;
+        }
+        found.emplace(found.begin(), key, option.substr(equals + 1));
+        text.erase(comma);
+    }
+    return found;
+}
+
+// Throws UsageError for a bad value.
+void applyOsiSuffixes(const OsiSuffixes& suffixes, OsiOptions& options) {
+    for (const auto& [key, value] : suffixes) {
+        if (std::string e = setOsiOption(options, key, value); !e.empty()) {
+            throw UsageError("--feed: " + e);
+        }
+    }
+}
+
+// OSI's trace file naming convention: <timestamp>_<type>_..., type sv or gt.
+OsiOptions::Message messageFromTraceName(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+    const std::size_t first = name.find('_');
+    if (first != std::string::npos) {
+        const std::string type = name.substr(first + 1, name.find('_', first + 1) - first - 1);
+        if (type == "sv") {
+            return OsiOptions::Message::SensorView;
+        }
+        if (type == "gt") {
+            return OsiOptions::Message::GroundTruth;
+        }
+    }
+    return OsiOptions::Message::Auto;
+}
+
 } // namespace
 
 std::string FeedSpec::name() const {
@@ -40,9 +88,9 @@ std::string FeedSpec::name() const {
     switch (source) {
     case Source::Udp:
         return std::string(format == Format::Osi ? "osi+udp:" : "udp:") + where +
-               std::to_string(port);
+               std::to_string(port) + (format == Format::Osi ? osiOptionsSuffix(osi) : "");
     case Source::File:
-        return "file:" + path;
+        return "file:" + path + (format == Format::Osi ? osiOptionsSuffix(osi) : "");
     case Source::WebSocket:
         return "ws://" + address + ":" + std::to_string(port) + topic;
     case Source::Stream:
@@ -60,18 +108,29 @@ FeedSpec parseFeedSpec(const std::string& text) {
         spec.source = FeedSpec::Source::Udp;
         return spec;
     }
-    if (startsWith(text, "osi+udp:") && parseListenAddress(text.substr(8), spec)) {
-        spec.source = FeedSpec::Source::Udp;
-        spec.format = FeedSpec::Format::Osi;
-        return spec;
+    if (startsWith(text, "osi+udp:")) {
+        std::string rest = text.substr(8);
+        applyOsiSuffixes(takeOsiSuffixes(rest), spec.osi);
+        if (parseListenAddress(rest, spec)) {
+            spec.source = FeedSpec::Source::Udp;
+            spec.format = FeedSpec::Format::Osi;
+            return spec;
+        }
     }
     if (startsWith(text, "file:") && text.size() > 5) {
         spec.source = FeedSpec::Source::File;
         spec.path = text.substr(5);
+        const OsiSuffixes suffixes = takeOsiSuffixes(spec.path);
         const std::string ext = ".osi";
         if (spec.path.size() > ext.size() &&
             spec.path.compare(spec.path.size() - ext.size(), ext.size(), ext) == 0) {
             spec.format = FeedSpec::Format::Osi;
+            spec.osi.message = messageFromTraceName(spec.path);
+            applyOsiSuffixes(suffixes, spec.osi);
+        } else if (!suffixes.empty()) {
+            throw UsageError("--feed: axes= and message= are for OSI feeds (osi+udp:, or a "
+                             "file:PATH.osi), not '" +
+                             printable(text) + "'");
         }
         return spec;
     }
@@ -92,8 +151,9 @@ FeedSpec parseFeedSpec(const std::string& text) {
             return spec;
         }
     }
-    throw UsageError("--feed: expected stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, file:PATH "
-                     "or ws://HOST:PORT[/TOPIC] (PORT 1-65535), got '" +
+    throw UsageError("--feed: expected stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT[,OPTIONS], "
+                     "file:PATH[,OPTIONS] or ws://HOST:PORT[/TOPIC] (PORT 1-65535; OPTIONS "
+                     "for OSI: axes=-z-x+y, message=auto|groundtruth|sensorview), got '" +
                      printable(text) + "'");
 }
 

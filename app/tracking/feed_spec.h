@@ -7,6 +7,11 @@
 //                            in esmini's numbered chunks
 //   file:PATH                a replay: JSON lines (with "t", or as --record-feed wrote them),
 //                            or an OSI trace when PATH ends in .osi
+//
+// An OSI feed may end in options, ",axes=-z-x+y" and ",message=auto|groundtruth|sensorview"
+// (osi/osi_options.h): osi+udp:48198,axes=+x-z+y or file:run.osi,message=sensorview. A trace
+// named by OSI's convention (20210818T150542Z_sv_3.1.2_3.0.0_1523_highway.osi) gets its
+// message type from the name unless message= says otherwise.
 //   ws://HOST:PORT[/TOPIC]   a Foxglove WebSocket server; TOPIC (e.g. /markers) picks one
 //                            channel, else every foxglove.SceneUpdate channel in JSON
 //

@@ -14,3 +14,16 @@ add_dependencies(test_tracking cliphud)
 target_compile_definitions(test_tracking PRIVATE CLIPHUD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cliphud_warnings(test_tracking)
 gtest_discover_tests(test_tracking DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
+
+# ASAM OSI (app/tracking/osi): messages encoded with the generated classes of our subset, esmini's
+# UDP chunks, trace files and the --feed options.
+add_executable(test_osi
+    osi_datagrams_test.cpp
+    osi_feed_spec_test.cpp
+    osi_message_test.cpp
+    osi_trace_test.cpp
+)
+target_link_libraries(test_osi PRIVATE cliphud_appcore cliphud_osi_proto GTest::gtest_main)
+target_include_directories(test_osi PRIVATE ${PROJECT_SOURCE_DIR})
+cliphud_warnings(test_osi)
+gtest_discover_tests(test_osi DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
