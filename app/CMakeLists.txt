@@ -79,6 +79,7 @@ cliphud_warnings(cliphud_frame)
 
 # The viewer's camera and path state without ImGui or GLFW, shared with the app tests.
 add_library(cliphud_viewer STATIC
+    viewer/ego_camera.cpp
     viewer/fly_camera.cpp
     viewer/path_session.cpp
 )

@@ -16,6 +16,7 @@
 #include "app/frame/frame_session.h"
 #include "app/io/markers_file.h"
 #include "app/tracking/tracking_sources.h"
+#include "app/viewer/ego_camera.h"
 #include "render/gl/debug_output.h"
 #include "render/gl/readback.h"
 #include "render/path/path_playback.h"
@@ -64,10 +65,11 @@ int runRender(const std::vector<std::string>& args) {
               "camera path: FILE.json, 'default' (the built-in drive), 'scene' or "
               "'scene:N' (a camera animated in the scene)"},
              {"video", "FILE.mp4", "also encode the frames into a video with ffmpeg"},
-             {"camera", "N|frame",
-              "index of the scene camera to use (default: the first placed by a node), or "
+             {"camera", "N|frame|ego",
+              "index of the scene camera to use (default: the first placed by a node), "
               "'frame': the framed three-quarter view of the bounds, turned by the view.* "
-              "settings (the default view of a file without a camera)"},
+              "settings (the default view of a file without a camera), or 'ego': ride the "
+              "feed's host vehicle at the driver's eye (the default camera until it appears)"},
              {"fps", "N", "scene clock steps per second between frames (default 30)"},
              {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
              {"stats", "FILE.json", "write per-frame passes, times and target memory"},
@@ -136,10 +138,15 @@ int runRender(const std::vector<std::string>& args) {
     Camera camera = defaultCamera(scene, aspect, settings.options().view);
     int cameraIndex = defaultCameraIndex(scene);
     const bool framed = cl.has("camera") && cl.value("camera") == "frame";
+    const bool rideEgo = cl.has("camera") && cl.value("camera") == "ego";
+    if (rideEgo && !cl.has("feed")) {
+        throw UsageError("--camera ego: rides the host vehicle of a --feed (an OSI feed's "
+                         "host_vehicle_id); there is no --feed");
+    }
     if (framed) {
         cameraIndex = -1;
         camera = framedView(scene.bounds(), aspect, settings.options().view);
-    } else if (cl.has("camera")) {
+    } else if (cl.has("camera") && !rideEgo) {
         int index = parseInt("camera", cl.value("camera"), 0, 1 << 20);
         if (std::size_t(index) >= scene.cameras.size()) {
             throw UsageError("--camera: the scene has " + std::to_string(scene.cameras.size()) +
@@ -152,7 +159,7 @@ int runRender(const std::vector<std::string>& args) {
         cameraIndex = index;
         camera = cameraFromScene(scene, index);
     }
-    if (cameraIndex >= 0 && !cl.has("path")) {
+    if (cameraIndex >= 0 && !cl.has("path") && !rideEgo) {
         warnUnusedViewSettings(settings.options(),
                                "the scene's camera " + std::to_string(cameraIndex));
     }
@@ -198,6 +205,7 @@ int runRender(const std::vector<std::string>& args) {
     if (frames > 1) {
         progress.emplace(frames, "render");
     }
+    bool egoSeen = false;
     for (int i = 0; i < frames; ++i) {
         const RenderTarget target = context.target();
         const double seconds = double(i) / double(fps);
@@ -211,6 +219,13 @@ int runRender(const std::vector<std::string>& args) {
             path->seek(path->evaluator().start() + double(i) / double(fps) * path->speed());
             path->applyEvents(settings);
             view.camera = path->pose().camera(camera);
+        }
+        if (rideEgo) {
+            const TrackingSources* sources = session.tracking();
+            if (const TrackedObject* ego = sources ? sources->registry().ego() : nullptr) {
+                view.camera = egoCamera(*ego, view.camera);
+                egoSeen = true;
+            }
         }
         session.draw(view);
         if (markers) {
@@ -236,6 +251,10 @@ int runRender(const std::vector<std::string>& args) {
         }
     }
     progress.reset();
+    if (rideEgo && !egoSeen) {
+        logWarning("--camera ego: the feed named no host vehicle in " + std::to_string(frames) +
+                   " frames; the default camera was used");
+    }
     if (stats) {
         stats->write();
     }

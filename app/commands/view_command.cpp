@@ -16,6 +16,7 @@
 #include "app/frame/frame_session.h"
 #include "app/tracking/tracking_sources.h"
 #include "app/viewer/camera_controls.h"
+#include "app/viewer/ego_camera.h"
 #include "app/viewer/hotkeys.h"
 #include "app/viewer/key_event_queue.h"
 #include "app/viewer/view_options.h"
@@ -23,6 +24,7 @@
 #include "render/gl/readback.h"
 #include "render/log.h"
 #include "render/orbit_camera.h"
+#include "render/printable.h"
 #include "render/renderer.h"
 
 #include <epoxy/gl.h>
@@ -112,6 +114,9 @@ int runView(const std::vector<std::string>& args) {
               "write every feed message with its arrival time (JSON "
               "lines that --feed file:FILE replays)"},
              {"path", "PATH", "play a camera path: FILE.json, 'default', 'scene' or 'scene:N'"},
+             {"camera", "ego",
+              "ride the feed's host vehicle (an OSI feed's host_vehicle_id) at the driver's "
+              "eye; the orbit until it appears"},
              {"step", "SECONDS",
               "advance the clocks by a fixed step per frame (tests, recordings)"},
              {"shot", "N=FILE", "save frame N (1 = first) as a PNG (repeatable)"}})),
@@ -144,6 +149,16 @@ int runView(const std::vector<std::string>& args) {
         fixedStep = parseSeconds("step", cl.value("step"));
     }
     std::vector<std::pair<int, std::string>> shots = parseShots(cl.values("shot"));
+    const bool rideEgo = cl.has("camera");
+    if (rideEgo && cl.value("camera") != "ego") {
+        throw UsageError("--camera: the viewer takes 'ego' (ride the feed's host vehicle), got '" +
+                         printable(cl.value("camera")) + "'; pick scene cameras in the panel");
+    }
+    if (rideEgo && (!cl.has("feed") || cl.has("path"))) {
+        throw UsageError(cl.has("path") ? "cliphud view: give --path or --camera, not both"
+                                        : "--camera ego: rides the host vehicle of a --feed; "
+                                          "there is no --feed");
+    }
 
     // Load before opening the window, so a bad file fails fast with exit code 3.
     SceneLoadOptions loadOptions = sceneLoadOptions(cl);
@@ -287,6 +302,12 @@ int runView(const std::vector<std::string>& args) {
         }
         if (controls.mode() != CameraMode::Orbit) {
             camera = controls.camera(camera, camera, step, settings);
+        }
+        if (rideEgo) {
+            const TrackingSources* sources = session.tracking();
+            if (const TrackedObject* ego = sources ? sources->registry().ego() : nullptr) {
+                camera = egoCamera(*ego, camera);
+            }
         }
         shown = camera;
         FrameView view{camera, target, &settings.options()};

@@ -84,8 +84,21 @@ std::string TrackedObjects::apply(const Scene& scene, const TrackUpdate& u) {
         o.halfExtent = *u.halfExtent;
         extentFromNode = 0;
     }
+    keepPose(u, o);
     followNode(scene, o, extentFromNode != 0);
     return "";
+}
+
+void TrackedObjects::keepPose(const TrackUpdate& u, TrackedObject& o) {
+    if (u.ego) {
+        mEgoId = u.id;
+    }
+    if (u.orientation) {
+        o.orientation = *u.orientation;
+    }
+    if (u.velocity) {
+        o.velocity = *u.velocity;
+    }
 }
 
 const std::vector<TrackedObject>& TrackedObjects::frame(const Scene& scene) {

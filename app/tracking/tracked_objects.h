@@ -37,7 +37,16 @@ public:
     // nullptr when there is no object with this id.
     const TrackedObject* find(const std::string& id) const;
 
+    // The host vehicle: the object the latest update marked ego (OSI's host_vehicle_id), for
+    // `--camera ego`; nullptr when there is none (yet, or it was removed).
+    // Stopgap of the OSI work (keepPose below) until the timed registry samples poses.
+    const TrackedObject* ego() const { return mEgoId.empty() ? nullptr : find(mEgoId); }
+
 private:
+    // Keeps what the untimed registry does not: the ego mark, orientation and velocity.
+    void keepPose(const TrackUpdate& update, TrackedObject& object);
+    std::string mEgoId;
+
     std::vector<TrackedObject> mObjects;
     std::vector<char> mExtentFromNode; // parallel to mObjects
     std::unordered_map<std::string, std::size_t> mIndex;

@@ -16,14 +16,16 @@ cliphud_warnings(test_tracking)
 gtest_discover_tests(test_tracking DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
 
 # ASAM OSI (app/tracking/osi): messages encoded with the generated classes of our subset, esmini's
-# UDP chunks, trace files and the --feed options.
+# UDP chunks, trace files, the --feed options and the camera riding the host vehicle.
 add_executable(test_osi
+    ego_camera_test.cpp
     osi_datagrams_test.cpp
     osi_feed_spec_test.cpp
     osi_message_test.cpp
     osi_trace_test.cpp
 )
-target_link_libraries(test_osi PRIVATE cliphud_appcore cliphud_osi_proto GTest::gtest_main)
+target_link_libraries(test_osi PRIVATE cliphud_appcore cliphud_viewer cliphud_osi_proto
+                      GTest::gtest_main)
 target_include_directories(test_osi PRIVATE ${PROJECT_SOURCE_DIR})
 cliphud_warnings(test_osi)
 gtest_discover_tests(test_osi DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
