@@ -2,7 +2,8 @@
 # is built one of two ways: with libFuzzer in the clang fuzz build (CLIPHUD_FUZZ), or with
 # replay_main.cpp in the normal builds, where a CTest feeds it the corpus in corpus/<target>/
 # (seeds and every input that once crashed), so the GCC Release and ASan builds check those too.
-set(CLIPHUD_FUZZ_TARGETS gltf draco meshopt path_file tracks_file feed_line settings hdr)
+set(CLIPHUD_FUZZ_TARGETS gltf draco meshopt path_file tracks_file feed_line settings hdr
+    osi_message osi_datagrams osi_trace)
 set(CLIPHUD_FUZZ_LIBS_gltf cliphud_render)
 set(CLIPHUD_FUZZ_LIBS_draco cliphud_render)
 set(CLIPHUD_FUZZ_LIBS_meshopt cliphud_render)
@@ -11,6 +12,9 @@ set(CLIPHUD_FUZZ_LIBS_tracks_file cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_feed_line cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_settings cliphud_render)
 set(CLIPHUD_FUZZ_LIBS_hdr cliphud_appcore)
+set(CLIPHUD_FUZZ_LIBS_osi_message cliphud_appcore)
+set(CLIPHUD_FUZZ_LIBS_osi_datagrams cliphud_appcore)
+set(CLIPHUD_FUZZ_LIBS_osi_trace cliphud_appcore)
 
 if(CLIPHUD_FUZZ)
     add_custom_target(fuzz)

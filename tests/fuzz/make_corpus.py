@@ -231,6 +231,99 @@ def hdr_seeds():
     write('hdr', 'huge_claim.hdr', hdr_header(16384, 8192) + bytes(64))
 
 
+# OSI messages written with a few lines of protobuf wire format (no protobuf package needed):
+# field numbers as in app/tracking/osi/proto/osi3_subset.proto.
+def pb_varint(n):
+    n &= (1 << 64) - 1
+    out = b''
+    while True:
+        b = n & 0x7f
+        n >>= 7
+        if n:
+            out += bytes([b | 0x80])
+        else:
+            return out + bytes([b])
+
+
+def pb_len(field, payload):
+    return pb_varint(field << 3 | 2) + pb_varint(len(payload)) + payload
+
+
+def pb_uint(field, n):
+    return pb_varint(field << 3) + pb_varint(n)
+
+
+def pb_double(field, x):
+    return pb_varint(field << 3 | 1) + struct.pack('<d', x)
+
+
+def osi_vector(x, y, z):
+    return pb_double(1, x) + pb_double(2, y) + pb_double(3, z)
+
+
+def osi_moving(oid, pos, lwh, yaw, vel, otype=2, vclass=4):
+    base = (pb_len(1, osi_vector(*lwh)) + pb_len(2, osi_vector(*pos)) +
+            pb_len(3, osi_vector(0.0, 0.0, yaw)) + pb_len(4, osi_vector(*vel)))
+    return (pb_len(1, pb_uint(1, oid)) + pb_len(2, base) + pb_uint(3, otype) +
+            pb_len(6, pb_uint(1, vclass)))
+
+
+def osi_ground_truth(seconds, nanos, host=1):
+    stamp = pb_uint(1, seconds) + pb_uint(2, nanos)
+    pole_base = pb_len(1, osi_vector(0.2, 0.2, 6.0)) + pb_len(2, osi_vector(25.0, -6.0, 3.0))
+    pole = pb_len(1, pb_uint(1, 40)) + pb_len(2, pole_base) + pb_len(3, pb_uint(1, 4))
+    return (pb_len(1, pb_uint(1, 3) + pb_uint(2, 8)) + pb_len(2, stamp) +
+            pb_len(3, pb_uint(1, host)) + pb_len(4, pole) +
+            pb_len(5, osi_moving(1, (10.0, 0.0, 0.75), (4.5, 1.8, 1.5), 0.0, (20.0, 0.0, 0.0))) +
+            pb_len(5, osi_moving(7, (40.0, 3.5, 1.8), (12.0, 2.5, 3.6), 1.57, (0.0, 5.0, 0.0),
+                                 vclass=7)) +
+            pb_len(5, osi_moving(9, (15.0, -4.0, 0.9), (0.4, 0.6, 1.8), 0.0, (0.0, 0.0, 0.0),
+                                 otype=3)))
+
+
+def osi_sensor_view(seconds):
+    return (pb_len(2, pb_uint(1, seconds)) + pb_len(3, pb_uint(1, 100)) +
+            pb_len(7, osi_ground_truth(seconds, 0)) + pb_len(8, pb_uint(1, 7)))
+
+
+def esmini_chunks(message, size):
+    parts = [message[i:i + size] for i in range(0, len(message), size)] or [b'']
+    return [struct.pack('<iI', -i if i == len(parts) else i, len(p)) + p
+            for i, p in enumerate(parts, 1)]
+
+
+def osi_seeds():
+    gt = osi_ground_truth(12, 250000000)
+    sv = osi_sensor_view(100)
+    write('osi_message', 'ground_truth.pb', gt)
+    write('osi_message', 'sensor_view.pb', sv)
+    write('osi_message', 'empty.pb', b'')
+    write('osi_message', 'truncated.pb', gt[:len(gt) // 2])
+    write('osi_message', 'traffic_light_field7.pb',
+          pb_len(2, pb_uint(1, 3)) +
+          pb_len(7, pb_len(1, pb_uint(1, 5)) + pb_len(2, pb_len(2, osi_vector(1.0, 0.0, 0.0)))))
+    write('osi_message', 'nan_position.pb',
+          pb_len(5, osi_moving(3, (float('nan'), 0.0, 0.0), (1.0, 1.0, 1.0), 0.0, (0.0, 0.0, 0.0))))
+    write('osi_message', 'json.pb', '{"id": "car", "position": [0, 0, 0]}')
+
+    def stream(datagrams):
+        return b''.join(struct.pack('<H', len(d)) + d for d in datagrams)
+    write('osi_datagrams', 'whole.bin', stream([gt, sv]))
+    chunks = esmini_chunks(gt, 64)
+    write('osi_datagrams', 'chunks.bin', stream(chunks))
+    write('osi_datagrams', 'lost_chunk.bin', stream(chunks[:1] + chunks[2:] + chunks))
+    write('osi_datagrams', 'reordered.bin', stream([chunks[1], chunks[0]] + chunks[2:]))
+    write('osi_datagrams', 'single_chunk.bin', stream(esmini_chunks(sv, 8192)))
+
+    def trace(messages):
+        return b''.join(struct.pack('<I', len(m)) + m for m in messages)
+    write('osi_trace', 'two_messages.osi', trace([gt, osi_ground_truth(13, 0)]))
+    write('osi_trace', 'sensor_views.osi', trace([sv, osi_sensor_view(101)]))
+    write('osi_trace', 'truncated.osi', trace([gt])[:40])
+    write('osi_trace', 'huge_length.osi', b'\xff\xff\xff\x7f' + gt)
+    write('osi_trace', 'gzip.osi', b'\x1f\x8b\x08\x00' + bytes(16))
+
+
 gltf_seeds()
 skin_morph_seed()
 path_seeds()
@@ -238,3 +331,4 @@ tracks_seeds()
 feed_seeds()
 settings_seeds()
 hdr_seeds()
+osi_seeds()
