@@ -335,6 +335,27 @@ TEST(OsiDecoder, RemembersHostAndStationaryObjects) {
     EXPECT_FALSE(byId(out, "osi:1")->ego);
 }
 
+// The decoder reuses its parsed messages: nothing of a bigger message before shows in a
+// smaller one after it, and a refused message in between leaves no trace.
+TEST(OsiDecoder, ReusedBuffersHoldOnlyTheLatestMessage) {
+    OsiDecoder decoder;
+    std::vector<TrackUpdate> out;
+    ASSERT_EQ(decoder.decode(sampleGroundTruth().SerializeAsString(), out), "");
+    osi3::GroundTruth small;
+    small.mutable_timestamp()->set_seconds(20);
+    setMoving(*small.add_moving_object(), 9, {1, 2, 3}, {1, 1, 1}, {0, 0, 0}, {0, 0, 0});
+    out.clear();
+    EXPECT_NE(decoder.decode("\x2a\x05", out), "");
+    EXPECT_TRUE(out.empty());
+    ASSERT_EQ(decoder.decode(small.SerializeAsString(), out), "");
+    ASSERT_EQ(out.size(), 2u); // the walker, and the remembered pole
+    EXPECT_EQ(out[0].id, "osi:9");
+    expectVec(*out[0].position, {-2, 3, -1});
+    EXPECT_FALSE(out[0].ego); // the host (1) is not in this message
+    EXPECT_EQ(out[1].id, "osi:40");
+    EXPECT_DOUBLE_EQ(*out[1].time, 20.0);
+}
+
 TEST(WireWalk, WalksAndRefusesGroups) {
     WireWalk walk(std::string_view("\x08\x96\x01\x12\x02hi\x1d\x01\x02\x03\x04", 12));
     WireField f;

@@ -24,6 +24,25 @@ struct Decoded {
     std::optional<double> time;
 };
 
+} // namespace
+
+// What one message is parsed into, kept by an OsiDecoder between messages: protobuf reuses a
+// cleared message's objects and the vectors keep their capacity, so a feed of large messages
+// does not allocate (and fault in) the same memory again for every one.
+struct OsiDecoder::Scratch {
+    osi3::GroundTruth groundTruth;
+    osi3::SensorView sensorView;
+    Decoded decoded;
+    void clear() {
+        decoded.moving.clear();
+        decoded.stationary.clear();
+        decoded.host.reset();
+        decoded.time.reset();
+    }
+};
+
+namespace {
+
 // Which message the bytes are (see the header), by their wire format alone.
 bool looksLikeSensorView(std::string_view bytes) {
     WireWalk walk(bytes);
@@ -277,6 +296,8 @@ std::string where(const char* list, int index, const TrackUpdate& u) {
 
 std::string readGroundTruth(const osi3::GroundTruth& gt, std::optional<double> time,
                             const OsiOptions& options, Decoded& out) {
+    out.moving.reserve(std::size_t(gt.moving_object_size()));
+    out.stationary.reserve(std::size_t(gt.stationary_object_size()));
     for (int i = 0; i < gt.moving_object_size(); ++i) {
         const osi3::MovingObject& m = gt.moving_object(i);
         TrackUpdate u;
@@ -318,7 +339,8 @@ std::string readTime(const osi3::Timestamp& t, std::optional<double>& time) {
     return "";
 }
 
-std::string decode(std::string_view bytes, const OsiOptions& options, Decoded& out) {
+std::string decode(std::string_view bytes, const OsiOptions& options, osi3::GroundTruth& gt,
+                   osi3::SensorView& sv, Decoded& out) {
     if (bytes.size() > kMaxOsiMessageBytes) {
         return "OSI: message of " + std::to_string(bytes.size()) + " bytes, over the " +
                std::to_string(kMaxOsiMessageBytes >> 20) + " MiB limit";
@@ -342,25 +364,23 @@ std::string decode(std::string_view bytes, const OsiOptions& options, Decoded& o
     std::optional<double> time;
     std::string e;
     if (sensorView) {
-        osi3::SensorView sv;
         if (!sv.ParseFromArray(bytes.data(), int(bytes.size()))) {
             return std::string(kNotOsi) + "protobuf could not parse it as a SensorView";
         }
-        const osi3::GroundTruth& gt = sv.global_ground_truth();
+        const osi3::GroundTruth& inner = sv.global_ground_truth();
         if (sv.has_timestamp()) {
             e = readTime(sv.timestamp(), time);
-        } else if (gt.has_timestamp()) {
-            e = readTime(gt.timestamp(), time);
+        } else if (inner.has_timestamp()) {
+            e = readTime(inner.timestamp(), time);
         }
         if (sv.has_host_vehicle_id() && sv.host_vehicle_id().has_value()) {
             out.host = sv.host_vehicle_id().value();
-        } else if (gt.has_host_vehicle_id() && gt.host_vehicle_id().has_value()) {
-            out.host = gt.host_vehicle_id().value();
+        } else if (inner.has_host_vehicle_id() && inner.host_vehicle_id().has_value()) {
+            out.host = inner.host_vehicle_id().value();
         }
         out.time = time;
-        return e.empty() ? readGroundTruth(gt, time, options, out) : e;
+        return e.empty() ? readGroundTruth(inner, time, options, out) : e;
     }
-    osi3::GroundTruth gt;
     if (!gt.ParseFromArray(bytes.data(), int(bytes.size()))) {
         return std::string(kNotOsi) + "protobuf could not parse it as a GroundTruth";
     }
@@ -385,6 +405,7 @@ void markEgo(std::vector<TrackUpdate>& updates, std::optional<std::uint64_t> hos
 }
 
 void append(std::vector<TrackUpdate>& to, std::vector<TrackUpdate>& from) {
+    to.reserve(to.size() + from.size());
     to.insert(to.end(), std::make_move_iterator(from.begin()), std::make_move_iterator(from.end()));
 }
 
@@ -393,7 +414,9 @@ void append(std::vector<TrackUpdate>& to, std::vector<TrackUpdate>& from) {
 std::string decodeOsiMessage(std::string_view bytes, const OsiOptions& options,
                              std::vector<TrackUpdate>& out) {
     Decoded d;
-    if (std::string e = decode(bytes, options, d); !e.empty()) {
+    osi3::GroundTruth gt;
+    osi3::SensorView sv;
+    if (std::string e = decode(bytes, options, gt, sv, d); !e.empty()) {
         return e;
     }
     markEgo(d.moving, d.host);
@@ -402,9 +425,19 @@ std::string decodeOsiMessage(std::string_view bytes, const OsiOptions& options,
     return "";
 }
 
+OsiDecoder::OsiDecoder(const OsiOptions& options)
+    : mOptions(options), mScratch(std::make_unique<Scratch>()) {}
+
+OsiDecoder::~OsiDecoder() = default;
+OsiDecoder::OsiDecoder(OsiDecoder&&) noexcept = default;
+OsiDecoder& OsiDecoder::operator=(OsiDecoder&&) noexcept = default;
+
 std::string OsiDecoder::decode(std::string_view bytes, std::vector<TrackUpdate>& out) {
-    Decoded d;
-    if (std::string e = cliphud::decode(bytes, mOptions, d); !e.empty()) {
+    mScratch->clear();
+    Decoded& d = mScratch->decoded;
+    if (std::string e =
+            cliphud::decode(bytes, mOptions, mScratch->groundTruth, mScratch->sensorView, d);
+        !e.empty()) {
         return e;
     }
     if (d.host) {

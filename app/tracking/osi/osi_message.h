@@ -40,6 +40,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -62,11 +63,17 @@ std::string decodeOsiMessage(std::string_view bytes, const OsiOptions& options,
 // message that carries stationary objects replaces them.
 class OsiDecoder {
 public:
-    explicit OsiDecoder(const OsiOptions& options = {}) : mOptions(options) {}
+    explicit OsiDecoder(const OsiOptions& options = {});
+    ~OsiDecoder();
+    OsiDecoder(OsiDecoder&&) noexcept;
+    OsiDecoder& operator=(OsiDecoder&&) noexcept;
+    // As decodeOsiMessage, with what earlier messages said.
     std::string decode(std::string_view bytes, std::vector<TrackUpdate>& out);
 
 private:
+    struct Scratch;
     OsiOptions mOptions;
+    std::unique_ptr<Scratch> mScratch;
     std::optional<std::uint64_t> mHost;
     std::vector<TrackUpdate> mStationary;
 };
