@@ -65,7 +65,8 @@ TEST(TrackingCli, BadFeedIsAUsageError) {
         for (const std::string cmd : {"render --out x --feed ", "view --feed "}) {
             CommandResult r = runCliphud(cmd + feed, kNoDisplay);
             EXPECT_EQ(r.exitCode, 2) << cmd << feed << ": " << r.err;
-            EXPECT_NE(r.err.find("--feed: expected stdin or udp:PORT"), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("--feed: expected stdin, udp:[ADDR:]PORT"), std::string::npos)
+                << r.err;
         }
     }
 }
