@@ -1,6 +1,7 @@
 # Tracked-object sources (app/tracking): scene tracks, tracks files, the live feed and its
 # queue and reader thread, the registry, and --tracks/--feed through the cliphud binary.
 add_executable(test_tracking
+    ego_camera_cli_test.cpp
     feed_line_property_test.cpp
     feed_line_test.cpp
     feed_reader_test.cpp
