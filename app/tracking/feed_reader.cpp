@@ -34,7 +34,7 @@ double FeedReader::now() {
 }
 
 FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue, FeedRecorder* recorder)
-    : mQueue(queue), mRecorder(recorder), mSpec(spec), mName(spec.name()) {
+    : mQueue(queue), mRecorder(recorder), mSpec(spec), mOsiDecoder(spec.osi), mName(spec.name()) {
     if (spec.source == FeedSpec::Source::File) {
         throw std::logic_error("FeedReader: file feeds are replayed by FeedReplay");
     }
@@ -137,7 +137,7 @@ void FeedReader::handleOsi(std::string_view datagram) {
         mRecorder->record(arrival, FeedSpec::Format::Osi, message);
     }
     std::vector<TrackUpdate> updates;
-    error = decodeOsiMessage(message, mSpec.osi, updates);
+    error = mOsiDecoder.decode(message, updates);
     std::string origin = "feed " + mName + " message " + std::to_string(number);
     if (!error.empty()) {
         warn(origin, error);

@@ -57,6 +57,7 @@ private:
     FeedRecorder* mRecorder;
     FeedSpec mSpec;
     OsiDatagrams mOsiDatagrams;
+    OsiDecoder mOsiDecoder; // remembers the host id and stationary objects between messages
     std::string mName;
     int mSourceFd = -1;
     bool mOwnsSource = false;

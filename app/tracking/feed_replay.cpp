@@ -18,15 +18,24 @@
 namespace cliphud {
 namespace {
 
-constexpr std::uint32_t kMaxOsiMessageBytes = 64u << 20;
 constexpr std::size_t kMaxReplayLineBytes = 2 * kMaxSceneUpdateBytes + 4096;
 
 } // namespace
 
-FeedReplay::FeedReplay(const FeedSpec& spec) : mSpec(spec), mName(spec.name()) {
+FeedReplay::FeedReplay(const FeedSpec& spec)
+    : mSpec(spec), mName(spec.name()), mOsiDecoder(spec.osi) {
     mFile = std::fopen(spec.path.c_str(), "rb");
     if (!mFile) {
         throw BadInputError("feed " + mName + ": cannot read: " + std::strerror(errno));
+    }
+    if (spec.format == FeedSpec::Format::Osi) {
+        std::fclose(mFile);
+        mFile = nullptr;
+        mTraceFile.open(spec.path, std::ios::binary);
+        if (!mTraceFile) {
+            throw BadInputError("feed " + mName + ": cannot read: " + std::strerror(errno));
+        }
+        mTrace = std::make_unique<OsiTraceReader>(mTraceFile);
     }
     logInfo("feed " + mName + ": replaying " +
             (spec.format == FeedSpec::Format::Osi ? "an OSI trace" : "JSON lines"));
@@ -60,31 +69,17 @@ bool FeedReplay::readLine(std::string& line) {
 }
 
 bool FeedReplay::readOsi(std::string& message) {
-    unsigned char prefix[4];
-    std::size_t got = std::fread(prefix, 1, 4, mFile);
-    if (got == 0) {
+    std::string error;
+    switch (mTrace->next(message, error)) {
+    case OsiTraceReader::Result::Message:
+        return true;
+    case OsiTraceReader::Result::Error:
+        warn("feed " + mName + " message " + std::to_string(mMessages + 1), error);
         return false;
+    case OsiTraceReader::Result::End:
+        break;
     }
-    const std::size_t number = mMessages + 1;
-    const std::string origin = "feed " + mName + " message " + std::to_string(number);
-    if (got < 4) {
-        warn(origin, "the file ends inside a length prefix");
-        return false;
-    }
-    const std::uint32_t length = std::uint32_t(prefix[0]) | std::uint32_t(prefix[1]) << 8 |
-                                 std::uint32_t(prefix[2]) << 16 | std::uint32_t(prefix[3]) << 24;
-    if (length > kMaxOsiMessageBytes) {
-        warn(origin, "length prefix " + std::to_string(length) + " is over the limit of " +
-                         std::to_string(kMaxOsiMessageBytes) + " bytes (not an OSI trace?)");
-        return false;
-    }
-    message.resize(length);
-    if (std::fread(message.data(), 1, length, mFile) != length) {
-        warn(origin,
-             "the file ends inside the message (" + std::to_string(length) + " bytes announced)");
-        return false;
-    }
-    return true;
+    return false;
 }
 
 void FeedReplay::schedule(std::vector<TrackUpdate> updates, std::optional<double> arrival,
@@ -112,7 +107,7 @@ void FeedReplay::decodeOsi(const std::string& message, std::optional<double> arr
                            std::size_t number) {
     std::vector<TrackUpdate> updates;
     std::string origin = "feed " + mName + " message " + std::to_string(number);
-    std::string error = decodeOsiMessage(message, mSpec.osi, updates);
+    std::string error = mOsiDecoder.decode(message, updates);
     if (!error.empty()) {
         warn(origin, error);
         return;

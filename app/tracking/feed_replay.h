@@ -15,7 +15,12 @@
 #include "app/tracking/rate_limit.h"
 #include "app/tracking/update_queue.h"
 
+#include "app/tracking/osi/osi_message.h"
+#include "app/tracking/osi/osi_trace.h"
+
 #include <cstdio>
+#include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +57,10 @@ private:
 
     FeedSpec mSpec;
     std::string mName;
-    std::FILE* mFile = nullptr;
+    std::FILE* mFile = nullptr; // JSON lines
+    std::ifstream mTraceFile;   // an OSI trace
+    std::unique_ptr<OsiTraceReader> mTrace;
+    OsiDecoder mOsiDecoder;
     bool mFinished = false;
     std::vector<FeedItem> mPending; // the next message's updates, all with one arrival
     std::optional<double> mFirstTime;

@@ -85,6 +85,11 @@ std::string TrackedObjects::apply(const Scene& scene, const TrackUpdate& u, doub
         return "";
     }
     auto it = mIndex.find(u.id);
+    if (u.remove && mHasEgo && mEgo.id.compare(0, u.id.size(), u.id) == 0 &&
+        (u.removeAll || mEgo.id.size() == u.id.size())) {
+        mHasEgo = false;
+        mEgoMotion = Motion{};
+    }
     if (u.remove && u.removeAll) {
         for (std::size_t i = mObjects.size(); i-- > 0;) {
             if (mObjects[i].id.compare(0, u.id.size(), u.id) == 0) {
@@ -212,6 +217,11 @@ const std::vector<TrackedObject>& TrackedObjects::frame(const Scene& scene,
             place(mObjects[i], m, f, dt);
         }
         ++i;
+    }
+    if (mHasEgo && mEgoMotion.timed &&
+        f.now - mEgoMotion.lastArrival > double(f.options.removeAfter)) {
+        mHasEgo = false;
+        mEgoMotion = Motion{};
     }
     if (mHasEgo && mEgoMotion.timed && !mEgoMotion.track.empty()) {
         place(mEgo, mEgoMotion, f, dt);

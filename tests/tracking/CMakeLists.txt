@@ -1,6 +1,7 @@
 # Tracked-object sources (app/tracking): scene tracks, tracks files, the live feed and its
 # queue and reader thread, the registry, and --tracks/--feed through the cliphud binary.
 add_executable(test_tracking
+    ego_camera_cli_test.cpp
     feed_line_property_test.cpp
     feed_line_test.cpp
     feed_reader_test.cpp
@@ -31,3 +32,18 @@ add_dependencies(test_foxglove cliphud)
 target_compile_definitions(test_foxglove PRIVATE CLIPHUD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 cliphud_warnings(test_foxglove)
 gtest_discover_tests(test_foxglove DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
+
+# ASAM OSI (app/tracking/osi): messages encoded with the generated classes of our subset, esmini's
+# UDP chunks, trace files, the --feed options and the camera riding the host vehicle.
+add_executable(test_osi
+    ego_camera_test.cpp
+    osi_datagrams_test.cpp
+    osi_feed_spec_test.cpp
+    osi_message_test.cpp
+    osi_trace_test.cpp
+)
+target_link_libraries(test_osi PRIVATE cliphud_appcore cliphud_viewer cliphud_osi_proto
+                      GTest::gtest_main)
+target_include_directories(test_osi PRIVATE ${PROJECT_SOURCE_DIR})
+cliphud_warnings(test_osi)
+gtest_discover_tests(test_osi DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")

@@ -66,8 +66,9 @@ TEST(TrackingCli, BadFeedIsAUsageError) {
         for (const std::string cmd : {"render --out x --feed ", "view --feed "}) {
             CommandResult r = runCliphud(cmd + feed, kNoDisplay);
             EXPECT_EQ(r.exitCode, 2) << cmd << feed << ": " << r.err;
-            EXPECT_NE(r.err.find("--feed: expected stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
-                                 "file:PATH or ws://HOST:PORT[/TOPIC]"),
+            EXPECT_NE(r.err.find("--feed: expected stdin, udp:[ADDR:]PORT, "
+                                 "osi+udp:[ADDR:]PORT[,OPTIONS], file:PATH[,OPTIONS] or "
+                                 "ws://HOST:PORT[/TOPIC]"),
                       std::string::npos)
                 << r.err;
         }
