@@ -1,5 +1,6 @@
 # overlay: pure math and layout for the HUD. GLM only: no GL, no ImGui, no GLFW.
 add_library(cliphud_overlay STATIC
+    box_bounds.cpp
     camera_relative.cpp
     clock_offset.cpp
     hysteresis.cpp

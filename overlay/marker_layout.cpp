@@ -1,5 +1,6 @@
 #include "overlay/marker_layout.h"
 
+#include "overlay/box_bounds.h"
 #include "overlay/projection_batch.h"
 
 #include <glm/geometric.hpp>
@@ -261,41 +262,6 @@ private:
     std::map<float, float> mTaken;
 };
 
-// The projected box position +/- halfExtent, clamped to the viewport; false when any corner is
-// not in front of the eye (no finite rectangle) or the input is not finite.
-bool projectBounds(const TrackedObject& o, const HudCamera& cam, glm::vec2& lo, glm::vec2& hi) {
-    const glm::vec3 e = o.halfExtent;
-    if (!(e.x > 0.0f || e.y > 0.0f || e.z > 0.0f) || !std::isfinite(e.x + e.y + e.z)) {
-        return false;
-    }
-    const glm::mat4& m = cam.viewProj;
-    const glm::vec4 c = m * glm::vec4(o.position, 1.0f);
-    const glm::vec4 ax = m[0] * std::max(e.x, 0.0f);
-    const glm::vec4 ay = m[1] * std::max(e.y, 0.0f);
-    const glm::vec4 az = m[2] * std::max(e.z, 0.0f);
-    const float wMin = c.w - std::fabs(ax.w) - std::fabs(ay.w) - std::fabs(az.w);
-    if (!(wMin > 1e-6f * std::fabs(c.w))) {
-        return false;
-    }
-    const Viewport& v = cam.viewport;
-    float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-    for (int k = 0; k < 8; ++k) {
-        const glm::vec4 p = c + ((k & 1) ? ax : -ax) + ((k & 2) ? ay : -ay) + ((k & 4) ? az : -az);
-        const float sx = v.x + (p.x / p.w + 1.0f) * 0.5f * v.width;
-        const float sy = v.y + (1.0f - p.y / p.w) * 0.5f * v.height;
-        x0 = std::min(x0, sx);
-        x1 = std::max(x1, sx);
-        y0 = std::min(y0, sy);
-        y1 = std::max(y1, sy);
-    }
-    if (!std::isfinite(x0 + x1 + y0 + y1)) {
-        return false;
-    }
-    lo = {std::clamp(x0, v.x, v.x + v.width), std::clamp(y0, v.y, v.y + v.height)};
-    hi = {std::clamp(x1, v.x, v.x + v.width), std::clamp(y1, v.y, v.y + v.height)};
-    return true;
-}
-
 } // namespace
 
 void MarkerLayout::reset() {
@@ -314,6 +280,7 @@ void MarkerLayout::gather(const std::vector<TrackedObject>& objects, const glm::
     mPositions.resize(n);
     mDistances.resize(n);
     mPriorities.resize(n);
+    mTraits.resize(n);
     mNextStates.resize(n);
     mMoved.clear();
     for (std::size_t i = 0; i < n; ++i) {
@@ -322,6 +289,8 @@ void MarkerLayout::gather(const std::vector<TrackedObject>& objects, const glm::
         const float d = glm::length(o.position - eye);
         mDistances[i] = std::isfinite(d) ? d : 0.0f;
         mPriorities[i] = o.priority;
+        const bool boxed = o.halfExtent.x > 0.0f || o.halfExtent.y > 0.0f || o.halfExtent.z > 0.0f;
+        mTraits[i] = std::uint8_t((o.stale ? kStale : 0u) | (boxed ? kBoxed : 0u));
         if (i < previous && sameId(mIds[i], o.id)) {
             mNextStates[i] = mStates[i];
         } else {
@@ -478,8 +447,11 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
     projectAndClipBatch(mPositions.data(), n, camera.viewProj, camera.viewport, clip, out);
 
     const BehindCone cone(camera, options.hysteresis);
+    const BoxProjector boxes(camera.viewProj, camera.viewport, camera.depth);
+    const SafeRect safe = safeRectangle(camera.viewport, options.safeArea);
     const bool haveOcclusion = occluded.size() == n;
     const float dim = std::clamp(finiteOr(options.occludedAlpha, 1.0f), 0.0f, 1.0f);
+    const float staleDim = std::clamp(finiteOr(options.staleAlpha, 1.0f), 0.0f, 1.0f);
     constexpr float kInvisible = 1.0f / 512.0f; // rounds to alpha 0 in 8 bits
     for (std::size_t i = 0; i < n; ++i) {
         PlacedMarker m; // built here and stored once
@@ -494,6 +466,7 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
             state.lastDirection = raw.direction;
         }
         m.valid = r.valid;
+        m.stale = (mTraits[i] & kStale) != 0;
         m.screen = {finiteOr(r.screen.x, 0.0f), finiteOr(r.screen.y, 0.0f)};
         m.arrow = m.screen;
         if (!r.valid) {
@@ -503,7 +476,7 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
         m.direction = r.direction;
         m.depth = r.depth;
         m.distance = mDistances[i];
-        m.alpha = fadeAlpha(m.distance, options);
+        m.alpha = fadeAlpha(m.distance, options) * (m.stale ? staleDim : 1.0f);
         bool hidden = false;
         if (r.wasInside) {
             m.occluded = haveOcclusion && occluded[i] != 0;
@@ -515,7 +488,20 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
         } else {
             m.state = r.behind ? MarkerState::Behind : MarkerState::Outside;
             m.angle = angleOf(r.direction);
-            hidden = !options.arrows;
+            // A box whose centre is out of view may still reach into the safe rectangle (a
+            // truck beside the camera): it is framed where it shows, not an arrow. The sphere
+            // test in bound() keeps this cheap for the many boxes far out of view.
+            BoxBounds b;
+            if ((mTraits[i] & kBoxed) &&
+                boxes.bound(objects[i].position, objects[i].orientation, objects[i].halfExtent,
+                            b) &&
+                b.min.x <= safe.right && b.max.x >= safe.left && b.min.y <= safe.bottom &&
+                b.max.y >= safe.top) {
+                m.hasBounds = true;
+                m.boundsMin = b.min;
+                m.boundsMax = b.max;
+            }
+            hidden = !options.arrows && !m.hasBounds;
         }
         if (!hidden && m.alpha >= kInvisible) {
             mKeys.push_back({rankKey(mPriorities[i], m.distance), std::uint32_t(i)});
@@ -531,12 +517,18 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
         m.rank = std::uint32_t(k);
         m.visible = true;
         if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
-            m.hasBounds = projectBounds(objects[i], camera, m.boundsMin, m.boundsMax);
-        } else {
+            BoxBounds b;
+            if ((mTraits[i] & kBoxed) && boxes.bound(objects[i].position, objects[i].orientation,
+                                                     objects[i].halfExtent, b)) {
+                m.hasBounds = true;
+                m.boundsMin = b.min;
+                m.boundsMax = b.max;
+            }
+        } else if (!m.hasBounds) {
             mArrows.push_back(i);
         }
     }
-    stack(safeRectangle(camera.viewport, options.safeArea), options);
+    stack(safe, options);
 
     const float gap = std::max(finiteOr(options.labelGap, 0.0f), 0.0f);
     const float arrowSize = std::max(finiteOr(options.arrowSize, 0.0f), 0.0f);
@@ -548,7 +540,7 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
         }
         mVisible.push_back(key.index);
         m.showLabel = options.labels;
-        if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
+        if (m.hasBounds || m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
             // Centred below the marker.
             const float below = m.hasBounds ? m.boundsMax.y : m.screen.y + markerSize;
             const float x = m.hasBounds ? 0.5f * (m.boundsMin.x + m.boundsMax.x) : m.screen.x;

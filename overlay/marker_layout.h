@@ -16,6 +16,15 @@
 //    target crossing it moves continuously from its projected point onto the border (the
 //    projection places outside points on the ray from the safe centre, which meets the border at
 //    the crossing point).
+//  * Boxes (a non-zero halfExtent): the marker frames the visible part of the oriented box
+//    (box_bounds.h: clipped against the near and side planes, so a box partly behind the camera
+//    gets a finite bracket on its own side; hasBounds, boundsMin/Max). Its state stays that of
+//    its centre point, but a box whose centre is outside or behind and whose bound reaches into
+//    the safe rectangle (a truck in the next lane, half beside the driver) is framed too, not
+//    turned into an arrow, and shown even with arrows off. A box wholly out of view (entirely
+//    behind the camera, or off screen) gets the edge arrow of its centre, as a point does.
+//  * Stale objects (TrackedObject::stale) have their alpha multiplied by staleAlpha, on top of
+//    the distance fade and the occlusion dim; stale = true in the marker.
 //  * Outside (and behind) markers become arrows on the safe-rectangle border. The angle is the
 //    projection's direction, atan2(dy, dx) in screen space (radians, y down: 0 right, pi/2
 //    down, +-pi left, -pi/2 up; within 1.2e-5 rad of std::atan2), continuous with the target.
@@ -69,6 +78,7 @@ struct MarkerLayoutOptions {
     bool stacking = kOverlayDefaults.stacking; // spread arrows apart along the border
     OcclusionMode occlusion = kOverlayDefaults.occlusion;
     float occludedAlpha = kOverlayDefaults.occludedAlpha; // alpha of occluded markers in Dim mode
+    float staleAlpha = kOverlayDefaults.staleAlpha;       // alpha factor of stale objects
     Insets safeArea{};                                    // px inward from each viewport edge
     int maxMarkers = kOverlayDefaults.maxMarkers;         // visible markers at most (<= 0: none)
     float fadeStart = kOverlayDefaults.fadeStart;         // m: full alpha up to here
@@ -88,7 +98,8 @@ struct PlacedMarker {
     bool visible = false;               // drawn this frame
     bool crowded = false;               // a ranked arrow dropped for want of border room
     bool occluded = false;              // the caller's depth test said so (inside markers only)
-    bool hasBounds = false;             // boundsMin/Max frame the projected box
+    bool hasBounds = false; // boundsMin/Max frame the box's visible part (drawn as a bracket)
+    bool stale = false;     // the object is stale (TrackedObject::stale): alpha x staleAlpha
     bool showLabel = false;
     std::uint32_t rank = kUnranked; // position in the ranking among candidates, 0 = best
     glm::vec2 screen{0.0f};         // inside: projected point; outside: projection's border point
@@ -98,7 +109,7 @@ struct PlacedMarker {
     float angle = 0.0f;               // atan2(direction.y, direction.x) for arrows; 0 when inside
     float distance = 0.0f;            // m from the eye (0 when not finite)
     float depth = 0.0f;               // viewport depth of the point, when inside
-    float alpha = 0.0f;               // fade x occlusion dim, in [0, 1]
+    float alpha = 0.0f;               // fade x occlusion dim x stale dim, in [0, 1]
     glm::vec2 label{0.0f};            // label anchor
     glm::vec2 labelAlign{0.5f, 0.0f}; // the anchor is at labelAlign * text size within the text
     static constexpr std::uint32_t kUnranked = 0xffffffffu;
@@ -134,6 +145,8 @@ private:
     std::vector<glm::vec3> mPositions;
     std::vector<float> mDistances;
     std::vector<int> mPriorities;
+    static constexpr std::uint8_t kStale = 1u, kBoxed = 2u;
+    std::vector<std::uint8_t> mTraits; // kStale, kBoxed (a non-zero halfExtent)
     std::vector<std::uint32_t> mMoved;
     std::vector<float> mScreenX, mScreenY, mDirX, mDirY, mDepth;
     std::vector<std::uint8_t> mFlags;

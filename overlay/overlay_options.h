@@ -16,6 +16,7 @@ struct OverlayOptions {
     bool stacking = true;  // spread overlapping arrows along the border
     OcclusionMode occlusion = OcclusionMode::Dim;
     float occludedAlpha = 0.35f; // opacity of occluded markers with occlusion Dim
+    float staleAlpha = 0.4f;     // opacity of stale objects (not updated for tracking.staleAfter)
     float safeMargin = 24.0f;    // px kept free at every viewport edge
     int maxMarkers = 256;        // most markers shown, the best ranked
     float fadeStart = 150.0f;    // m: full opacity up to here

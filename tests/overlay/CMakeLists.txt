@@ -2,6 +2,8 @@
 # adversarial points, fixed seed) and the batch and hysteresis helpers.
 add_executable(test_overlay
     batch_test.cpp
+    box_bounds_test.cpp
+    box_marker_layout_test.cpp
     camera_relative_test.cpp
     clock_offset_test.cpp
     hard_cases_test.cpp
