@@ -289,6 +289,8 @@ std::vector<SettingSpec> makeTable() {
                "on-screen markers behind scene geometry (depth test): hide, dim or show them"),
         row("overlay.occludedAlpha", &O::overlay, &V::occludedAlpha, 0.0, 1.0,
             "opacity of occluded markers with occlusion=dim"),
+        row("overlay.staleAlpha", &O::overlay, &V::staleAlpha, 0.0, 1.0,
+            "opacity of stale markers: objects not updated for tracking.staleAfter seconds"),
         row("overlay.safeMargin", &O::overlay, &V::safeMargin, 0.0, 1000.0,
             "pixels kept free at every viewport edge; markers there turn into arrows on it"),
         row("overlay.maxMarkers", &O::overlay, &V::maxMarkers, 0, 1000000,

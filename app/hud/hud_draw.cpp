@@ -316,12 +316,12 @@ HudDrawCounts drawHud(ImDrawList& list, const std::vector<TrackedObject>& object
         const float alpha = m.alpha * opacity;
         const ImU32 colour = colourOf(o.colour, alpha);
         const ImU32 outline = scaleAlpha(style.outline, alpha);
-        if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
-            if (m.hasBounds) {
-                drawBrackets(list, m.boundsMin, m.boundsMax, colour, outline, style);
-            } else {
-                drawRing(list, m.screen, colour, outline, style);
-            }
+        if (m.hasBounds) {
+            // Also a box whose centre is out of view but which shows (marker_layout.h).
+            drawBrackets(list, m.boundsMin, m.boundsMax, colour, outline, style);
+            ++counts.markers;
+        } else if (m.state == MarkerState::Inside || m.state == MarkerState::Occluded) {
+            drawRing(list, m.screen, colour, outline, style);
             ++counts.markers;
         } else {
             drawArrow(list, m, colour, outline, style);

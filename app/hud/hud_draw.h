@@ -1,8 +1,9 @@
 #pragma once
 
 // Draws a MarkerLayout into an ImGui draw list: a ring (point objects) or corner brackets
-// (objects with bounds) on screen, a rotated arrow on the safe border off screen, and a label
-// "Car 12  48 m" beside each; colours from the object, alpha from the layout.
+// (objects with bounds: the visible part of their box, also when its centre is out of view) on
+// screen, a rotated arrow on the safe border off screen, and a label "Car 12  48 m" beside each;
+// colours from the object, alpha from the layout (fade, occlusion and stale dims included).
 //
 // Contract: ImGui core only (no backend, no GLFW, no GL), so the same draw list is rendered by
 // the OpenGL3 backend in the viewer and inside the headless EGL context, and can be built and

@@ -9,6 +9,7 @@ MarkerLayoutOptions markerLayoutOptions(const OverlayOptions& v, float fontSize)
     o.stacking = v.stacking;
     o.occlusion = v.occlusion;
     o.occludedAlpha = v.occludedAlpha;
+    o.staleAlpha = v.staleAlpha;
     o.safeArea = {v.safeMargin, v.safeMargin, v.safeMargin, v.safeMargin};
     o.maxMarkers = v.maxMarkers;
     o.fadeStart = v.fadeStart;

@@ -35,7 +35,13 @@ std::string markersLine(int frame, double seconds, const std::vector<TrackedObje
              {"arrow", {m.arrow.x, m.arrow.y}},
              {"edge", borderEdgeName(m.edge)},
              {"angle", m.angle},
-             {"distance", m.distance}});
+             {"distance", m.distance},
+             {"stale", m.stale}});
+        // The bracket's rectangle, only for a framed box: an absent key reads as "no bracket"
+        // more plainly than a null or a zero rectangle.
+        if (m.hasBounds) {
+            list.back()["bounds"] = {m.boundsMin.x, m.boundsMin.y, m.boundsMax.x, m.boundsMax.y};
+        }
     }
     line["objects"] = std::move(list);
     return line.dump();

@@ -4,10 +4,14 @@
 //   {"frame": 0, "t": 0.0, "objects": [{"id": "car12", "label": "Car 12", "kind": "vehicle",
 //     "state": "inside", "wasInside": true, "behind": false, "occluded": false,
 //     "visible": true, "screen": [x, y], "arrow": [x, y], "edge": "none", "angle": 0.0,
-//     "distance": 48.2}, ...]}
+//     "distance": 48.2, "stale": false, "bounds": [x0, y0, x1, y1]}, ...]}
 // screen: the marker's point (inside) or the projection's border point (outside); arrow: where
 // the arrow is drawn after stacking; angle: radians, atan2 of the direction in screen space
 // (y down). wasInside is the projection's flag (true also for an occluded on-screen object).
+// stale: always written, true for an object not updated for tracking.staleAfter (drawn dimmed
+// by overlay.staleAlpha). bounds: only for a marker drawn as a bracket, the rectangle it frames
+// (px, top-left and bottom-right; the visible part of the box, also when its centre is out of
+// view); absent for rings and arrows.
 // The file is written to FILE.partial and renamed by finish(), so an interrupted run never
 // leaves a file that looks complete. Errors throw OutputError naming the file.
 

@@ -31,10 +31,17 @@ cliphud_warnings(test_app)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
 
 # The HUD's draw-list geometry, built on the CPU: ImGui context and font atlas, no GL.
-add_executable(test_hud hud_draw_test.cpp)
+add_executable(test_hud hud_draw_test.cpp hud_boxes_test.cpp)
 target_link_libraries(test_hud PRIVATE cliphud_hud GTest::gtest_main)
 cliphud_warnings(test_hud)
 gtest_discover_tests(test_hud DISCOVERY_TIMEOUT 60)
+
+# The --markers file's lines (app/io/markers_file.h), written from a real marker layout.
+add_executable(test_markers_file markers_file_test.cpp)
+target_link_libraries(test_markers_file PRIVATE cliphud_appcore nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+cliphud_warnings(test_markers_file)
+gtest_discover_tests(test_markers_file DISCOVERY_TIMEOUT 60)
 
 # README.md's settings and hotkeys tables are generated from `cliphud info --settings` and
 # `cliphud view --help` by scripts/readme_tables.py; this fails, printing the diff, when a row
