@@ -89,6 +89,18 @@ void drawBrackets(ImDrawList& list, glm::vec2 lo, glm::vec2 hi, ImU32 colour, Im
     const glm::vec2 half = glm::max(0.5f * (hi - lo), glm::vec2(style.markerSize));
     lo = centre - half;
     hi = centre + half;
+    // A box framed at the screen edge (a vehicle beside the camera) has its bound on the edge:
+    // pulled in by half the outline's width and ImGui's 1 px anti-aliasing fringe, so the legs
+    // there are drawn whole.
+    const float inset = 0.5f * (style.thickness + 2.0f) + 1.0f;
+    const glm::vec2 clipLo(list.GetClipRectMin().x + inset, list.GetClipRectMin().y + inset);
+    const glm::vec2 clipHi(list.GetClipRectMax().x - inset, list.GetClipRectMax().y - inset);
+    for (int a = 0; a < 2; ++a) {
+        if (clipLo[a] < clipHi[a] && lo[a] < clipHi[a] && hi[a] > clipLo[a]) {
+            lo[a] = std::max(lo[a], clipLo[a]);
+            hi[a] = std::min(hi[a], clipHi[a]);
+        }
+    }
     const float leg = std::min(0.35f * std::min(half.x, half.y) * 2.0f, 14.0f);
     const glm::vec2 corners[4] = {lo, {hi.x, lo.y}, hi, {lo.x, hi.y}};
     const glm::vec2 along[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}}; // toward the next corner

@@ -105,8 +105,11 @@ TEST_F(HudBoxes, TruckBesideTheCameraIsABracketAtTheRightEdge) {
     const Drawn d = draw(truck(glm::vec3(2.5f, 0.8f, -0.5f)), options);
     EXPECT_EQ(d.counts.markers, 1u);
     EXPECT_EQ(d.counts.arrows, 0u);
-    EXPECT_GT(d.x1, 1278.0f); // the bracket's right legs on the edge (line width around it)
-    EXPECT_GT(d.x0, 640.0f);  // all of it on the right half
+    // The bracket's right legs on the edge, drawn whole: pulled in by half the outline width
+    // and the anti-aliasing fringe.
+    EXPECT_GT(d.x1, 1279.0f);
+    EXPECT_LE(d.x1, 1280.0f + 1e-3f);
+    EXPECT_GT(d.x0, 640.0f); // all of it on the right half
 }
 
 TEST(HudBoxesSettings, StaleAlphaSettingReachesTheLayout) {
