@@ -93,6 +93,7 @@ BoxProjector::BoxProjector(const glm::mat4& viewProj, const Viewport& viewport,
         // exact clip-space test below still decides.
         world = length > 0.0 ? world / length : glm::dvec4(0.0, 0.0, 0.0, 1.0);
         mWorldPlanes[j] = world;
+        mWorldPlanesFloat[j] = glm::vec4(world);
     }
     mUsable = usable;
 }
@@ -106,14 +107,8 @@ bool BoxProjector::bound(const glm::vec3& centre, const glm::quat& orientation,
         !std::isfinite(p.x + p.y + p.z)) {
         return false;
     }
-    glm::dquat q(orientation);
-    const double norm2 = glm::dot(q, q);
-    if (!(norm2 > 0.0) || !std::isfinite(norm2)) {
-        return false;
-    }
-    q = q / std::sqrt(norm2);
-
-    // Sphere test first: most boxes out of view are far outside some plane.
+    // Sphere test first (it needs no orientation): most boxes out of view are far outside some
+    // plane, and the HUD asks this of every box whose centre is out of view.
     const double radius = glm::length(e);
     const double scale = std::fabs(p.x) + std::fabs(p.y) + std::fabs(p.z);
     for (const glm::dvec4& plane : mWorldPlanes) {
@@ -124,7 +119,12 @@ bool BoxProjector::bound(const glm::vec3& centre, const glm::quat& orientation,
         }
     }
 
-    const glm::dmat3 rotation = glm::mat3_cast(q);
+    glm::dquat q(orientation);
+    const double norm2 = glm::dot(q, q);
+    if (!(norm2 > 0.0) || !std::isfinite(norm2)) {
+        return false;
+    }
+    const glm::dmat3 rotation = glm::mat3_cast(q / std::sqrt(norm2));
     const glm::dvec4 c = mMatrix * glm::dvec4(p, 1.0);
     const glm::dvec4 axis[3] = {mMatrix * glm::dvec4(rotation[0] * e.x, 0.0),
                                 mMatrix * glm::dvec4(rotation[1] * e.y, 0.0),

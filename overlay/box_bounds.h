@@ -34,6 +34,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cmath>
+
 namespace cliphud {
 
 struct BoxBounds {
@@ -50,12 +52,28 @@ public:
     bool bound(const glm::vec3& centre, const glm::quat& orientation, const glm::vec3& halfExtent,
                BoxBounds& out) const;
 
+    // False only when a sphere of this radius around centre lies wholly outside one of the view
+    // volume's planes, so no box within it can show (bound() would return false). A cheap
+    // float filter for callers with many boxes out of view; true for NaN.
+    bool sphereMayShow(const glm::vec3& centre, float radius) const {
+        const float scale = std::fabs(centre.x) + std::fabs(centre.y) + std::fabs(centre.z);
+        for (const glm::vec4& p : mWorldPlanesFloat) {
+            const float distance = p.x * centre.x + p.y * centre.y + p.z * centre.z + p.w;
+            // Float rounding of the distance is below 4 ulps of its terms; 1e-5 covers it twice.
+            if (distance + radius * (1.0f + 1e-5f) + 1e-5f * (scale + std::fabs(p.w)) < 0.0f) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     static constexpr int kPlanes = 5; // left, right, bottom, top, near
 
 private:
     glm::dmat4 mMatrix{1.0};
     glm::dvec4 mClipPlanes[kPlanes];  // over clip (x, y, z, w): inside where dot >= 0
     glm::dvec4 mWorldPlanes[kPlanes]; // the same over world (x, y, z, 1), unit normals
+    glm::vec4 mWorldPlanesFloat[kPlanes];
     double mVx = 0.0, mVy = 0.0, mWidth = 0.0, mHeight = 0.0;
     bool mUsable = false;
 };

@@ -281,6 +281,7 @@ void MarkerLayout::gather(const std::vector<TrackedObject>& objects, const glm::
     mDistances.resize(n);
     mPriorities.resize(n);
     mTraits.resize(n);
+    mRadii.resize(n);
     mNextStates.resize(n);
     mMoved.clear();
     for (std::size_t i = 0; i < n; ++i) {
@@ -291,6 +292,7 @@ void MarkerLayout::gather(const std::vector<TrackedObject>& objects, const glm::
         mPriorities[i] = o.priority;
         const bool boxed = o.halfExtent.x > 0.0f || o.halfExtent.y > 0.0f || o.halfExtent.z > 0.0f;
         mTraits[i] = std::uint8_t((o.stale ? kStale : 0u) | (boxed ? kBoxed : 0u));
+        mRadii[i] = boxed ? glm::length(o.halfExtent) : 0.0f;
         if (i < previous && sameId(mIds[i], o.id)) {
             mNextStates[i] = mStates[i];
         } else {
@@ -490,9 +492,10 @@ const std::vector<PlacedMarker>& MarkerLayout::update(const std::vector<TrackedO
             m.angle = angleOf(r.direction);
             // A box whose centre is out of view may still reach into the safe rectangle (a
             // truck beside the camera): it is framed where it shows, not an arrow. The sphere
-            // test in bound() keeps this cheap for the many boxes far out of view.
+            // test on the gathered centre and radius keeps this cheap for the many boxes far
+            // out of view: their objects are not even read.
             BoxBounds b;
-            if ((mTraits[i] & kBoxed) &&
+            if ((mTraits[i] & kBoxed) && boxes.sphereMayShow(mPositions[i], mRadii[i]) &&
                 boxes.bound(objects[i].position, objects[i].orientation, objects[i].halfExtent,
                             b) &&
                 b.min.x <= safe.right && b.max.x >= safe.left && b.min.y <= safe.bottom &&

@@ -147,6 +147,7 @@ private:
     std::vector<int> mPriorities;
     static constexpr std::uint8_t kStale = 1u, kBoxed = 2u;
     std::vector<std::uint8_t> mTraits; // kStale, kBoxed (a non-zero halfExtent)
+    std::vector<float> mRadii;         // |halfExtent| of boxes: the sphere around the box
     std::vector<std::uint32_t> mMoved;
     std::vector<float> mScreenX, mScreenY, mDirX, mDirY, mDepth;
     std::vector<std::uint8_t> mFlags;

@@ -581,11 +581,11 @@ TEST(BoxBounds, OffsetViewportIsMappedLikeTheProjection) {
 }
 
 // Random boxes (sizes 1 cm to 50 m, any orientation) all around and through a driver's camera
-// turned every way: every one against the reference, visible or not.
+// turned every way: every one against the reference, visible or not; and the sphere filter.
 TEST(BoxBounds, RandomBoxesMatchTheReference) {
     std::mt19937 rng(1717);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    int clipped = 0, visible = 0;
+    int clipped = 0, visible = 0, rejected = 0;
     constexpr int kCases = 3000;
     for (int i = 0; i < kCases; ++i) {
         const glm::vec3 eye(20.0f * u(rng), 5.0f * u(rng), 20.0f * u(rng));
@@ -606,6 +606,10 @@ TEST(BoxBounds, RandomBoxesMatchTheReference) {
         const bool got =
             orientedBoxBounds(centre, q, half, vp, kView, DepthConvention::NegativeOneToOne, b);
         ASSERT_EQ(got, r.visible);
+        // The float sphere filter never rejects a box that shows.
+        const bool mayShow = BoxProjector(vp, kView).sphereMayShow(centre, glm::length(half));
+        EXPECT_TRUE(mayShow || !got);
+        rejected += mayShow ? 0 : 1;
         if (got) {
             ++visible;
             clipped += b.clipped ? 1 : 0;
@@ -619,6 +623,7 @@ TEST(BoxBounds, RandomBoxesMatchTheReference) {
     EXPECT_GT(visible, kCases / 5);
     EXPECT_GT(clipped, kCases / 10);
     EXPECT_LT(clipped, visible);
+    EXPECT_GT(rejected, kCases / 5); // and it does reject boxes well out of view
 }
 
 } // namespace
