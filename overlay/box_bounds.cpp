@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cliphud {
 
@@ -15,8 +16,11 @@ bool finite(const glm::dvec4& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && std::isfinite(v.w);
 }
 
-// A face clipped by at most 5 planes has at most 4 + 5 vertices.
-constexpr int kMaxPolygon = 12;
+// A convex face clipped by 5 planes has at most 4 + 5 vertices. A degenerate one (the side
+// faces of a flat box are segments) can, by rounding, cross a plane more than twice; the cap
+// then drops the extra vertices rather than overrun (a point lost there is within rounding of
+// the ones kept).
+constexpr int kMaxPolygon = 16;
 
 struct Polygon {
     glm::dvec4 v[kMaxPolygon];
@@ -35,10 +39,10 @@ void clipAgainst(const Polygon& in, const glm::dvec4& plane, Polygon& out) {
     for (int k = 0; k < in.n; ++k) {
         const glm::dvec4& b = in.v[k];
         const double db = glm::dot(plane, b);
-        if ((da >= 0.0) != (db >= 0.0)) {
+        if ((da >= 0.0) != (db >= 0.0) && out.n < kMaxPolygon) {
             out.v[out.n++] = a + (b - a) * (da / (da - db));
         }
-        if (db >= 0.0) {
+        if (db >= 0.0 && out.n < kMaxPolygon) {
             out.v[out.n++] = b;
         }
         a = b;
@@ -156,25 +160,27 @@ bool BoxProjector::bound(const glm::vec3& centre, const glm::quat& orientation,
         // The projection of the clipped solid is that of its clipped faces: a ray through a
         // pixel that meets the solid leaves the box through a face, at a point in the view
         // volume (the ray stays inside the side planes and beyond the near plane).
-        Polygon a, b;
+        Polygon buffers[2];
         for (int k = 0; k < 3; ++k) {
             const glm::dvec4& u = axis[(k + 1) % 3];
             const glm::dvec4& v = axis[(k + 2) % 3];
             for (int side = -1; side <= 1; side += 2) {
                 const glm::dvec4 f = c + double(side) * axis[k];
-                a.n = 4;
-                a.v[0] = f + u + v;
-                a.v[1] = f - u + v;
-                a.v[2] = f - u - v;
-                a.v[3] = f + u - v;
-                for (int j = 0; j < kPlanes && a.n > 0; ++j) {
+                Polygon* in = &buffers[0];
+                Polygon* next = &buffers[1];
+                in->n = 4;
+                in->v[0] = f + u + v;
+                in->v[1] = f - u + v;
+                in->v[2] = f - u - v;
+                in->v[3] = f + u - v;
+                for (int j = 0; j < kPlanes && in->n > 0; ++j) {
                     if (straddled & (1u << j)) {
-                        clipAgainst(a, mClipPlanes[j], b);
-                        a = b;
+                        clipAgainst(*in, mClipPlanes[j], *next);
+                        std::swap(in, next);
                     }
                 }
-                for (int i = 0; i < a.n; ++i) {
-                    ndc.add(a.v[i]);
+                for (int i = 0; i < in->n; ++i) {
+                    ndc.add(in->v[i]);
                 }
             }
         }

@@ -98,8 +98,11 @@ struct PlacedMarker {
     bool visible = false;               // drawn this frame
     bool crowded = false;               // a ranked arrow dropped for want of border room
     bool occluded = false;              // the caller's depth test said so (inside markers only)
-    bool hasBounds = false; // boundsMin/Max frame the box's visible part (drawn as a bracket)
-    bool stale = false;     // the object is stale (TrackedObject::stale): alpha x staleAlpha
+    // boundsMin/Max frame the box's visible part, drawn as a bracket when visible. Set for the
+    // ranked boxes whose centre is inside, and for every box whose centre is out of view but
+    // which shows in the safe rectangle (that decides whether it is an arrow).
+    bool hasBounds = false;
+    bool stale = false; // the object is stale (TrackedObject::stale): alpha x staleAlpha
     bool showLabel = false;
     std::uint32_t rank = kUnranked; // position in the ranking among candidates, 0 = best
     glm::vec2 screen{0.0f};         // inside: projected point; outside: projection's border point

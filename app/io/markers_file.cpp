@@ -37,9 +37,9 @@ std::string markersLine(int frame, double seconds, const std::vector<TrackedObje
              {"angle", m.angle},
              {"distance", m.distance},
              {"stale", m.stale}});
-        // The bracket's rectangle, only for a framed box: an absent key reads as "no bracket"
-        // more plainly than a null or a zero rectangle.
-        if (m.hasBounds) {
+        // The bracket's rectangle, only for a box drawn framed: an absent key reads as "no
+        // bracket" more plainly than a null or a zero rectangle.
+        if (m.hasBounds && m.visible) {
             list.back()["bounds"] = {m.boundsMin.x, m.boundsMin.y, m.boundsMax.x, m.boundsMax.y};
         }
     }

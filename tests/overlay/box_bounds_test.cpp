@@ -580,8 +580,9 @@ TEST(BoxBounds, OffsetViewportIsMappedLikeTheProjection) {
     EXPECT_GE(b.min.y, 100.0f);
 }
 
-// Random boxes (sizes 1 cm to 50 m, any orientation) all around and through a driver's camera
-// turned every way: every one against the reference, visible or not; and the sphere filter.
+// Random boxes (sizes 1 cm to 50 m, a quarter flat and an eighth segments, any orientation) all
+// around and through a driver's camera turned every way: every one against the reference, visible
+// or not; and the sphere filter.
 TEST(BoxBounds, RandomBoxesMatchTheReference) {
     std::mt19937 rng(1717);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
@@ -595,7 +596,12 @@ TEST(BoxBounds, RandomBoxesMatchTheReference) {
                                               16.0f / 9.0f, 0.1f, 1000.0f) *
                              glm::lookAt(eye, eye + look, glm::vec3(0, 1, 0));
         const float size = std::pow(10.0f, 1.5f * u(rng) + 0.2f);
-        const glm::vec3 half = size * glm::abs(glm::vec3(u(rng), u(rng), u(rng))) + 0.01f;
+        glm::vec3 half = size * glm::abs(glm::vec3(u(rng), u(rng), u(rng))) + 0.01f;
+        if (i % 4 == 1) {
+            half.z = 0.0f; // flat: a sign
+        } else if (i % 8 == 3) {
+            half.x = half.y = 0.0f; // a pole
+        }
         const glm::vec3 centre =
             eye + (size + 10.0f * std::fabs(u(rng))) * glm::vec3(u(rng), 0.5f * u(rng), u(rng));
         const glm::quat q =
