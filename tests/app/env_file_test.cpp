@@ -101,12 +101,16 @@ TEST(EnvFile, AGoodFileLightsTheSceneAndInfoPlansItsPrefilter) {
               std::string::npos)
         << none.out;
 
-    CommandResult lit = runCliphud("render --size 64x36 --set env.background=false --env " +
+    // Without the HUD: at 64x36 its brackets (at least 20 px) would cover much of the picture.
+    CommandResult lit = runCliphud("render --size 64x36 --set env.background=false --set "
+                                   "overlay.enabled=false --env " +
                                        bright + " --out " + dir + "/lit",
                                    kNoDisplay);
     ASSERT_EQ(lit.exitCode, 0) << lit.err;
-    CommandResult sky = runCliphud(
-        "render --size 64x36 --set env.background=false --out " + dir + "/sky", kNoDisplay);
+    CommandResult sky = runCliphud("render --size 64x36 --set env.background=false --set "
+                                   "overlay.enabled=false --out " +
+                                       dir + "/sky",
+                                   kNoDisplay);
     ASSERT_EQ(sky.exitCode, 0) << sky.err;
     Image a = readPng(dir + "/lit/frame_00000.png");
     Image b = readPng(dir + "/sky/frame_00000.png");
