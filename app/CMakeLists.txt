@@ -92,10 +92,13 @@ add_executable(cliphud
     bench/shadow_bench.cpp
     bench/shadow_report.cpp
     bench/ssr_bench.cpp
+    bench/tracking_bench.cpp
+    bench/tracking_report.cpp
     commands/bench_command.cpp
     commands/bench_ibl_command.cpp
     commands/bench_lights_command.cpp
     commands/bench_shadows_command.cpp
+    commands/bench_tracking_command.cpp
     commands/info_command.cpp
     commands/render_command.cpp
     commands/view_command.cpp

@@ -120,14 +120,18 @@ int runBench(const std::vector<std::string>& args) {
     if (!args.empty() && args[0] == "shadows") {
         return runBenchShadows(std::vector<std::string>(args.begin() + 1, args.end()));
     }
+    if (!args.empty() && args[0] == "tracking") {
+        return runBenchTracking(std::vector<std::string>(args.begin() + 1, args.end()));
+    }
     CommandLine cl(
-        "cliphud bench", "[ssr|ibl|lights|shadows]",
+        "cliphud bench", "[ssr|ibl|lights|shadows|tracking]",
         "Measures what accuracy costs in time, headless. 'ssr': every reflection method\n"
         "and setting against the exact planar reference on the built-in road scene. 'ibl':\n"
         "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).\n"
         "'lights': frame time against the number of lamps, clustered light culling against\n"
         "the plain loop over every light (bench lights --help). 'shadows': the sun's shadow\n"
-        "maps against ray-cast shadows (bench shadows --help).",
+        "maps against ray-cast shadows (bench shadows --help). 'tracking': a timed feed's\n"
+        "delay and extrapolation against analytic vehicle paths, CPU only (bench tracking --help).",
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
          {"only", "TEXT", "run only configurations whose name contains TEXT (repeatable: any)"},
@@ -141,7 +145,7 @@ int runBench(const std::vector<std::string>& args) {
         std::fputs(cl.help().c_str(), stdout);
         return kExitOk;
     }
-    for (const char* other : {"ibl", "lights", "shadows"}) {
+    for (const char* other : {"ibl", "lights", "shadows", "tracking"}) {
         if (!cl.positionals().empty() && cl.positionals()[0] == other) {
             throw UsageError(std::string("cliphud bench: name '") + other +
                              "' before its options, which differ from ssr's (cliphud bench " +
@@ -149,9 +153,9 @@ int runBench(const std::vector<std::string>& args) {
         }
     }
     if (!cl.positionals().empty() && cl.positionals()[0] != "ssr") {
-        throw UsageError(
-            "cliphud bench: unknown benchmark '" + cl.positionals()[0] +
-            "' (known: ssr, ibl, lights, shadows; the projection benchmarks are tests/bench)");
+        throw UsageError("cliphud bench: unknown benchmark '" + cl.positionals()[0] +
+                         "' (known: ssr, ibl, lights, shadows, tracking; the projection benchmarks "
+                         "are tests/bench)");
     }
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);

@@ -11,8 +11,9 @@ int runView(const std::vector<std::string>& args);
 int runRender(const std::vector<std::string>& args);
 int runInfo(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
-int runBenchIbl(const std::vector<std::string>& args);     // `bench ibl`, from runBench
-int runBenchLights(const std::vector<std::string>& args);  // `bench lights`, likewise
-int runBenchShadows(const std::vector<std::string>& args); // `bench shadows`, likewise
+int runBenchIbl(const std::vector<std::string>& args);      // `bench ibl`, from runBench
+int runBenchLights(const std::vector<std::string>& args);   // `bench lights`, likewise
+int runBenchShadows(const std::vector<std::string>& args);  // `bench shadows`, likewise
+int runBenchTracking(const std::vector<std::string>& args); // `bench tracking`, likewise
 
 } // namespace cliphud

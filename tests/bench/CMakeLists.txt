@@ -47,3 +47,11 @@ target_link_libraries(test_bench_lights PRIVATE cliphud_test_support GTest::gtes
 add_dependencies(test_bench_lights cliphud)
 cliphud_warnings(test_bench_lights)
 gtest_discover_tests(test_bench_lights DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
+
+# `cliphud bench tracking` on the 20 Hz feed: its files, its rows, and that a delay of one
+# sample interval interpolates where no delay extrapolates.
+add_executable(test_bench_tracking bench_tracking_test.cpp)
+target_link_libraries(test_bench_tracking PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_bench_tracking cliphud)
+cliphud_warnings(test_bench_tracking)
+gtest_discover_tests(test_bench_tracking DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 300)

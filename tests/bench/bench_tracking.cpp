@@ -1,10 +1,12 @@
 // The tracked-object sources on the CPU: parsing feed lines (what bounds how many updates per
 // second the reader thread keeps up with), applying them to the registry, and the per-frame
-// node following for 10^3 to 10^5 objects.
+// node following for 10^3 to 10^5 objects, and the frame's apply step of a live feed of 1,000
+// timed objects at 100 Hz (issue 17: at most 1 ms of CPU a frame).
 
 #include "app/tracking/feed_line.h"
 #include "app/tracking/tracked_objects.h"
 #include "render/scene/scene.h"
+#include "tests/support/live_feed_loop.h"
 
 #include <benchmark/benchmark.h>
 
@@ -86,6 +88,66 @@ void BM_RegistryApply_Position(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_RegistryApply_Position)->Arg(10000);
+
+// One 60 Hz frame of a live feed of n timed objects at 100 Hz (positions and velocities): the
+// n * 100 / 60 updates that arrived since the last frame (1,667 for 1,000 objects) taken from
+// the queue, through the clock offset into the registry, then every object sampled at
+// now - delay. The queue is filled outside the timing (the reader thread does that); the items
+// carry an origin text as the reader's do. Two seconds of feed first, so every object's track
+// is as long as it gets.
+void BM_LiveFeedFrame_100Hz(benchmark::State& state) {
+    const int n = int(state.range(0));
+    constexpr double kOrigin = 1765000000.0;
+    constexpr double kRate = 100.0, kFps = 60.0;
+    Scene scene;
+    test::LiveFeedLoop loop(scene);
+    std::vector<std::string> ids;
+    for (int i = 0; i < n; ++i) {
+        ids.push_back("vehicle " + std::to_string(i));
+    }
+    long long next = 0; // the next update to send: sample next / n of object next % n
+    long long frame = 0;
+    std::size_t line = 0;
+    auto fill = [&](double now) {
+        for (;; ++next) {
+            const long long k = next / n;
+            const int i = int(next % n);
+            const double t = k / kRate;
+            const double arrival = t + 0.002;
+            if (arrival > now) {
+                break;
+            }
+            FeedItem item;
+            item.update.id = ids[std::size_t(i)];
+            item.update.time = kOrigin + t;
+            const float x = float(i % 40) * 3.5f, z = -float(i / 40) * 8.0f - 20.0f * float(t);
+            item.update.position = glm::vec3(x, 0.0f, z);
+            item.update.velocity = glm::vec3(0.0f, 0.0f, -20.0f);
+            item.origin = "feed udp:9000 line " + std::to_string(++line);
+            item.arrival = arrival;
+            loop.queue().push(std::move(item));
+        }
+    };
+    const TrackingOptions options = kTrackingDefaults;
+    for (; frame < 120; ++frame) {
+        fill(frame / kFps);
+        loop.update(scene, frame / kFps, options);
+    }
+    std::size_t applied = loop.applied();
+    for (auto _ : state) {
+        state.PauseTiming();
+        fill(frame / kFps);
+        state.ResumeTiming();
+        benchmark::DoNotOptimize(loop.update(scene, frame / kFps, options).data());
+        ++frame;
+    }
+    if (loop.applied() != loop.taken() || loop.registry().objects().size() != std::size_t(n)) {
+        state.SkipWithError("updates were not applied");
+    }
+    state.counters["updates/frame"] =
+        benchmark::Counter(double(loop.applied() - applied) / double(state.iterations()));
+}
+BENCHMARK(BM_LiveFeedFrame_100Hz)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 } // namespace cliphud
