@@ -11,8 +11,9 @@
 namespace cliphud {
 namespace {
 
+// Equal as settings are: the defaults are floats (0.1f is not 0.1).
 bool near(double a, double b) {
-    return std::fabs(a - b) < 1e-9;
+    return std::fabs(a - b) < 1e-6;
 }
 
 std::string num(double v, const char* format = "%.3f") {
@@ -177,8 +178,8 @@ std::string supported(const std::vector<TrackingBenchRow>& rows, const TrackingB
     out << "- **the clock offset**: the largest frame-to-frame change of the offset estimate in "
            "any row is "
         << num(offsetStep * 1e3, "%.2f")
-        << " ms; each such step moves the shown time at once, and is what the largest "
-           "accelerations above are made of (they do not fall with the delay).\n";
+        << " ms; each such step moves the shown time at once, which is why the largest "
+           "accelerations above do not fall with the delay as the interpolation's errors do.\n";
     return out.str();
 }
 
