@@ -24,6 +24,7 @@ namespace {
 
 constexpr int kPollMs = 250; // also how soon the end of a flood of bad lines is reported
 constexpr std::size_t kChunkBytes = 65536;
+constexpr int kReceiveBufferBytes = 8 << 20;
 
 } // namespace
 
@@ -57,6 +58,12 @@ FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue, FeedRecorder* r
     } else {
         mSourceFd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
         mOwnsSource = mSourceFd >= 0;
+        // A receive buffer for about half a second of 1,000 objects at 100 Hz, so a reader
+        // thread the scheduler holds off for a while loses nothing (the default, about 200 KiB,
+        // holds one 10 ms tick of them; tests/soak/feed_load measures it). The kernel caps it
+        // at net.core.rmem_max; failing is harmless (the default stays).
+        setsockopt(mSourceFd, SOL_SOCKET, SO_RCVBUF, &kReceiveBufferBytes,
+                   sizeof kReceiveBufferBytes);
         sockaddr_in addr{};
         addr.sin_family = AF_INET;
         addr.sin_port = htons(std::uint16_t(spec.port));

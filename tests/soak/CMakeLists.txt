@@ -19,3 +19,17 @@ add_test(NAME soak_detects_leak
          COMMAND cliphud_soak --frames 200 --warmup 100 --size 160x90 --inject-leak)
 set_tests_properties(soak_detects_leak PROPERTIES LABELS "soak;gl"
                      PASS_REGULAR_EXPRESSION "live textures grew after warm-up")
+
+# The live feed under load (issue 17): 1,000 objects at 100 Hz as JSON lines over UDP into
+# TrackingSources with a 60 Hz frame loop; fails if any line that was sent is not received and
+# applied. The full minute is `build/release/tests/soak/feed_load --seconds 60` (numbers in
+# assets/bench/feed_load.md). CTest runs two seconds of a fifth of the objects, and counts the
+# datagrams the kernel drops (a CI machine's other load can starve the reader thread) without
+# failing on them: every line that reached the reader must still be applied, and the count of
+# lines must close.
+add_executable(feed_load feed_load.cpp)
+target_link_libraries(feed_load PRIVATE cliphud_appcore)
+cliphud_warnings(feed_load)
+set(CLIPHUD_FEED_LOAD_ARGS --seconds 2 --objects 200 --tolerate-kernel-drops)
+add_test(NAME feed_load_short COMMAND feed_load ${CLIPHUD_FEED_LOAD_ARGS})
+set_tests_properties(feed_load_short PROPERTIES LABELS "soak" TIMEOUT 120)
