@@ -1,5 +1,6 @@
 #include "overlay/clock_offset.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cliphud {
@@ -7,6 +8,23 @@ namespace cliphud {
 void ClockOffset::reset() {
     mWindow.clear();
     mJumps = 0;
+    mShowing = false;
+}
+
+double ClockOffset::shownOffset(double now) {
+    if (!known()) {
+        return 0.0;
+    }
+    const double target = offset();
+    if (!mShowing || !(std::fabs(target - mShown) <= kOffsetJump)) {
+        mShown = target;
+    } else {
+        const double step = kOffsetSlew * std::max(0.0, now - mShownAt);
+        mShown += std::clamp(target - mShown, -step, step);
+    }
+    mShownAt = now;
+    mShowing = true;
+    return mShown;
 }
 
 void ClockOffset::observe(double sent, double arrival) {

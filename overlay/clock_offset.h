@@ -16,6 +16,8 @@ namespace cliphud {
 inline constexpr double kClockWindow = 10.0; // seconds of arrivals the minimum is over
 inline constexpr double kClockJump = 3.0;    // seconds: a difference this far is a new clock
 inline constexpr std::size_t kClockJumpMessages = 10;
+inline constexpr double kOffsetSlew = 0.01; // 1 %: a 10 ms step is taken up over a second
+inline constexpr double kOffsetJump = 0.25; // seconds
 
 class ClockOffset {
 public:
@@ -25,6 +27,11 @@ public:
     // Our time minus the sender's; 0 until known().
     double offset() const { return mWindow.empty() ? 0.0 : mWindow.front().difference; }
     void reset();
+    // The offset to show objects with at `now` (our clock). The estimate steps by a few
+    // milliseconds whenever a less-delayed message comes; shown directly, each step would jolt
+    // every marker by speed x step. This follows it at kOffsetSlew seconds per second instead,
+    // and jumps only for a difference over kOffsetJump (a new sender clock) or at the start.
+    double shownOffset(double now);
     // How many times the estimate started over (a new sender clock): samples taken before on
     // the old clock no longer compare with new ones.
     std::size_t restarts() const { return mRestarts; }
@@ -37,6 +44,9 @@ private:
     std::deque<Entry> mWindow; // monotone: differences increase from the front
     std::size_t mJumps = 0;
     std::size_t mRestarts = 0;
+    double mShown = 0.0;
+    double mShownAt = 0.0;
+    bool mShowing = false;
 };
 
 } // namespace cliphud

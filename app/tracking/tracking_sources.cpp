@@ -114,7 +114,7 @@ const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene, do
     }
     TrackingFrame frame;
     frame.now = mNow;
-    frame.senderTime = mNow - mOffset.offset() - double(options.delay);
+    frame.senderTime = mNow - mOffset.shownOffset(mNow) - double(options.delay);
     frame.options = options;
     return mRegistry.frame(scene, frame);
 }

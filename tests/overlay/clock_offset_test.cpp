@@ -78,3 +78,25 @@ TEST(ClockOffset, IgnoresNonFiniteTimes) {
 
 } // namespace
 } // namespace cliphud
+
+namespace cliphud {
+namespace {
+
+TEST(ClockOffsetShown, FollowsSmallStepsGentlyAndJumpsToANewClock) {
+    ClockOffset clock;
+    EXPECT_EQ(clock.shownOffset(0.0), 0.0); // nothing known yet
+    clock.observe(0.0, 10.010);
+    EXPECT_DOUBLE_EQ(clock.shownOffset(10.0), 10.010); // the first estimate at once
+    clock.observe(0.05, 10.052); // a less-delayed message: the estimate drops 8 ms
+    EXPECT_NEAR(clock.offset(), 10.002, 1e-12);
+    const double later = clock.shownOffset(10.1); // 0.1 s later: at most 1 ms taken up
+    EXPECT_NEAR(later, 10.009, 1e-9);
+    EXPECT_NEAR(clock.shownOffset(11.0), 10.002, 1e-9);    // caught up within a second
+    for (std::size_t i = 0; i < kClockJumpMessages; ++i) { // a new sender clock
+        clock.observe(double(i), 500.0 + double(i));
+    }
+    EXPECT_NEAR(clock.shownOffset(510.0), 500.0, 1e-9);
+}
+
+} // namespace
+} // namespace cliphud

@@ -40,7 +40,7 @@ public:
         }
         TrackingFrame frame;
         frame.now = now;
-        frame.senderTime = now - mOffset.offset() - double(options.delay);
+        frame.senderTime = now - mOffset.shownOffset(now) - double(options.delay);
         frame.options = options;
         return mRegistry.frame(scene, frame);
     }
