@@ -309,7 +309,8 @@ std::vector<TrackingBenchRow> TrackingBench::run(const TrackingBenchConfig& conf
         for (int i = 0; i < frames; ++i) {
             const double now = i / kFps;
             sources.update(scene, now, options);
-            const double offset = sources.clockOffset().offset();
+            // The offset the frame showed with (it follows the estimate gently).
+            const double offset = sources.feedNow() - sources.senderTimeShown() - delay;
             if (i >= int(kWarmUp * kFps) && std::isfinite(lastOffset)) {
                 samples.maxOffsetStep =
                     std::max(samples.maxOffsetStep, std::fabs(offset - lastOffset));
@@ -318,8 +319,7 @@ std::vector<TrackingBenchRow> TrackingBench::run(const TrackingBenchConfig& conf
             const TrackedObject* o = sources.registry().find(def.name);
             if (o) {
                 shown[std::size_t(i)] = glm::dvec3(o->position);
-                shownTime[std::size_t(i)] =
-                    sources.feedNow() - sources.clockOffset().offset() - delay - kOrigin;
+                shownTime[std::size_t(i)] = sources.senderTimeShown() - kOrigin;
             }
         }
         // The newest sample that had arrived by each frame.

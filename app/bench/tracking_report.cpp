@@ -175,11 +175,12 @@ std::string supported(const std::vector<TrackingBenchRow>& rows, const TrackingB
     for (const TrackingBenchRow& r : rows) {
         offsetStep = std::max(offsetStep, r.stats.maxOffsetStep);
     }
-    out << "- **the clock offset**: the largest frame-to-frame change of the offset estimate in "
-           "any row is "
-        << num(offsetStep * 1e3, "%.2f")
-        << " ms; each such step moves the shown time at once, which is why the largest "
-           "accelerations above do not fall with the delay as the interpolation's errors do.\n";
+    out << "- **the clock offset**: the largest frame-to-frame change of the offset the frames "
+           "were shown with, in any row, is "
+        << num(offsetStep * 1e3, "%.3f")
+        << " ms: the estimate steps by milliseconds when a less-delayed message comes, and the "
+           "shown offset takes such steps up at 1 % of the time that passes (0.17 ms a frame "
+           "at 60 fps), so they do not jolt the markers.\n";
     return out.str();
 }
 
@@ -259,11 +260,11 @@ std::string trackingMarkdown(const std::vector<TrackingBenchRow>& rows,
         << num(info.fps * info.fps, "%.0f")
         << " m/s^2. The shown position is a float: at 600 m "
            "from the origin its resolution alone is worth about 0.2 m/s^2.\n"
-        << "- **clock offset: largest step**: the largest change of the sender's clock offset "
-           "estimate from one frame to the next; the shown time moves by as much at once (a "
-           "step of d ms at 20 m/s moves the marker 2 d cm in one frame). It steps when a "
-           "message less delayed than any before arrives (mostly in the first seconds) and when "
-           "the least-delayed one leaves the estimate's 10 s window.\n"
+        << "- **clock offset: largest step**: the largest change, from one frame to the next, "
+           "of the sender's clock offset the frame was shown with (a step of d ms at 20 m/s "
+           "moves the marker 2 d cm in one frame). The estimate itself steps when a message "
+           "less delayed than any before arrives (mostly in the first seconds) and when the "
+           "least-delayed one leaves its 10 s window; the shown offset follows it at 1 %.\n"
         << "- **outage**: inside its window, the largest error at shown time, and the largest "
            "step a frame makes beyond the truth's own step between the two shown times (a "
            "jump), metres.\n\n";

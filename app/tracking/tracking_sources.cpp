@@ -115,6 +115,7 @@ const std::vector<TrackedObject>& TrackingSources::update(const Scene& scene, do
     TrackingFrame frame;
     frame.now = mNow;
     frame.senderTime = mNow - mOffset.shownOffset(mNow) - double(options.delay);
+    mSenderTime = frame.senderTime;
     frame.options = options;
     return mRegistry.frame(scene, frame);
 }

@@ -60,8 +60,10 @@ public:
     // `sceneSeconds` is the scene clock (the feed clock under FeedClock::Scene).
     const std::vector<TrackedObject>& update(const Scene& scene, double sceneSeconds = 0.0,
                                              const TrackingOptions& options = kTrackingDefaults);
-    // The feed clock's now at the last update().
+    // The feed clock's now at the last update(), and the sender time timed objects were
+    // shown at then (now - the shown clock offset - tracking.delay).
     double feedNow() const { return mNow; }
+    double senderTimeShown() const { return mSenderTime; }
     // The arrivals (steady seconds) of the live updates the last update() applied: the
     // viewer measures their latency to the presented frame (feed_latency.h).
     const std::vector<double>& appliedArrivals() const { return mAppliedArrivals; }
@@ -84,6 +86,7 @@ private:
 
     FeedClock mClock;
     double mNow = 0.0;
+    double mSenderTime = 0.0;
     std::optional<double> mReplayStart; // steady seconds at the first update() of a replay
     ClockOffset mOffset;
     std::vector<double> mAppliedArrivals;
