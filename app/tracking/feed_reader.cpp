@@ -40,12 +40,8 @@ FeedReader::FeedReader(const FeedSpec& spec, UpdateQueue& queue, FeedRecorder* r
         throw std::logic_error("FeedReader: file feeds are replayed by FeedReplay");
     }
     if (spec.source == FeedSpec::Source::WebSocket) {
-        mFoxglove = std::make_unique<FoxgloveClient>(spec, [this](std::string_view json) {
-            if (mRecorder) {
-                mRecorder->record(now(), FeedSpec::Format::Json, json);
-            }
-            handleLine(json, kMaxSceneUpdateBytes);
-        });
+        mFoxglove = std::make_unique<FoxgloveClient>(
+            spec, [this](std::string_view json) { handleLine(json, kMaxSceneUpdateBytes); });
         return;
     }
     int wake[2];
@@ -116,7 +112,7 @@ void FeedReader::warn(const std::string& origin, const std::string& error) {
 void FeedReader::handleLine(std::string_view line, std::size_t maxBytes) {
     const double arrival = now();
     std::size_t number = mLines.fetch_add(1) + 1;
-    if (mRecorder && !mFoxglove) {
+    if (mRecorder) {
         mRecorder->record(arrival, FeedSpec::Format::Json, line);
     }
     FeedLine parsed = parseFeedLine(line, maxBytes);
