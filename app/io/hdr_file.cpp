@@ -12,6 +12,46 @@
 #include <string_view>
 
 namespace cliphud {
+namespace {
+
+// Walks the run-length encoded scanlines as stb_image will decode them and returns what is wrong
+// with them, or "" when stb_image can decode them. stb_image reads past the end as zeros and
+// takes a zero count as a dump of no bytes, so a zero count or a scanline cut off inside its runs
+// would make it loop forever. A row without the 2 2 header switches stb_image to flat texels,
+// which cannot loop, so the walk ends there.
+std::string runLengthProblem(const std::vector<unsigned char>& bytes, std::size_t pos, int width,
+                             int height) {
+    for (int row = 0; row < height; ++row) {
+        if (pos + 4 > bytes.size() || bytes[pos] != 2 || bytes[pos + 1] != 2 ||
+            (bytes[pos + 2] & 0x80) != 0) {
+            return "";
+        }
+        if (((int(bytes[pos + 2]) << 8) | int(bytes[pos + 3])) != width) {
+            return ""; // stb_image refuses the row itself
+        }
+        pos += 4;
+        for (int channel = 0; channel < 4; ++channel) {
+            for (int filled = 0; filled < width;) {
+                if (pos >= bytes.size()) {
+                    return "cut off inside scanline " + std::to_string(row);
+                }
+                const int count = bytes[pos++];
+                const bool run = count > 128;
+                const int length = run ? count - 128 : count;
+                if (length == 0 || length > width - filled) {
+                    return "broken run-length data in scanline " + std::to_string(row) +
+                           " (a run of " + std::to_string(length) + " where " +
+                           std::to_string(width - filled) + " texels are left)";
+                }
+                pos += run ? 1 : std::size_t(length);
+                filled += length;
+            }
+        }
+    }
+    return "";
+}
+
+} // namespace
 
 FloatImage decodeHdr(const std::vector<unsigned char>& bytes, const std::string& name) {
     if (bytes.empty()) {
@@ -49,14 +89,19 @@ FloatImage decodeHdr(const std::vector<unsigned char>& bytes, const std::string&
     // (run-length encoded: a row header and two bytes per run of each channel; flat ones take 4
     // a texel), so fewer bytes after the size line is a cut-off file.
     const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-    const std::size_t sizeLine = text.find("\n-Y ");
+    // As stb_image reads it: the header ends at its first empty line, the size line follows.
+    const std::size_t headerEnd = text.find("\n\n");
     const std::size_t dataStart =
-        sizeLine == std::string_view::npos ? sizeLine : text.find('\n', sizeLine + 1);
+        headerEnd == std::string_view::npos ? headerEnd : text.find('\n', headerEnd + 2);
     const std::size_t needed = std::size_t(height) * (4 + 8 * ((std::size_t(width) + 126) / 127));
     if (dataStart == std::string_view::npos || bytes.size() - dataStart - 1 < needed) {
         throw BadInputError(name + ": cut off (" + std::to_string(width) + "x" +
                             std::to_string(height) + " texels need at least " +
                             std::to_string(needed) + " bytes of scanlines)");
+    }
+    if (const std::string problem = runLengthProblem(bytes, dataStart + 1, width, height);
+        !problem.empty()) {
+        throw BadInputError(name + ": " + problem);
     }
     int w = 0;
     int h = 0;

@@ -87,6 +87,51 @@ TEST(EnvFile, RefusesWhatIsNotAnAcceptedPanorama) {
     }
 }
 
+// stb_image takes a zero count as a dump of no bytes and reads past the end as zeros: both a zero
+// count and a scanline cut off inside its runs would make it loop forever, so they are refused
+// before it decodes.
+TEST(EnvFile, RunLengthDataThatWouldNeverEndIsRefused) {
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n";
+    std::vector<unsigned char> zeroCount(header.begin(), header.end());
+    for (int row = 0; row < 8; ++row) {
+        const std::vector<unsigned char> scanline = {2, 2, 0, 16, 0, 0, 0, 0, 0, 0, 0, 0};
+        zeroCount.insert(zeroCount.end(), scanline.begin(), scanline.end());
+    }
+    std::vector<unsigned char> misleading = zeroCount;
+    const std::string extra = "-Y \n";
+    misleading.insert(misleading.begin() + 34, extra.begin(), extra.end());
+    // A noisy image compresses to more than the least a scanline can take: cut to that least, the
+    // file passes the size check and ends inside the runs of a scanline.
+    std::vector<float> rgb(64 * 32 * 3);
+    for (std::size_t i = 0; i < rgb.size(); ++i) {
+        rgb[i] = float((i * 7919) % 251) / 25.0f;
+    }
+    std::vector<unsigned char> noisy;
+    ASSERT_NE(stbi_write_hdr_to_func(append, &noisy, 64, 32, 3, rgb.data()), 0);
+    const std::string sizeLine = "-Y 32 +X 64\n";
+    auto at = std::search(noisy.begin(), noisy.end(), sizeLine.begin(), sizeLine.end());
+    ASSERT_NE(at, noisy.end());
+    const std::size_t dataStart = std::size_t(at - noisy.begin()) + sizeLine.size();
+    noisy.resize(dataStart + 32 * 12);
+    const std::vector<std::pair<std::vector<unsigned char>, std::string>> cases = {
+        {zeroCount, "x.hdr: broken run-length data in scanline 0 (a run of 0 where 16 texels are "
+                    "left)"},
+        {noisy, "x.hdr: cut off inside scanline 1"},
+        // A header line that looks like the size line: the scanlines still start after the real
+        // one.
+        {misleading, "x.hdr: broken run-length data in scanline 0 (a run of 0 where 16 texels are "
+                     "left)"},
+    };
+    for (const auto& [bytes, message] : cases) {
+        try {
+            decodeHdr(bytes, "x.hdr");
+            ADD_FAILURE() << "accepted: " << message;
+        } catch (const BadInputError& e) {
+            EXPECT_EQ(std::string(e.what()), message);
+        }
+    }
+}
+
 TEST(EnvFile, AGoodFileLightsTheSceneAndInfoPlansItsPrefilter) {
     const std::string dir = freshDir("env_file_good");
     const std::string bright = writeFile(dir + "/bright.hdr", hdrBytes(64, 32, 8.0f));

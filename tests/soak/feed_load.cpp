@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -41,7 +42,6 @@
 #include <iterator>
 #include <map>
 #include <mutex>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -307,14 +307,21 @@ int main(int argc, char** argv) {
     std::size_t dropped = 0, rejected = 0;
     {
         std::lock_guard<std::mutex> lock(logMutex);
-        const std::regex droppedLine(R"(: (\d+) updates dropped)");
-        const std::regex skippedLine(R"(feed: (\d+) more updates skipped)");
-        std::smatch m;
+        // The count stands just before " updates dropped" / just after "feed: ".
+        auto numberBefore = [](const std::string& line, std::size_t end) -> std::size_t {
+            std::size_t begin = end;
+            while (begin > 0 && std::isdigit(static_cast<unsigned char>(line[begin - 1]))) {
+                --begin;
+            }
+            return begin == end ? 0 : std::stoul(line.substr(begin, end - begin));
+        };
         for (const std::string& line : logged) {
-            if (std::regex_search(line, m, droppedLine)) {
-                dropped += std::stoul(m[1]);
-            } else if (std::regex_search(line, m, skippedLine)) {
-                rejected += std::stoul(m[1]);
+            const std::size_t droppedAt = line.find(" updates dropped");
+            const std::size_t skippedAt = line.find(" more updates skipped");
+            if (droppedAt != std::string::npos) {
+                dropped += numberBefore(line, droppedAt);
+            } else if (skippedAt != std::string::npos) {
+                rejected += numberBefore(line, skippedAt);
             } else if (line.find("(skipped)") != std::string::npos) {
                 ++rejected;
             }
