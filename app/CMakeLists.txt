@@ -34,6 +34,7 @@ add_library(cliphud_appcore STATIC
     bench/image_metrics.cpp
     bench/pareto.cpp
     cli/command_line.cpp
+    cli/frame_range.cpp
     cli/environment_choice.cpp
     cli/progress_bar.cpp
     cli/scene_choice.cpp

@@ -13,10 +13,12 @@ constexpr int kExitRuntime = 1;  // the machine or driver failed us
 constexpr int kExitUsage = 2;    // the command line is wrong
 constexpr int kExitBadInput = 3; // an input file is wrong
 
-// A bad command line; the message says which argument and why.
+// A bad command line; the message says which argument and why. One line, as BadInputError: an
+// argument quoted in it may hold control bytes (a shell's $'...').
 class UsageError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit UsageError(const std::string& message)
+        : std::runtime_error(escapeControlBytes(message)) {}
 };
 
 // An input file that cannot be used; the message starts with the file's name. It is always

@@ -6,7 +6,9 @@
 #include "app/cli/setting_overrides.h"
 #include "app/commands/commands.h"
 #include "app/exit_codes.h"
+#include "app/io/path_file.h"
 #include "app/io/scene_file.h"
+#include "render/path/path_playback.h"
 #include "render/frame_plan.h"
 #include "render/settings.h"
 
@@ -95,7 +97,11 @@ int runInfo(const std::vector<std::string>& args) {
         "built-in road scene.",
         withEnvironmentOption(withSceneChoiceOptions(
             {{"set", "KEY=VALUE", "change a setting before planning the passes (repeatable)"},
-             {"settings", "", "list every setting: key, default, range, what it trades"}})),
+             {"settings", "", "list every setting: key, default, range, what it trades"},
+             {"path", "PATH",
+              "also describe a camera path (as render --path takes it): its length and the "
+              "frames a render of it takes"},
+             {"fps", "N", "with --path: frames per second of the render (default 30)"}})),
         1);
     cl.parse(args);
     if (cl.helpRequested()) {
@@ -137,6 +143,15 @@ int runInfo(const std::vector<std::string>& args) {
     applyVariantOption(cl, scene, settings);
     checkSceneChoices(scene, settings.options());
     scene.selectVariant(settings.options().scene.variant);
+    // The path is read before anything is printed: a bad one is the only line.
+    if (cl.has("fps") && !cl.has("path")) {
+        throw UsageError("cliphud info: --fps counts the frames of a --path; there is none");
+    }
+    const int fps = parseInt("fps", cl.valueOr("fps", "30"), 1, 1000);
+    std::optional<PathPlayback> playback;
+    if (cl.has("path")) {
+        playback.emplace(resolvePath(cl.value("path"), scene));
+    }
     std::size_t primitives = 0;
     for (const Mesh& m : scene.meshes) {
         primitives += m.primitives.size();
@@ -269,6 +284,15 @@ int runInfo(const std::vector<std::string>& args) {
         }
     }
     printSkinsAndMorphs(scene);
+    if (playback) {
+        const PathEvaluator& e = playback->evaluator();
+        std::printf("path: %s (%s, %zu keys, %zu events, %.2f s at speed %g)\n",
+                    cl.value("path").c_str(), e.loop() ? "loop" : "open",
+                    playback->path().keys.size(), playback->path().events.size(),
+                    (e.end() - e.start()) / playback->speed(), playback->speed());
+        std::printf("frames: %d at %d fps (render --range splits them)\n",
+                    playback->frameCount(fps), fps);
+    }
     if (environment) {
         std::printf("environment: %s, %dx%d\n", environment->name.c_str(), environment->width,
                     environment->height);

@@ -2,6 +2,7 @@
 
 #include "app/cli/command_line.h"
 #include "app/cli/environment_choice.h"
+#include "app/cli/frame_range.h"
 #include "app/cli/scene_choice.h"
 #include "app/cli/progress_bar.h"
 #include "app/cli/setting_overrides.h"
@@ -61,6 +62,9 @@ int runRender(const std::vector<std::string>& args) {
               "no images are written"},
              {"size", "WxH", "image size in pixels (default 1280x720)"},
              {"frames", "N", "number of frames to render (default 1, or the whole --path)"},
+             {"range", "FIRST:END",
+              "render only frames FIRST to END-1 of the run (FIRST: to its end), exactly as the "
+              "whole run draws them: a long path split over many machines"},
              {"path", "PATH",
               "camera path: FILE.json, 'default' (the built-in drive), 'scene' or "
               "'scene:N' (a camera animated in the scene)"},
@@ -103,6 +107,14 @@ int runRender(const std::vector<std::string>& args) {
     Size size = parseSize("size", cl.valueOr("size", "1280x720"));
     int fps = parseInt("fps", cl.valueOr("fps", "30"), 1, 1000);
     int frames = cl.has("frames") ? parseInt("frames", cl.value("frames"), 1, 1000000) : 1;
+    std::optional<FrameRange> range;
+    if (cl.has("range")) {
+        range = parseFrameRange(cl.value("range"));
+        if (cl.has("video")) {
+            throw UsageError("cliphud render: --video encodes a whole run; with --range, encode "
+                             "the frames of all the ranges once they are together");
+        }
+    }
     std::string ffmpeg;
     if (cl.has("video")) {
         ffmpeg = findFfmpeg();
@@ -173,12 +185,23 @@ int runRender(const std::vector<std::string>& args) {
         }
         path->setPlaying(false); // seeked to each frame's time instead
         if (!cl.has("frames")) {
-            const PathEvaluator& e = path->evaluator();
-            double seconds = (e.end() - e.start()) / path->speed();
-            // A loop's last frame would repeat its first; an open path ends on its last key.
-            frames = std::max(1, int(std::floor(seconds * fps + 1e-9)) + (e.loop() ? 0 : 1));
+            frames = path->frameCount(fps);
         }
     }
+
+    if (range && !cl.has("frames") && !cl.has("path") && !range->end) {
+        throw UsageError("--range " + cl.value("range") +
+                         ": a run without --path or --frames has no end; give END");
+    }
+    if (range && (cl.has("frames") || cl.has("path"))) {
+        range = clampFrameRange(*range, frames);
+    }
+    // Frames before the range are stepped, not drawn: the scene clock, feed, path events and the
+    // HUD's hysteresis pass through them as in the whole run. A frame whose image the next one
+    // reads (FrameSession::feedsNextFrame) is drawn and not written.
+    const int first = range ? range->first : 0;
+    const int end = range ? *range->end : frames;
+    frames = end - first;
 
     std::filesystem::path out = writeImages ? cl.value("out") : std::string();
     if (writeImages) {
@@ -206,7 +229,7 @@ int runRender(const std::vector<std::string>& args) {
         progress.emplace(frames, "render");
     }
     bool egoSeen = false;
-    for (int i = 0; i < frames; ++i) {
+    for (int i = 0; i < end; ++i) {
         const RenderTarget target = context.target();
         const double seconds = double(i) / double(fps);
         session.advance(seconds, settings.options().scene.animation, settings.options().tracking);
@@ -226,6 +249,14 @@ int runRender(const std::vector<std::string>& args) {
                 view.camera = egoCamera(*ego, view.camera);
                 egoSeen = true;
             }
+        }
+        if (i < first) {
+            if (FrameSession::feedsNextFrame(settings.options())) {
+                session.draw(view);
+            } else {
+                session.step(view, markers.has_value());
+            }
+            continue;
         }
         session.draw(view);
         if (markers) {
@@ -261,13 +292,15 @@ int runRender(const std::vector<std::string>& args) {
     if (markers) {
         markers->finish();
     }
+    const std::string which =
+        range ? std::to_string(first) + " to " + std::to_string(end - 1) + ", " : "";
     if (writeImages) {
-        std::printf("wrote %d frame%s (%dx%d) to %s\nrenderer: %s\n", frames,
-                    frames == 1 ? "" : "s", size.width, size.height, out.string().c_str(),
-                    context.description().c_str());
+        std::printf("wrote %d frame%s (%s%dx%d) to %s\nrenderer: %s\n", frames,
+                    frames == 1 ? "" : "s", which.c_str(), size.width, size.height,
+                    out.string().c_str(), context.description().c_str());
     } else {
-        std::printf("rendered %d frame%s (%dx%d), no images written (no --out)\nrenderer: %s\n",
-                    frames, frames == 1 ? "" : "s", size.width, size.height,
+        std::printf("rendered %d frame%s (%s%dx%d), no images written (no --out)\nrenderer: %s\n",
+                    frames, frames == 1 ? "" : "s", which.c_str(), size.width, size.height,
                     context.description().c_str());
     }
     if (cl.has("video")) {

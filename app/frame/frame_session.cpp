@@ -51,6 +51,22 @@ void FrameSession::draw(const FrameView& view) {
     mLast = view;
 }
 
+void FrameSession::step(const FrameView& view, bool layout) {
+    if (view.options->scene.variant != mScene.variant) {
+        mScene.selectVariant(view.options->scene.variant);
+        mGpu->updateMaterials();
+    }
+    mLast = view;
+    mHud.skip();
+    if (layout || (view.options->overlay.enabled && !tracked().empty())) {
+        markers();
+    }
+}
+
+bool FrameSession::feedsNextFrame(const Options& options) {
+    return options.ssr.source == SsrSource::Previous;
+}
+
 const std::vector<PlacedMarker>& FrameSession::markers() {
     static const std::vector<PlacedMarker> kNone;
     if (mLast.options == nullptr) {

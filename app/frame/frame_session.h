@@ -52,6 +52,16 @@ public:
     // The primitives take the materials of options.scene.variant (KHR_materials_variants).
     void draw(const FrameView& view);
 
+    // A frame that is not drawn (the frames before `cliphud render --range`): leaves behind on the
+    // CPU what draw() would, so the frames after it come out the same: the material variant and
+    // the HUD's hysteresis (the marker layout runs when draw() would run it, or always with
+    // `layout`: markers() is read every frame). markers() then gives this frame's layout.
+    void step(const FrameView& view, bool layout);
+    // Whether a frame with these options hands its image to the next (ssr.source=previous
+    // marches the previous frame): such a frame must be drawn for the next one to come out the
+    // same.
+    static bool feedsNextFrame(const Options& options);
+
     // Another scene (the viewer's drag and drop): uploaded, and the tracked objects rebuilt for
     // it. Returns what TrackingSources::sceneChanged says.
     std::string replaceScene(Scene next);

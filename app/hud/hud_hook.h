@@ -29,6 +29,8 @@ public:
     // extraInsets: added to overlay.safeMargin (the viewer keeps arrows clear of its panel).
     void attach(FrameInput& frame, const std::vector<TrackedObject>& objects,
                 const OverlayOptions& options, const Insets& extraInsets = {});
+    // A frame that is not drawn: the next markers() places this frame's markers.
+    void skip() { mPlaced = false; }
     // After the render: this frame's markers (placed by the overlay pass, or here when it did
     // not run).
     const std::vector<PlacedMarker>& markers(const std::vector<TrackedObject>& objects,

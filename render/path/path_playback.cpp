@@ -1,5 +1,6 @@
 #include "render/path/path_playback.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cliphud {
@@ -19,6 +20,11 @@ void PathPlayback::advance(double seconds) {
 
 void PathPlayback::seek(double t) {
     mClock = mEvaluator.wrap(t);
+}
+
+int PathPlayback::frameCount(int fps) const {
+    const double seconds = (mEvaluator.end() - mEvaluator.start()) / mSpeed;
+    return std::max(1, int(std::floor(seconds * fps + 1e-9)) + (mEvaluator.loop() ? 0 : 1));
 }
 
 } // namespace cliphud

@@ -24,6 +24,9 @@ public:
     void setPlaying(bool playing) { mPlaying = playing; }
     double speed() const { return mSpeed; }
     void setSpeed(double speed) { mSpeed = speed; }
+    // The frames a render of the whole path takes at `fps` frames per second of scene time: an
+    // open path ends on its last key; a loop's last frame would repeat its first, so it has none.
+    int frameCount(int fps) const;
     // An open path that reached its last key.
     bool finished() const { return !mEvaluator.loop() && mClock >= mEvaluator.end(); }
 

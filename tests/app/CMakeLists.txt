@@ -15,6 +15,7 @@ add_executable(test_app
     env_file_test.cpp
     path_file_test.cpp
     path_render_test.cpp
+    render_range_test.cpp
     road_scenes_cli_test.cpp
     night_road_cli_test.cpp
     ssr_accuracy_test.cpp

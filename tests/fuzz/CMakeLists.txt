@@ -19,6 +19,9 @@ set(CLIPHUD_FUZZ_LIBS_foxglove_ws cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_osi_message cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_osi_datagrams cliphud_appcore)
 set(CLIPHUD_FUZZ_LIBS_osi_trace cliphud_appcore)
+# `cliphud render --range FIRST:END`.
+list(APPEND CLIPHUD_FUZZ_TARGETS frame_range)
+set(CLIPHUD_FUZZ_LIBS_frame_range cliphud_appcore)
 
 if(CLIPHUD_FUZZ)
     add_custom_target(fuzz)
