@@ -32,6 +32,7 @@ target_link_libraries(cliphud_osi_proto PUBLIC protobuf::libprotobuf)
 # Command line and file I/O, shared with the app tests.
 add_library(cliphud_appcore STATIC
     bench/image_metrics.cpp
+    bench/temporal_metrics.cpp
     bench/pareto.cpp
     cli/command_line.cpp
     cli/frame_range.cpp

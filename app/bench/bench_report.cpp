@@ -28,8 +28,8 @@ std::string passList(const SsrBenchRow& r, const char* equals, const char* separ
 std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
     std::ostringstream out;
     out << "name,method,variant,steps,step_size,stride,thickness,ssr_ms,psnr_db,"
-           "psnr_on_screen_db,psnr_hits_db,ssim,mean_error,coverage,fetches_per_pixel,pareto,"
-           "pass_ms\n";
+           "psnr_on_screen_db,psnr_hits_db,ssim,mean_error,coverage,fetches_per_pixel,"
+           "still_flicker_p99,drive_change,drive_change_p99,pareto,pass_ms\n";
     for (const SsrBenchRow& r : rows) {
         const SsrBenchConfig& c = r.config;
         out << '"' << c.name << "\"," << settingWord(c.method) << ',' << c.variant << ',' << c.steps
@@ -38,6 +38,8 @@ std::string ssrCsv(const std::vector<SsrBenchRow>& rows) {
             << formatNumber("%.2f", r.psnrOnScreen) << ',' << formatNumber("%.2f", r.psnrHits)
             << ',' << formatNumber("%.4f", r.ssim) << ',' << formatNumber("%.3f", r.meanError)
             << ',' << formatNumber("%.4f", r.coverage) << ',' << formatNumber("%.1f", r.fetches)
+            << ',' << formatNumber("%.5f", r.stillFlicker) << ','
+            << formatNumber("%.5f", r.driveChange) << ',' << formatNumber("%.5f", r.driveChangeP99)
             << ',' << (r.pareto ? 1 : 0) << ",\"" << passList(r, "=", ";") << "\"\n";
     }
     return out.str();
@@ -53,8 +55,9 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
         << ", of which the reflected object is on screen: "
         << formatNumber("%.0f", info.onScreenPixels) << "\n\n"
         << "| configuration | SSR ms | PSNR dB | PSNR dB, object on screen | PSNR dB, full hits | "
-           "SSIM | coverage | depth fetches/px | Pareto |\n"
-        << "|---|---|---|---|---|---|---|---|---|\n";
+           "SSIM | coverage | depth fetches/px | still flicker p99 | drive change (p99) | Pareto "
+           "|\n"
+        << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SsrBenchRow& r : rows) {
         const bool isDefault = r.config.name == info.defaultName;
         out << "| " << (isDefault ? "**" + r.config.name + "** (default)" : r.config.name) << " | "
@@ -62,8 +65,16 @@ std::string ssrMarkdown(const std::vector<SsrBenchRow>& rows, const BenchInfo& i
             << formatNumber("%.1f", r.psnrOnScreen) << " | " << formatNumber("%.1f", r.psnrHits)
             << " | " << formatNumber("%.3f", r.ssim) << " | "
             << formatNumber("%.0f%%", r.coverage * 100.0) << " | "
-            << formatNumber("%.1f", r.fetches) << " | " << (r.pareto ? "yes" : "") << " |\n";
+            << formatNumber("%.1f", r.fetches) << " | " << formatNumber("%.4f", r.stillFlicker)
+            << " | " << formatNumber("%.4f", r.driveChange) << " ("
+            << formatNumber("%.3f", r.driveChangeP99) << ") | " << (r.pareto ? "yes" : "")
+            << " |\n";
     }
+    out << "\nStill flicker: the camera held still for " << kStillFrames
+        << " frames, the 99th percentile over reflective pixels of each pixel's standard "
+           "deviation (colour 0..1). Drive change: along the drive, the mean (and 99th "
+           "percentile) change of each reflective pixel from the frame before after following "
+           "it back through its depth; the planar row's is the exact reflection's own.\n";
     out << "\nWhere the time goes (median ms of each pass):\n\n"
         << "| configuration | SSR ms | passes |\n|---|---|---|\n";
     for (const SsrBenchRow& r : rows) {

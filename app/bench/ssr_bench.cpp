@@ -2,6 +2,7 @@
 
 #include "app/bench/gpu_warm_up.h"
 #include "app/bench/median.h"
+#include "app/bench/temporal_metrics.h"
 #include "app/frame/frame_session.h"
 #include "app/io/png_file.h"
 #include "app/platform/egl_context.h"
@@ -46,6 +47,9 @@ float sampleScaled(const std::vector<float>& data, int x, int y, int width, int 
 
 struct FrameReference {
     Image planar;
+    std::vector<float> depth; // the scene's depth, GL readback: follows pixels between frames
+    glm::mat4 viewProj{1.0f};
+    glm::vec3 eye{0.0f};
     PixelMask reflective;     // on the mirror plane, reflecting
     PixelMask reflectsObject; // ... and the reference shows an object there, not sky
     PixelMask onScreen;       // ... and that object is visible on screen
@@ -203,6 +207,26 @@ struct SsrBench::State {
 
     int warmup() const { return std::min(3, frames - 1); }
 
+    // The still camera's frames: the first timed frame's pose held for kStillFrames frames, the
+    // images of one session (so ssr.source=previous feeds each into the next).
+    double stillFlickerOf(const Settings& settings) {
+        FrameSession held = session();
+        std::vector<Image> images;
+        for (int k = 0; k < kStillFrames; ++k) {
+            images.push_back(render(held, settings, warmup(), nullptr));
+        }
+        return stillFlicker(images, reference(warmup()).reflective);
+    }
+    ReprojectedChange changeBetween(const Image& earlier, int e, const Image& later, int l) {
+        const FrameReference& a = reference(e);
+        const FrameReference& b = reference(l);
+        if (a.depth.empty() || b.depth.empty()) {
+            return {};
+        }
+        return reprojectedChange({&earlier, &a.depth, &a.reflective, a.viewProj, a.eye},
+                                 {&later, &b.depth, &b.reflective, b.viewProj, b.eye});
+    }
+
     // The planar reference of frame f and the masks it defines.
     const FrameReference& reference(int f) {
         auto found = references.find(f);
@@ -222,6 +246,7 @@ struct SsrBench::State {
         FrameReference ref;
         ref.planar = render(renderer, s, f, &rb);
         const std::vector<float>& depth = rb["depth"];
+        ref.depth = depth;
         const std::vector<float>& mirrored = rb["planar depth"];
         const std::vector<float>& normals = rb["normal+roughness"];
         ref.reflective = ref.reflectsObject = ref.onScreen = PixelMask(width, height);
@@ -233,6 +258,8 @@ struct SsrBench::State {
         const glm::mat4 proj = cam.projection(aspect);
         const glm::mat4 viewProj = proj * cam.view();
         const glm::mat4 invViewProj = glm::inverse(viewProj);
+        ref.viewProj = viewProj;
+        ref.eye = cam.eye;
         const float planeHeight = reflectionPlaneHeight(scene, s.options().ssr.roughnessCutoff);
         const glm::mat4 invMirrored = glm::inverse(viewProj * mirrorAboutHeight(planeHeight));
         const float cutoff = s.options().ssr.roughnessCutoff;
@@ -345,6 +372,8 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     FrameSession counter = st.session();
     const bool planar = config.method == SsrMethod::Planar;
     std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
+    std::vector<double> changes, changesP99;
+    Image previous; // the last frame's image, for its change into this one
     std::vector<std::pair<std::string, std::vector<double>>> passTimes;
     // The SSR passes' times of the frame `renderer` just drew, unless it is a warm-up frame
     // (shader compilation and the first history frame).
@@ -395,6 +424,14 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
             continue;
         }
         const FrameReference& ref = st.reference(f);
+        if (f > st.warmup()) {
+            const ReprojectedChange change = st.changeBetween(previous, f - 1, img, f);
+            if (change.pixels > 0) {
+                changes.push_back(change.mean);
+                changesP99.push_back(change.p99);
+            }
+        }
+        previous = img;
         if (!st.imagesDir.empty() && f == st.frames - 1) {
             writeRowImages(st.imagesDir, config.name, img, ref);
         }
@@ -443,8 +480,13 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
         // The steps target holds steps / maxSteps.
         fetches.push_back(reflective ? stepSum / double(reflective) * config.steps : 0.0);
     }
+    Settings still = timed;
+    still.change([](Options& o) { o.stats.timing = false; });
     SsrBenchRow row;
     row.config = config;
+    row.stillFlicker = st.stillFlickerOf(still);
+    row.driveChange = median(changes);
+    row.driveChangeP99 = median(changesP99);
     row.medianMs = median(times);
     row.psnr = median(psnrs);
     row.psnrOnScreen = median(onScreenPsnrs);

@@ -18,6 +18,13 @@
 //  * coverage: of the reflective pixels where the reference reflects an object (not sky), the
 //    share where the method's trace reports a hit (confidence > 0).
 //  * passMs: the median of each of those passes on its own.
+//  * stillFlicker: the camera held at the first timed frame's pose for kStillFrames frames; the
+//    99th percentile over reflective pixels of each pixel's standard deviation (colour 0..1):
+//    see temporal_metrics.h. 0 for a method without temporal noise or feedback.
+//  * driveChange, driveChangeP99: along the drive, the change of the reflective pixels from one
+//    frame to the next after following each back through its depth (temporal_metrics.h); the
+//    median over frame pairs of the mean and of the 99th percentile. The planar row's are the
+//    exact reflection's own: a mirror's content moves even when it is right.
 //  * fetches: depth-buffer reads per reflective pixel (the trace's step count: one read per
 //    step, plus the refinement's 8 and Hi-Z's extra read per finest-level candidate).
 // Reference images and masks are rendered once per path frame and shared by all rows.
@@ -46,6 +53,8 @@ struct SsrBenchConfig {
     std::vector<std::string> settings() const; // key=value for Settings::assign
 };
 
+constexpr int kStillFrames = 32;
+
 // The full grid (about 70 rows).
 std::vector<SsrBenchConfig> ssrBenchGrid();
 
@@ -59,6 +68,9 @@ struct SsrBenchRow {
     double meanError = 0.0;
     double coverage = 0.0;
     double fetches = 0.0;
+    double stillFlicker = 0.0;
+    double driveChange = 0.0;
+    double driveChangeP99 = 0.0;
     bool pareto = false; // on the time / psnrOnScreen front
     // medianMs split by pass, in the order they ran: where the time goes.
     std::vector<std::pair<std::string, double>> passMs;

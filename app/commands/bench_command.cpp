@@ -82,6 +82,18 @@ std::string targets(const std::vector<SsrBenchRow>& rows, const BenchInfo& info)
                           def->medianMs / planar->medianMs);
             out += line;
         }
+        std::snprintf(line, sizeof line,
+                      "- default still-camera flicker p99: %.4f (target <= 0.002)\n",
+                      def->stillFlicker);
+        out += line;
+        if (planar) {
+            std::snprintf(line, sizeof line,
+                          "- default drive change: %.4f, planar's own %.4f: %+.4f (target <= "
+                          "+0.002)\n",
+                          def->driveChange, planar->driveChange,
+                          def->driveChange - planar->driveChange);
+            out += line;
+        }
     }
     // At equal PSNR: for each linear row, the fastest dda or hiz row at least as accurate.
     double bestRatio = std::numeric_limits<double>::infinity();
@@ -217,6 +229,9 @@ int runBench(const std::vector<std::string>& args) {
                                    {"meanError", r.meanError},
                                    {"coverage", r.coverage},
                                    {"fetches", r.fetches},
+                                   {"stillFlicker", r.stillFlicker},
+                                   {"driveChange", r.driveChange},
+                                   {"driveChangeP99", r.driveChangeP99},
                                    {"pareto", r.pareto},
                                    {"passMs", passes}});
         }

@@ -2,6 +2,7 @@
 add_executable(test_app
     bad_file_messages_test.cpp
     bench_metrics_test.cpp
+    temporal_metrics_test.cpp
     cli_test.cpp
     compression_info_test.cpp
     hud_render_test.cpp

@@ -344,7 +344,7 @@ TEST(Cli, BenchSsrPlanarAgainstItselfIsExact) {
         runCliphud("bench ssr --size 96x54 --frames 4 --only planar --out " + dir, kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("| planar (reference) | "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(" | 100.0 | 100.0 | 100.0 | 1.000 | 100% | 0.0 | yes |"),
+    EXPECT_NE(r.out.find(" | 100.0 | 100.0 | 100.0 | 1.000 | 100% | 0.0 | 0.0000 | "),
               std::string::npos)
         << r.out;
 }

@@ -41,13 +41,14 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
     return rows;
 }
 
-// psnr_on_screen_db of the named row.
-double onScreenPsnr(const std::vector<std::vector<std::string>>& csv, const std::string& name) {
+// Column `field` of the named row; -1 when either is missing.
+double valueOf(const std::vector<std::vector<std::string>>& csv, const std::string& name,
+               const std::string& field) {
     if (csv.empty()) {
         return -1.0;
     }
     std::size_t column = 0;
-    while (column < csv[0].size() && csv[0][column] != "psnr_on_screen_db") {
+    while (column < csv[0].size() && csv[0][column] != field) {
         ++column;
     }
     for (const auto& row : csv) {
@@ -56,6 +57,10 @@ double onScreenPsnr(const std::vector<std::vector<std::string>>& csv, const std:
         }
     }
     return -1.0;
+}
+
+double onScreenPsnr(const std::vector<std::vector<std::string>>& csv, const std::string& name) {
+    return valueOf(csv, name, "psnr_on_screen_db");
 }
 
 TEST(SsrAccuracy, HiZReflectsWhatIsOnScreen) {
@@ -75,6 +80,30 @@ TEST(SsrAccuracy, HalfResolutionReflectsWhatIsOnScreen) {
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto csv = readCsv(dir + "/ssr.csv");
     EXPECT_GE(onScreenPsnr(csv, "hiz 64 thick 0.6, half"), 25.0) << r.out;
+}
+
+// Reflections that hold still: the default (half-resolution Hi-Z, this frame's colour) has no
+// temporal noise or feedback, so a still camera's reflective pixels do not change at all, and
+// while driving they change no more than the exact reflection's own plus 0.002 (the goals of
+// the default in the README). A method reflecting last frame's image feeds its reflection
+// back into itself: with the camera still, it does not settle exactly.
+TEST(SsrSteadiness, TheDefaultHoldsStillAndChangesLikeTheExactReflection) {
+    const std::string dir = freshDir("ssr_steadiness");
+    CommandResult r = runCliphud("bench ssr --size 160x90 --frames 6 --only planar --only "
+                                 "'hiz 64 thick 0.6, half' --only 'dda 128 stride 4 thick 0.6, "
+                                 "previous' --out " +
+                                     dir,
+                                 kNoDisplay);
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const auto csv = readCsv(dir + "/ssr.csv");
+    const std::string def = "hiz 64 thick 0.6, half";
+    EXPECT_EQ(valueOf(csv, "planar (reference)", "still_flicker_p99"), 0.0);
+    EXPECT_EQ(valueOf(csv, def, "still_flicker_p99"), 0.0);
+    const double planarChange = valueOf(csv, "planar (reference)", "drive_change");
+    EXPECT_GT(planarChange, 0.005) << "the drive moves the reflections";
+    EXPECT_LE(valueOf(csv, def, "drive_change"), planarChange + 0.002) << r.out;
+    EXPECT_GT(valueOf(csv, "dda 128 stride 4 thick 0.6, previous", "still_flicker_p99"), 0.002)
+        << r.out;
 }
 
 } // namespace
