@@ -112,6 +112,8 @@ cliphud_warnings(cliphud_viewer_input)
 add_executable(cliphud
     main.cpp
     bench/bench_report.cpp
+    bench/frame_bench.cpp
+    bench/frame_report.cpp
     bench/report_files.cpp
     bench/ibl_bench.cpp
     bench/ibl_report.cpp
@@ -123,6 +125,7 @@ add_executable(cliphud
     bench/tracking_bench.cpp
     bench/tracking_report.cpp
     commands/bench_command.cpp
+    commands/bench_frame_command.cpp
     commands/bench_ibl_command.cpp
     commands/bench_lights_command.cpp
     commands/bench_shadows_command.cpp

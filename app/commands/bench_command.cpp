@@ -132,6 +132,9 @@ int runBench(const std::vector<std::string>& args) {
     if (!args.empty() && args[0] == "shadows") {
         return runBenchShadows(std::vector<std::string>(args.begin() + 1, args.end()));
     }
+    if (!args.empty() && args[0] == "frame") {
+        return runBenchFrame(std::vector<std::string>(args.begin() + 1, args.end()));
+    }
     if (!args.empty() && args[0] == "tracking") {
         return runBenchTracking(std::vector<std::string>(args.begin() + 1, args.end()));
     }
@@ -157,7 +160,7 @@ int runBench(const std::vector<std::string>& args) {
         std::fputs(cl.help().c_str(), stdout);
         return kExitOk;
     }
-    for (const char* other : {"ibl", "lights", "shadows", "tracking"}) {
+    for (const char* other : {"frame", "ibl", "lights", "shadows", "tracking"}) {
         if (!cl.positionals().empty() && cl.positionals()[0] == other) {
             throw UsageError(std::string("cliphud bench: name '") + other +
                              "' before its options, which differ from ssr's (cliphud bench " +
@@ -165,9 +168,10 @@ int runBench(const std::vector<std::string>& args) {
         }
     }
     if (!cl.positionals().empty() && cl.positionals()[0] != "ssr") {
-        throw UsageError("cliphud bench: unknown benchmark '" + cl.positionals()[0] +
-                         "' (known: ssr, ibl, lights, shadows, tracking; the projection benchmarks "
-                         "are tests/bench)");
+        throw UsageError(
+            "cliphud bench: unknown benchmark '" + cl.positionals()[0] +
+            "' (known: ssr, frame, ibl, lights, shadows, tracking; the projection benchmarks "
+            "are tests/bench)");
     }
     Size size = parseSize("size", cl.valueOr("size", "1920x1080"));
     int frames = parseInt("frames", cl.valueOr("frames", "20"), 4, 100000);

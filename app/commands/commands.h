@@ -15,5 +15,6 @@ int runBenchIbl(const std::vector<std::string>& args);      // `bench ibl`, from
 int runBenchLights(const std::vector<std::string>& args);   // `bench lights`, likewise
 int runBenchShadows(const std::vector<std::string>& args);  // `bench shadows`, likewise
 int runBenchTracking(const std::vector<std::string>& args); // `bench tracking`, likewise
+int runBenchFrame(const std::vector<std::string>& args);    // `bench frame`, likewise
 
 } // namespace cliphud

@@ -55,3 +55,11 @@ target_link_libraries(test_bench_tracking PRIVATE cliphud_test_support GTest::gt
 add_dependencies(test_bench_tracking cliphud)
 cliphud_warnings(test_bench_tracking)
 gtest_discover_tests(test_bench_tracking DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 300)
+
+# `cliphud bench frame` at a tiny size: a row per configuration, each with its passes, the HUD,
+# MSAA and night passes only where they belong.
+add_executable(test_bench_frame bench_frame_test.cpp)
+target_link_libraries(test_bench_frame PRIVATE cliphud_test_support GTest::gtest_main)
+add_dependencies(test_bench_frame cliphud)
+cliphud_warnings(test_bench_frame)
+gtest_discover_tests(test_bench_frame DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "bench" TIMEOUT 600)
