@@ -7,3 +7,10 @@ add_custom_target(road_scenes
     COMMAND make_road_scenes ${PROJECT_SOURCE_DIR}/assets/scenes
     COMMENT "Writing assets/scenes/ (wet_road.gltf, dry_road.gltf, night_road.gltf, road.bin, night_road.bin)"
     VERBATIM)
+
+# make_street writes a street of the size users have (a kilometre of road, hundreds of
+# buildings, thousands of vehicles and lamps) as one .glb; nothing of it is checked in.
+#   build/release/scripts/make_street out/street.glb
+add_executable(make_street make_street.cpp)
+target_link_libraries(make_street PRIVATE glm::glm nlohmann_json::nlohmann_json)
+cliphud_warnings(make_street)

@@ -4,17 +4,20 @@
 #include "app/bench/median.h"
 #include "app/frame/frame_session.h"
 #include "app/io/path_file.h"
+#include "app/io/scene_file.h"
 #include "app/platform/egl_context.h"
 #include "app/tracking/tracking_sources.h"
 #include "render/graph/pass_timer.h"
 #include "render/path/path_playback.h"
 #include "render/scene/road_scenes.h"
+#include "render/view_framing.h"
 
 #include <nlohmann/json.hpp>
 
 #include <time.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <stdexcept>
@@ -33,8 +36,10 @@ double threadCpuMs() {
 } // namespace
 
 std::string FrameBenchConfig::name() const {
-    return scene + " " + std::to_string(width) + "x" + std::to_string(height) + ", " +
-           std::to_string(objects) + " objects, msaa " + std::to_string(msaa);
+    const bool builtIn = scene == "day" || scene == "night";
+    return (builtIn ? scene : std::filesystem::path(scene).stem().string()) + " " +
+           std::to_string(width) + "x" + std::to_string(height) + ", " + std::to_string(objects) +
+           " objects, msaa " + std::to_string(msaa);
 }
 
 double FrameBenchRow::passesMatching(bool (*which)(const std::string& pass)) const {
@@ -140,12 +145,15 @@ FrameBenchRow FrameBench::run(const FrameBenchConfig& config) {
         o.stats.timing = true;
         o.render.msaa = config.msaa;
     });
-    const bool night = config.scene == "night";
-    Scene scene = night ? nightRoadScene() : wetRoadScene();
-    // The drive: by day the built-in one, at night the scene's own animated camera.
-    PathPlayback path(resolvePath(night ? "scene" : "default", scene));
+    const bool day = config.scene == "day";
+    const bool file = !day && config.scene != "night";
+    Scene scene = day ? wetRoadScene() : file ? loadScene(config.scene) : nightRoadScene();
+    // The drive: by day the built-in one; at night, and in a file with an animated camera, the
+    // scene's own camera; a file without one is seen from its framed view, held still.
+    const bool animatedCamera = !day && pathSceneCamera("scene", scene) >= 0;
+    PathPlayback path(resolvePath(animatedCamera ? "scene" : "default", scene));
     path.setPlaying(false);
-    const int lensIndex = night ? pathSceneCamera("scene", scene) : -1;
+    const int lensIndex = animatedCamera ? pathSceneCamera("scene", scene) : -1;
     const Camera lens = lensIndex >= 0
                             ? cameraFromScene(scene, lensIndex)
                             : defaultCamera(scene, float(config.width) / float(config.height));
@@ -155,11 +163,16 @@ FrameBenchRow FrameBench::run(const FrameBenchConfig& config) {
                                                      std::nullopt, FeedClock::Scene);
     }
     FrameSession session(std::move(scene), HudHook::Mode::Headless, std::move(tracking));
+    const bool stillFrame = file && !animatedCamera;
+    const Camera framed =
+        framedView(session.scene().bounds(), float(config.width) / float(config.height),
+                   settings.options().view);
     auto draw = [&](int f) {
         const double seconds = double(f) / kFps;
         session.advance(seconds, settings.options().scene.animation, settings.options().tracking);
         path.seek(path.evaluator().start() + seconds * path.speed());
-        session.draw({path.pose().camera(lens), st.context.target(), &settings.options()});
+        session.draw({stillFrame ? framed : path.pose().camera(lens), st.context.target(),
+                      &settings.options()});
     };
     if (chooseTimerClock() == TimerClock::GpuTimerQuery) {
         warmUpGpu(st.frames, st.warmup(), draw);

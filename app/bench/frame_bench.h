@@ -1,7 +1,8 @@
 #pragma once
 // `cliphud bench frame`: the whole frame, every pass, on the road scenes along their drives: the
 // wet road by day (the built-in drive) and the wet road at night (its own animated camera), at
-// the sizes, tracked-object counts and MSAA levels asked for.
+// the sizes, tracked-object counts and MSAA levels asked for; and scene files (a street from
+// scripts/make_street) along their animated camera, or from their framed view held still.
 //
 // Per configuration (FrameBenchRow), over `frames` frames of the drive after the warm-up (on a
 // GPU, half a second of drawing first, then the timed frames back to back, as `bench ssr`):
@@ -26,7 +27,7 @@
 namespace cliphud {
 
 struct FrameBenchConfig {
-    std::string scene; // "day" or "night"
+    std::string scene; // "day", "night" or a scene file (named by its stem)
     int width = 1920;
     int height = 1080;
     int objects = 0; // generated tracked objects

@@ -40,7 +40,10 @@ int runBenchFrame(const std::vector<std::string>& args) {
         {{"sizes", "WxH,...", "image sizes (default 1920x1080,3840x2160)"},
          {"objects", "N,...", "tracked-object counts (default 0,1000,10000)"},
          {"msaa", "N,...", "MSAA levels, 1 = off (default 1,4)"},
-         {"scenes", "NAME,...", "day, night or both (default day,night)"},
+         {"scenes", "NAME,...", "day, night or both (default day,night; none with --scene alone)"},
+         {"scene", "FILE",
+          "also measure this scene file, along its animated camera if it has one "
+          "(repeatable)"},
          {"frames", "N", "frames per configuration, 2 of them warm-up (default 10)"},
          {"only", "TEXT", "only configurations whose name holds TEXT (repeatable)"},
          {"set", "KEY=VALUE", "a setting every configuration starts from (repeatable)"},
@@ -69,11 +72,16 @@ int runBenchFrame(const std::vector<std::string>& args) {
         }
         msaa.push_back(m);
     }
-    const std::vector<std::string> scenes = listOf(cl.valueOr("scenes", "day,night"));
+    std::vector<std::string> scenes = cl.has("scene") && !cl.has("scenes")
+                                          ? std::vector<std::string>{}
+                                          : listOf(cl.valueOr("scenes", "day,night"));
     for (const std::string& s : scenes) {
         if (s != "day" && s != "night") {
             throw UsageError("--scenes: expected day and/or night, got '" + s + "'");
         }
+    }
+    for (const std::string& file : cl.values("scene")) {
+        scenes.push_back(file);
     }
     if (sizes.empty() || objects.empty() || msaa.empty() || scenes.empty()) {
         throw UsageError("cliphud bench frame: --sizes, --objects, --msaa and --scenes each "

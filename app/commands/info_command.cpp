@@ -255,9 +255,28 @@ int runInfo(const std::vector<std::string>& args) {
                         ? (", " + std::to_string(lights.unplaced) + " on no node (off)").c_str()
                         : "");
     }
-    for (const ShadowChoice& c : chooseShadowCasters(scene, settings.options().shadows).lights) {
-        std::printf("  %-16s %s shadows: %s\n", c.name.c_str(), c.casts ? "casts" : "no",
-                    c.why.c_str());
+    // Every caster by name; lights that cast none, by name while few, else counted by reason.
+    const std::vector<ShadowChoice> choices =
+        chooseShadowCasters(scene, settings.options().shadows).lights;
+    const std::size_t quiet = std::size_t(
+        std::count_if(choices.begin(), choices.end(), [](const auto& c) { return !c.casts; }));
+    std::vector<std::pair<std::string, int>> reasons;
+    for (const ShadowChoice& c : choices) {
+        if (c.casts || quiet <= 16) {
+            std::printf("  %-16s %s shadows: %s\n", c.name.c_str(), c.casts ? "casts" : "no",
+                        c.why.c_str());
+            continue;
+        }
+        auto it = std::find_if(reasons.begin(), reasons.end(),
+                               [&](const auto& r) { return r.first == c.why; });
+        if (it == reasons.end()) {
+            reasons.push_back({c.why, 0});
+            it = reasons.end() - 1;
+        }
+        ++it->second;
+    }
+    for (const auto& [why, count] : reasons) {
+        std::printf("  %d lights      no shadows: %s\n", count, why.c_str());
     }
     const int threshold = settings.options().lights.clusterThreshold;
     std::printf("light culling: %s (%d point/spot light%s, lights.clusterThreshold=%d)\n",

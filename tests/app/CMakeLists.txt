@@ -20,6 +20,7 @@ add_executable(test_app
     road_scenes_cli_test.cpp
     night_road_cli_test.cpp
     ssr_accuracy_test.cpp
+    street_scene_test.cpp
     view_settings_cli_test.cpp
     viewer_hotkeys_test.cpp
     viewer_path_test.cpp
@@ -27,8 +28,9 @@ add_executable(test_app
 )
 target_link_libraries(test_app PRIVATE cliphud_test_support cliphud_viewer GTest::gtest_main
                       PkgConfig::STB)
-add_dependencies(test_app cliphud hide_library)
-target_compile_definitions(test_app PRIVATE CLIPHUD_HIDE_LIBRARY_SO="$<TARGET_FILE:hide_library>")
+add_dependencies(test_app cliphud hide_library make_street)
+target_compile_definitions(test_app PRIVATE CLIPHUD_HIDE_LIBRARY_SO="$<TARGET_FILE:hide_library>"
+                                            CLIPHUD_MAKE_STREET="$<TARGET_FILE:make_street>")
 cliphud_warnings(test_app)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "app")
 

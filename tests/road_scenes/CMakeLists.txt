@@ -11,6 +11,12 @@ set_tests_properties(road_scenes_reproducible PROPERTIES LABELS "scenes")
 # the package the test fails, saying how to install them, rather than passing unchecked.
 find_program(CLIPHUD_NODE node)
 if(CLIPHUD_NODE)
+    # A small street from scripts/make_street, written here and validated.
+    add_test(NAME street_validate
+             COMMAND sh -c "\"$1\" --length 150 --buildings 12 --vehicles 40 --lamps 24 \"$2\" >/dev/null && exec \"$3\" \"$4\" \"$2\""
+                     sh $<TARGET_FILE:make_street> ${CMAKE_CURRENT_BINARY_DIR}/street_small.glb
+                     ${CLIPHUD_NODE} ${PROJECT_SOURCE_DIR}/scripts/validate_gltf.mjs)
+    set_tests_properties(street_validate PROPERTIES LABELS "scenes")
     add_test(NAME road_scenes_validate
              COMMAND ${CLIPHUD_NODE} ${PROJECT_SOURCE_DIR}/scripts/validate_gltf.mjs
                      ${PROJECT_SOURCE_DIR}/assets/scenes/wet_road.gltf
