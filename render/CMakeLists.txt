@@ -78,6 +78,7 @@ add_library(cliphud_render STATIC
     scene/gltf_skin.cpp
     scene/gpu_deformation.cpp
     scene/gpu_scene.cpp
+    scene/instance_culling.cpp
     scene/mikktspace.cpp
     scene/lamp_road.cpp
     scene/road_scenes.cpp

@@ -351,8 +351,7 @@ void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const 
     mStats.drawsCulled = cull.culled;
     mStats.instanceBytes = in.gpu->instanceBytes();
     for (int i : cull.visibleDraws) {
-        const GpuDraw& d = in.gpu->draws()[std::size_t(i)];
-        mStats.instancesDrawn += d.firstInstance >= 0 ? d.upright + d.mirrored : 0;
+        mStats.instancesDrawn += cull.ranges[std::size_t(i)].count();
     }
     mStats.lightCount = mLights.count();
     mStats.lightBufferBytes = mLights.byteSize();

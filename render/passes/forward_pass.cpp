@@ -38,7 +38,8 @@ FrameView frameView(const ForwardFrame& f) {
 }
 
 // The fixed-function state of the opaque draws; endPass puts back what other passes expect.
-void beginPass(const ForwardFrame& f, GLuint framebuffer) {
+void beginPass(const ForwardFrame& f, GLuint framebuffer, const CullResult& cull,
+               gl::Buffer& instanceStream) {
     if (f.mirrored) {
         glFrontFace(GL_CW);
         glEnable(GL_CLIP_DISTANCE0);
@@ -53,9 +54,7 @@ void beginPass(const ForwardFrame& f, GLuint framebuffer) {
         glEnable(GL_MULTISAMPLE);
     }
     glPointSize(f.pointSize);
-    if (f.gpu->instanceBuffer() != 0) {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, f.gpu->instanceBuffer());
-    }
+    cull.instances.bind(instanceStream, FORWARD_INSTANCES); // the view's visible instances
 }
 
 // Attachments 1 and 2 (normal+roughness, specular chroma) are written only by the opaque draws.
@@ -344,7 +343,7 @@ void drawInstances(const GpuPrimitive& prim, bool flipped, int instances) {
 // Draws [first, last) with the material program, in order; whether they blend is the caller's.
 // A transmissive draw among blended ones without the copy blends premultiplied
 // (transmission.glsl's fallback).
-void drawItems(const gl::Program& p, const ForwardFrame& f,
+void drawItems(const gl::Program& p, const ForwardFrame& f, const CullResult& cull,
                std::vector<DrawItem>::const_iterator first,
                std::vector<DrawItem>::const_iterator last) {
     const Scene& scene = *f.scene;
@@ -379,15 +378,16 @@ void drawItems(const gl::Program& p, const ForwardFrame& f,
         // gl_FrontFacing (a double-sided back face's normal).
         const bool flipped = (glm::determinant(glm::mat3(world)) < 0.0f) != f.mirrored;
         glBindVertexArray(gpu.vertexArray(d));
-        if (d.firstInstance < 0) {
+        const InstanceRange& r = cull.ranges[std::size_t(item->draw)];
+        if (r.first < 0) {
             p.set("uFirstInstance", -1);
             drawInstances(prim, flipped, 1);
         } else {
             // A mirrored instance turns the winding once more: its own draw, other front face.
-            p.set("uFirstInstance", d.firstInstance);
-            drawInstances(prim, flipped, d.upright);
-            p.set("uFirstInstance", d.firstInstance + d.upright);
-            drawInstances(prim, !flipped, d.mirrored);
+            p.set("uFirstInstance", r.first);
+            drawInstances(prim, flipped, r.upright);
+            p.set("uFirstInstance", r.first + r.upright);
+            drawInstances(prim, !flipped, r.mirrored);
         }
     }
     glFrontFace(f.mirrored ? GL_CW : GL_CCW); // the pass's own, as beginPass set it
@@ -425,14 +425,25 @@ CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& v
     Frustum frustum(viewProj, infiniteFar);
     std::vector<char> seen(scene.materials.size() + 1, 0);
     const auto& draws = gpu.draws();
+    result.ranges.assign(draws.size(), InstanceRange{});
     for (std::size_t i = 0; i < draws.size(); ++i) {
         const GpuDraw& d = draws[i];
-        // An instanced draw is kept while any of its instances may be seen; a deformed one
-        // while its moved mesh may be.
+        // An instanced draw is kept while any of its instances may be seen (each instance is
+        // tested then); a deformed one while its moved mesh may be.
         if (enabled && !frustum.intersects(scene.primitiveWorldBounds(
                            std::size_t(d.node), std::size_t(d.meshPrimitive)))) {
             ++result.culled;
             continue;
+        }
+        if (d.firstInstance >= 0) {
+            const InstanceRange r =
+                result.instances.add(scene, gpu, d, enabled ? &frustum : nullptr);
+            result.instancesCulled += d.upright + d.mirrored - r.count();
+            if (r.count() == 0) {
+                ++result.culled;
+                continue;
+            }
+            result.ranges[i] = r;
         }
         result.visibleDraws.push_back(int(i));
         std::size_t slot = std::size_t(d.material + 1);
@@ -498,17 +509,17 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
                        bool withNormals) {
     const FrameView v = frameView(f);
     const bool withCopy = f.transmission && !f.mirrored;
-    beginPass(f, framebuffer);
+    beginPass(f, framebuffer, cull, mInstanceStream);
     setFrameUniforms(mMaterial, f, v, withNormals);
     const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v, withCopy);
     // The sky fills what the opaque draws left, before the blended draws can cover it.
     const auto firstOther = firstOf(items, DrawStage::Transmissive);
-    drawItems(mMaterial, f, items.begin(), firstOther);
+    drawItems(mMaterial, f, cull, items.begin(), firstOther);
     drawSky(mSky, mMaterial, mEmptyVao.get(), f, v, withNormals);
     // With the copy, the rest waits for the transmission stage; without, it is all blended.
     if (!withCopy && firstOther != items.end()) {
         beginBlending(withNormals);
-        drawItems(mMaterial, f, firstOther, items.end());
+        drawItems(mMaterial, f, cull, firstOther, items.end());
     }
     endPass(withNormals);
 }
@@ -542,7 +553,7 @@ void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
 void ForwardPass::drawTransmission(const ForwardFrame& f, const CullResult& cull,
                                    GLuint framebuffer, bool withNormals, GLuint sceneColour) {
     const FrameView v = frameView(f);
-    beginPass(f, framebuffer);
+    beginPass(f, framebuffer, cull, mInstanceStream);
     setFrameUniforms(mMaterial, f, v, withNormals);
     mMaterial.set("uHasSceneColour", 1);
     glBindTextureUnit(FORWARD_UNIT_SCENE_COLOUR, sceneColour);
@@ -551,10 +562,10 @@ void ForwardPass::drawTransmission(const ForwardFrame& f, const CullResult& cull
     // roughness 2, mark their pixels as not reflecting; blended ones after them, over both.
     const auto first = firstOf(items, DrawStage::Transmissive);
     const auto firstBlended = firstOf(items, DrawStage::Blended);
-    drawItems(mMaterial, f, first, firstBlended);
+    drawItems(mMaterial, f, cull, first, firstBlended);
     if (firstBlended != items.end()) {
         beginBlending(withNormals);
-        drawItems(mMaterial, f, firstBlended, items.end());
+        drawItems(mMaterial, f, cull, firstBlended, items.end());
     }
     endPass(withNormals);
 }

@@ -17,6 +17,7 @@
 #include "render/lighting/light_list.h"
 #include "render/passes/light_cull_pass.h"
 #include "render/scene/gpu_scene.h"
+#include "render/scene/instance_culling.h"
 #include "render/scene/scene.h"
 #include "render/shadows/shadow_maps.h"
 
@@ -66,6 +67,11 @@ struct CullResult {
     std::vector<int> visibleDraws; // indices into GpuScene::draws()
     std::vector<int> visibleMaterials;
     int culled = 0;
+    // The instanced draws' visible instances (an instanced draw none of whose instances may be
+    // seen is culled), and per GpuScene draw where they are (first -1: not instanced).
+    VisibleInstances instances;
+    std::vector<InstanceRange> ranges;
+    long instancesCulled = 0;
 };
 
 // Frustum culling on the CPU, done before the graph is built so the plan can use what is seen.
@@ -104,6 +110,7 @@ private:
     gl::Program mMaterial;
     gl::Program mSky;
     gl::VertexArrayHandle mEmptyVao;
+    gl::Buffer mInstanceStream; // the visible instances of the view being drawn
 };
 
 } // namespace cliphud

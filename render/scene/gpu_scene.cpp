@@ -138,6 +138,7 @@ GpuScene::GpuScene(const Scene& scene) : mScene(scene) {
     if (!instances.empty()) {
         mInstances = gl::Buffer(instances.data(), instances.size() * sizeof(GpuInstance));
     }
+    mInstanceData = std::move(instances);
     const bool deforms = std::any_of(mDraws.begin(), mDraws.end(), [&](const GpuDraw& d) {
         const Node& node = scene.nodes[std::size_t(d.node)];
         return isDeformed(

@@ -67,6 +67,8 @@ public:
     // The instance storage buffer; 0 when no node has instances (nothing was allocated).
     GLuint instanceBuffer() const { return mInstances.name(); }
     std::size_t instanceBytes() const { return mInstances.byteSize(); }
+    // The same instances on the CPU, for the views that cull them (instance_culling.h).
+    const std::vector<GpuInstance>& instanceData() const { return mInstanceData; }
     // Takes each draw's material from its primitive again (after Scene::selectVariant).
     void updateMaterials();
     // The vertex array a draw reads: the deform pass's output for a deformed draw.
@@ -84,6 +86,7 @@ private:
     std::vector<GpuPrimitive> mPrimitives;
     std::vector<GpuDraw> mDraws;
     gl::Buffer mInstances;
+    std::vector<GpuInstance> mInstanceData;
     std::unique_ptr<GpuDeformation> mDeformation;
     std::map<std::pair<int, bool>, gl::TextureHandle> mTextures;
     std::vector<GLuint> mSamplers; // [0] is the default

@@ -158,13 +158,25 @@ void ShadowMaps::drawViews(const Scene& scene, GpuScene& gpu, const std::vector<
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     mDepth.use();
     mDepth.set("uClipPlane", glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    if (gpu.instanceBuffer() != 0) {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, gpu.instanceBuffer());
-    }
     static const Material kDefault;
     static const glm::mat4 kIdentity(1.0f);
+    // Each view's visible instances of the instanced draws, all views' in one upload.
+    const std::vector<GpuDraw>& draws = gpu.draws();
+    std::vector<std::vector<InstanceRange>> ranges(views.size());
+    mVisible.clear();
+    for (std::size_t v = 0; v < views.size(); ++v) {
+        ranges[v].assign(draws.size(), InstanceRange{});
+        const Frustum frustum(views[v].viewProj);
+        for (std::size_t i = 0; i < draws.size(); ++i) {
+            if (draws[i].firstInstance >= 0) {
+                ranges[v][i] = mVisible.add(scene, gpu, draws[i], &frustum);
+            }
+        }
+    }
+    mVisible.bind(mInstanceStream, FORWARD_INSTANCES);
     int attachedLayer = -2;
-    for (const ShadowView& view : views) {
+    for (std::size_t v = 0; v < views.size(); ++v) {
+        const ShadowView& view = views[v];
         if (layered && view.layer != attachedLayer) {
             glNamedFramebufferTextureLayer(fb, GL_DEPTH_ATTACHMENT, texture, 0, view.layer);
             attachedLayer = view.layer;
@@ -179,7 +191,12 @@ void ShadowMaps::drawViews(const Scene& scene, GpuScene& gpu, const std::vector<
         glClearBufferfv(GL_DEPTH, 0, &far);
         mDepth.set("uViewProj", view.viewProj);
         const Frustum frustum(view.viewProj);
-        for (const GpuDraw& d : gpu.draws()) {
+        for (std::size_t i = 0; i < draws.size(); ++i) {
+            const GpuDraw& d = draws[i];
+            const InstanceRange& r = ranges[v][i];
+            if (d.firstInstance >= 0 && r.count() == 0) {
+                continue; // none of its instances reach this view
+            }
             const GpuPrimitive& prim = gpu.primitives()[std::size_t(d.primitive)];
             const Material& m =
                 d.material >= 0 ? scene.materials[std::size_t(d.material)] : kDefault;
@@ -205,8 +222,8 @@ void ShadowMaps::drawViews(const Scene& scene, GpuScene& gpu, const std::vector<
                 glBindSampler(0, gpu.sampler(t.sampler));
             }
             glBindVertexArray(gpu.vertexArray(d));
-            const int instances = d.firstInstance < 0 ? 1 : d.upright + d.mirrored;
-            mDepth.set("uFirstInstance", d.firstInstance);
+            const int instances = r.first < 0 ? 1 : r.count();
+            mDepth.set("uFirstInstance", r.first);
             if (prim.indexed) {
                 glDrawElementsInstanced(prim.mode, prim.count, GL_UNSIGNED_INT, nullptr, instances);
             } else {

@@ -10,6 +10,7 @@
 #include "render/gl/program.h"
 #include "render/graph/frame_graph.h"
 #include "render/scene/gpu_scene.h"
+#include "render/scene/instance_culling.h"
 #include "render/shadows/shadow_layout.h"
 
 #include <cstddef>
@@ -44,6 +45,9 @@ private:
     void drawViews(const Scene& scene, GpuScene& gpu, const std::vector<ShadowView>& views,
                    GLuint texture, bool layered, float depthBias) const;
     gl::Program mDepth;
+    // The views' visible instances, made and uploaded as the views are drawn.
+    mutable VisibleInstances mVisible;
+    mutable gl::Buffer mInstanceStream;
     ShadowLayout mLayout;
     gl::TextureHandle mCascades;
     int mCascadeSize = 0;

@@ -332,6 +332,34 @@ TEST_F(Instancing, CullingKeepsANodeWhoseInstancesAreInView) {
     EXPECT_EQ(culled.stats.drawsCulled, 0);
 }
 
+TEST_F(Instancing, InstancesOutOfViewAreNotDrawnAndTheImageIsTheSame) {
+    // 41 quads in a row from x = -20 to 20, every third mirrored in x: the view from (0, 0, 3)
+    // sees the few near the middle. Each instance is tested on its own: only those whose box
+    // meets the frustum are drawn, upright and mirrored alike, and the image is unchanged.
+    Scene s = quadScene();
+    for (int i = -20; i <= 20; ++i) {
+        const glm::vec3 scale = i % 3 == 0 ? glm::vec3(-0.25f, 0.25f, 0.25f) : glm::vec3(0.25f);
+        s.nodes[0].instances.push_back(glm::translate(glm::mat4(1.0f), {float(i), 0, 0}) *
+                                       glm::scale(glm::mat4(1.0f), scale));
+    }
+    s.updateInstanceBounds();
+    const Frame culled = render(s, true);
+    const Frame all = render(s, false);
+    EXPECT_EQ(all.stats.instancesDrawn, 41);
+    const Frustum frustum(culled.viewProj);
+    int inView = 0;
+    for (const glm::mat4& m : s.nodes[0].instances) {
+        inView += frustum.intersects(s.meshes[0].primitives[0].bounds.transformed(m)) ? 1 : 0;
+    }
+    EXPECT_GT(inView, 2);
+    EXPECT_LT(inView, 10);
+    EXPECT_EQ(culled.stats.instancesDrawn, inView);
+    ASSERT_EQ(culled.pixels.size(), all.pixels.size());
+    EXPECT_EQ(culled.pixels, all.pixels);
+    // A mirrored copy in view (x = 0) is drawn with its own front face, as without culling.
+    EXPECT_LT(difference(culled.at({0, 0, 0}), render(quadAt(0.0f)).at({0, 0, 0})), 1e-3f);
+}
+
 TEST_F(Instancing, NoInstanceBufferWithoutInstances) {
     {
         const Scene quad = quadScene();
