@@ -2,6 +2,7 @@
 
 #include "app/bench/gpu_warm_up.h"
 #include "app/bench/median.h"
+#include "app/bench/pass_samples.h"
 #include "app/frame/frame_session.h"
 #include "app/io/path_file.h"
 #include "app/io/scene_file.h"
@@ -182,7 +183,7 @@ FrameBenchRow FrameBench::run(const FrameBenchConfig& config) {
         }
     }
     std::vector<double> frame, cpu;
-    std::vector<std::pair<std::string, std::vector<double>>> passTimes;
+    PassSamples passTimes;
     for (int f = st.warmup(); f < st.frames; ++f) {
         const double before = threadCpuMs();
         draw(f);
@@ -194,13 +195,7 @@ FrameBenchRow FrameBench::run(const FrameBenchConfig& config) {
                 continue;
             }
             sum += p.milliseconds;
-            auto it = std::find_if(passTimes.begin(), passTimes.end(),
-                                   [&](const auto& e) { return e.first == p.name; });
-            if (it == passTimes.end()) {
-                passTimes.push_back({p.name, {}});
-                it = passTimes.end() - 1;
-            }
-            it->second.push_back(p.milliseconds);
+            passTimes.add(p.name, p.milliseconds);
         }
         frame.push_back(sum);
     }
@@ -210,9 +205,7 @@ FrameBenchRow FrameBench::run(const FrameBenchConfig& config) {
     row.cpuMs = median(cpu);
     row.tracked = session.tracked().size();
     row.targetBytes = session.stats().poolBytes;
-    for (auto& [name, values] : passTimes) {
-        row.passMs.emplace_back(name, median(values));
-    }
+    row.passMs = passTimes.medians();
     return row;
 }
 

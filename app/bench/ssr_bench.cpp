@@ -2,6 +2,7 @@
 
 #include "app/bench/gpu_warm_up.h"
 #include "app/bench/median.h"
+#include "app/bench/pass_samples.h"
 #include "app/bench/temporal_metrics.h"
 #include "app/frame/frame_session.h"
 #include "app/io/png_file.h"
@@ -374,7 +375,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     std::vector<double> times, psnrs, onScreenPsnrs, hitPsnrs, ssims, errors, coverages, fetches;
     std::vector<double> changes, changesP99;
     Image previous; // the last frame's image, for its change into this one
-    std::vector<std::pair<std::string, std::vector<double>>> passTimes;
+    PassSamples passTimes;
     // The SSR passes' times of the frame `renderer` just drew, unless it is a warm-up frame
     // (shader compilation and the first history frame).
     auto recordTimes = [&](const FrameSession& r, int f) {
@@ -388,13 +389,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
                 continue;
             }
             ms += p.milliseconds;
-            auto it = std::find_if(passTimes.begin(), passTimes.end(),
-                                   [&](const auto& e) { return e.first == p.name; });
-            if (it == passTimes.end()) {
-                passTimes.push_back({p.name, {}});
-                it = passTimes.end() - 1;
-            }
-            it->second.push_back(p.milliseconds);
+            passTimes.add(p.name, p.milliseconds);
         }
         times.push_back(ms);
     };
@@ -495,9 +490,7 @@ SsrBenchRow SsrBench::run(const SsrBenchConfig& config) {
     row.meanError = median(errors);
     row.coverage = median(coverages);
     row.fetches = median(fetches);
-    for (auto& [name, values] : passTimes) {
-        row.passMs.emplace_back(name, median(values));
-    }
+    row.passMs = passTimes.medians();
     return row;
 }
 
