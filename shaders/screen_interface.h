@@ -23,11 +23,15 @@
 #define COPY_DEPTH_IN 0
 #define COPY_DEPTH_OUT 0
 
-// hiz-build (hiz_build.comp): the source texture, level 0 (a copy) and the levels a dispatch
-// writes, image unit k for level source + k.
+// hiz-build (hiz_build.comp): the depth texture, and image unit k for level k of the pyramid
+// (unit 0 its copy); one dispatch builds every level, so the pyramid has at most
+// 1 + HIZ_GROUP_LEVELS + HIZ_TAIL_LEVELS levels: 8, the image units NVIDIA's GL gives a compute
+// shader.
 #define HIZ_IN_SOURCE 0
 #define HIZ_OUT_COPY 0
-#define HIZ_LEVELS_PER_DISPATCH 5
+#define HIZ_GROUP_LEVELS 5 // levels each work group builds from its own rectangle
+#define HIZ_TAIL_LEVELS 2  // levels the last group to finish builds above them
+#define HIZ_COUNTER 0      // SSBO: work groups done, for finding the last
 
 // overlay-occlusion (marker_occlusion.comp): the depth texture and two storage buffers.
 #define OCCLUSION_IN_DEPTH 0

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace cliphud {
 namespace {
 
-constexpr int kLevelsPerDispatch = HIZ_LEVELS_PER_DISPATCH;
+static_assert(HiZPyramid::kMaxLevels == 1 + HIZ_GROUP_LEVELS + HIZ_TAIL_LEVELS,
+              "hiz_build.comp writes level 0, the group levels and the tail, one unit each");
 
 int levelExtent(int size, int level) {
     for (int i = 0; i < level; ++i) {
@@ -18,39 +20,35 @@ int levelExtent(int size, int level) {
     return size;
 }
 
+const std::uint32_t kZero = 0;
+
 } // namespace
 
-HiZPyramid::HiZPyramid() : mProgram(gl::Program::compute("hiz_build.comp")) {}
+HiZPyramid::HiZPyramid()
+    : mProgram(gl::Program::compute("hiz_build.comp")), mGroupsDone(&kZero, sizeof kZero) {}
 
 int HiZPyramid::levelCount(int width, int height) {
-    return 1 + int(std::floor(std::log2(double(std::max({width, height, 1})))));
+    const int full = 1 + int(std::floor(std::log2(double(std::max({width, height, 1})))));
+    return std::min(full, kMaxLevels);
 }
 
 void HiZPyramid::build(GLuint depth, GLuint pyramid, int width, int height) const {
     const int levels = levelCount(width, height);
+    const int groupLevels = std::min(HIZ_GROUP_LEVELS, levels - 1);
     mProgram.use();
-    int source = 0;
-    do {
-        // Levels this dispatch builds above `source` (none only for a 1x1 pyramid).
-        const int count = std::min(kLevelsPerDispatch, levels - 1 - source);
-        const bool first = source == 0;
-        mProgram.set("uSourceLevel", source);
-        mProgram.set("uSourceSize",
-                     glm::ivec2(levelExtent(width, source), levelExtent(height, source)));
-        mProgram.set("uLevels", count);
-        mProgram.set("uCopySource", first ? 1 : 0);
-        glBindTextureUnit(HIZ_IN_SOURCE, first ? depth : pyramid);
-        glBindImageTexture(HIZ_OUT_COPY, pyramid, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R32F);
-        // Units of levels this dispatch does not build still need a valid level; never written.
-        for (int k = 1; k <= kLevelsPerDispatch; ++k) {
-            glBindImageTexture(GLuint(k), pyramid, std::min(source + k, levels - 1), GL_FALSE, 0,
-                               GL_WRITE_ONLY, GL_R32F);
-        }
-        const int top = source + count;
-        dispatchGroups(levelExtent(width, top), levelExtent(height, top));
-        source = top;
-    } while (source < levels - 1);
-    unbindUnits(kLevelsPerDispatch + 1);
+    mProgram.set("uSize", glm::ivec2(width, height));
+    mProgram.set("uLevels", groupLevels);
+    mProgram.set("uTail", levels - 1 - groupLevels);
+    glBindTextureUnit(HIZ_IN_SOURCE, depth);
+    // Units of levels the pyramid lacks still need a valid level; never written.
+    for (int k = 0; k < kMaxLevels; ++k) {
+        glBindImageTexture(GLuint(k), pyramid, std::min(k, levels - 1), GL_FALSE, 0, GL_READ_WRITE,
+                           GL_R32F);
+    }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HIZ_COUNTER, mGroupsDone.name());
+    dispatchGroups(levelExtent(width, groupLevels), levelExtent(height, groupLevels));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, HIZ_COUNTER, 0);
+    unbindUnits(kMaxLevels);
 }
 
 } // namespace cliphud

@@ -2,8 +2,9 @@
 // clamp at 1, equals the pyramid built one level at a time by the mip rule (each texel the
 // closest of its 2x2, the last of an odd row or column taking the third), and every texel is
 // the closest depth of exactly the full-resolution rectangle the trace takes its cell to be.
-// Several sizes need more than one dispatch (more than five levels above level 0), so the hand
-// over from one dispatch to the next is checked too.
+// Sizes with more than five levels above level 0 have their top levels built by the last work
+// group to finish, from what all the others wrote, so that hand-over is checked too, and that
+// it works again on the next build (the counter it finds the last group by goes back to zero).
 
 #include "render/gl/texture.h"
 #include "render/passes/hiz_pyramid.h"
@@ -63,23 +64,19 @@ float footprintMin(const Level& full, int k, int x, int y, int levelWidth, int l
     return m;
 }
 
-void checkSize(int width, int height) {
-    SCOPED_TRACE(testing::Message() << width << "x" << height);
-    std::mt19937 rng(unsigned(width * 7919 + height));
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    Level full{width, height, {}};
-    for (int i = 0; i < width * height; ++i) {
-        // Some far plane (1.0) texels, as the sky writes, and a spread of nearer ones.
-        float u = unit(rng);
-        full.texels.push_back(u < 0.2f ? 1.0f : unit(rng));
+// The full pyramid's level count by the mip rule, down to 1x1.
+int fullLevels(int width, int height) {
+    int levels = 1;
+    while (width > 1 || height > 1) {
+        width = std::max(1, width / 2);
+        height = std::max(1, height / 2);
+        ++levels;
     }
-    gl::Texture depth(GL_DEPTH_COMPONENT32F, width, height);
-    glTextureSubImage2D(depth.name(), 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
-                        full.texels.data());
-    const int levels = HiZPyramid::levelCount(width, height);
-    gl::Texture pyramid(GL_R32F, width, height, 1, levels);
-    HiZPyramid().build(depth.name(), pyramid.name(), width, height);
+    return levels;
+}
 
+// Every level of `pyramid` against the mip rule and against the cells the trace assumes.
+void checkLevels(const Level& full, const gl::Texture& pyramid, int levels) {
     Level expected = full;
     for (int k = 0; k < levels; ++k) {
         if (k > 0) {
@@ -101,10 +98,31 @@ void checkSize(int width, int height) {
                             << ") differs from the mip rule";
         EXPECT_EQ(notFootprint, 0) << "level " << k << " is not the minimum of its cells";
     }
-    EXPECT_EQ(expected.width, 1);
-    EXPECT_EQ(expected.height, 1);
 }
 
+void checkSize(int width, int height, int builds = 1) {
+    SCOPED_TRACE(testing::Message() << width << "x" << height);
+    const int levels = HiZPyramid::levelCount(width, height);
+    EXPECT_EQ(levels, std::min(fullLevels(width, height), HiZPyramid::kMaxLevels));
+    gl::Texture pyramid(GL_R32F, width, height, 1, levels);
+    HiZPyramid builder;
+    for (int build = 0; build < builds; ++build) {
+        SCOPED_TRACE(testing::Message() << "build " << build + 1);
+        std::mt19937 rng(unsigned(width * 7919 + height + build));
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        Level full{width, height, {}};
+        for (int i = 0; i < width * height; ++i) {
+            // Some far plane (1.0) texels, as the sky writes, and a spread of nearer ones.
+            float u = unit(rng);
+            full.texels.push_back(u < 0.2f ? 1.0f : unit(rng));
+        }
+        gl::Texture depth(GL_DEPTH_COMPONENT32F, width, height);
+        glTextureSubImage2D(depth.name(), 0, 0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT,
+                            full.texels.data());
+        builder.build(depth.name(), pyramid.name(), width, height);
+        checkLevels(full, pyramid, levels);
+    }
+}
 TEST_F(HiZPyramidTest, OnePixel) {
     checkSize(1, 1);
 }
@@ -118,13 +136,19 @@ TEST_F(HiZPyramidTest, OddLevelsEverywhere) {
 TEST_F(HiZPyramidTest, HalfOf1080p) {
     checkSize(960, 540);
 }
-TEST_F(HiZPyramidTest, Full1080p) {
-    checkSize(1920, 1080);
+// Eleven levels by the mip rule, eight kept: the last group builds levels 6 and 7 (30x16,
+// 15x8) from the 1,980 groups' level 5; built twice, so the counter is back at zero.
+TEST_F(HiZPyramidTest, Full1080pBuiltTwice) {
+    checkSize(1920, 1080, 2);
 }
-// Twelve levels: three dispatches, the last building one level; and a thin one that clamps.
-TEST_F(HiZPyramidTest, ThreeDispatches) {
+// Seven levels: the tail is one level; and thin ones whose heights clamp at 1 early.
+TEST_F(HiZPyramidTest, TailOfOneLevelAndThinImages) {
+    checkSize(127, 70);
     checkSize(2049, 67);
     checkSize(4097, 3);
+}
+TEST_F(HiZPyramidTest, Ultra4k) {
+    checkSize(3840, 2160);
 }
 
 } // namespace
