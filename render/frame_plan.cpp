@@ -275,14 +275,25 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                 : method + (ssr.resolution == SsrResolution::Half ? ": one ray per 2x2 pixels"
                                                                   : ": one ray per pixel"));
     const bool half = ssr.resolution == SsrResolution::Half;
-    add.add("ssr-resolve", marchReason.empty() && half,
-            !marchReason.empty() ? marchReason
-            : half               ? "ssr.resolution=half: each pixel's hit from its neighbours'"
-                                 : "ssr.resolution=full");
+    // A debug view shows the reflection or its steps apart from the colour: only then is the
+    // full-resolution reflection a target of its own.
+    plan.resolveInComposite = marchReason.empty() && half && ssr.debug == SsrDebug::None;
+    add.add("ssr-resolve", marchReason.empty() && half && !plan.resolveInComposite,
+            !marchReason.empty()      ? marchReason
+            : !half                   ? "ssr.resolution=full"
+            : plan.resolveInComposite ? "ssr-composite resolves each pixel's hit itself (no "
+                                        "ssr.debug view needs the reflection apart)"
+                                      : "ssr.resolution=half: each pixel's hit from its "
+                                        "neighbours', kept for ssr.debug=" +
+                                            std::string(settingWord(ssr.debug)));
     add.add("ssr-composite", plan.ssr,
             plan.ssr ? std::to_string(reflective.count) + " " + where + " reflective material" +
                            (reflective.count > 1 ? "s" : "") + ": " + reflective.names +
                            (reflective.count > 3 ? ", ..." : "") +
+                           (plan.resolveInComposite
+                                ? std::string("; each pixel's hit resolved from the "
+                                              "half-resolution trace's in the same pass")
+                                : std::string()) +
                            (ssr.debug != SsrDebug::None
                                 ? std::string("; shows ssr.debug=") + settingWord(ssr.debug)
                                 : std::string())

@@ -20,8 +20,9 @@
 //   forward-planar     SSR runs with ssr.method=planar or ssr.debug=difference: the scene mirrored
 //   hiz-build          SSR runs with ssr.method=hiz: the closest-depth pyramid
 //   ssr-trace          SSR runs with a marching method
-//   ssr-resolve        ssr-trace at ssr.resolution=half
-//   ssr-composite      ssr.enabled and a visible reflective material: reflections added
+//   ssr-resolve        ssr-trace at ssr.resolution=half with a debug view: each pixel's hit
+//   ssr-composite      ssr.enabled and a visible reflective material: reflections added (at
+//                      half resolution without a debug view, each pixel's hit resolved there)
 //   ssr-history        SSR runs with ssr.source=previous: this frame kept for the next
 //   bloom              bloom.enabled=on, or auto and the scene's extras ask for it: the glow
 //                      round bright lights added to the HDR colour
@@ -48,8 +49,9 @@ struct PassDecision {
 
 struct FramePlan {
     int samples = 1;
-    bool ssr = false;          // the SSR passes run (ssr-composite and what feeds it)
-    bool transmission = false; // transmission-copy and transmission run
+    bool ssr = false;                // the SSR passes run (ssr-composite and what feeds it)
+    bool resolveInComposite = false; // ssr-composite resolves the half-resolution hits itself
+    bool transmission = false;       // transmission-copy and transmission run
     bool bloom = false;
     bool overlay = false;
     bool overlayOcclusion = false;

@@ -96,6 +96,7 @@ ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, con
     sf.scene = in.scene;
     sf.environment = &mEnvironment;
     sf.env = in.options->env;
+    sf.resolveInComposite = mPlan.resolveInComposite;
     mSsr.beginFrame(sf);
 
     SsrTargets t;
@@ -239,7 +240,7 @@ void Renderer::render(const FrameInput& in) {
     const Lit lit = addScene(graph, in, ff, cull);
 
     ResourceId colour = lit.colour;
-    if (mPlan.runs("ssr-composite")) {
+    if (mPlan.ssr) {
         colour = addReflections(graph, in, ff, lit);
     } else {
         mSsr.releaseHistory();

@@ -1,11 +1,7 @@
 #version 450 core
-// Adds the reflected environment to reflective pixels: the traced reflection where the ray hit
-// (blended by its confidence), where it missed the same prefiltered environment at the pixel's
-// roughness that the forward pass adds without SSR (environment.glsl), or for
-// the planar method the mirrored render on pixels of the mirror plane. Weighted by the
-// environment-specular weight the forward pass wrote (Fresnel with its F0 colour, roughness,
-// occlusion); or shows
-// a debug view.
+// Adds the reflected environment to reflective pixels (ssr_composite.glsl): the traced
+// reflection, or for the planar method the mirrored render on pixels of the mirror plane; or
+// shows a debug view. The default, half-resolution SSR composites in ssr-resolve instead.
 #include "ssr_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
@@ -18,25 +14,14 @@ layout(binding = SSR_COMPOSITE_PLANAR) uniform sampler2D uPlanar;        // plan
 layout(binding = SSR_COMPOSITE_STEPS) uniform sampler2D uSteps;        // debug: steps / maxSteps
 layout(binding = SSR_COMPOSITE_OUT_COLOUR, rgba16f) uniform writeonly image2D oColour;
 
-uniform float uIntensity;
 uniform float uRoughnessCutoff;
 uniform int uView;       // SSR_VIEW_*
 uniform bool uUsePlanar; // reflections from uPlanar on pixels of the mirror plane
 uniform bool uHavePlanar;
 uniform mat4 uInvProj;
 uniform bool uOrthographic; // view rays are parallel (-Z in view space), not from the origin
-uniform mat4 uInvView;
-uniform float uPlaneHeight;
 
-#include "environment.glsl"
-
-vec3 octDecode(vec2 e) {
-    vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (v.z < 0.0) {
-        v.xy = (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
-    }
-    return normalize(v);
-}
+#include "ssr_composite.glsl"
 
 vec3 heat(float t) {
     t = clamp(t, 0.0, 1.0);
@@ -52,50 +37,29 @@ void main() {
     }
     vec2 uv = (vec2(p) + 0.5) / vec2(size);
     vec4 base = texelFetch(uColour, p, 0);
-    vec4 nr = texelFetch(uNormalRoughness, p, 0);
-    float depth = texelFetch(uDepth, p, 0).r;
-    bool reflective = nr.z < uRoughnessCutoff && depth < 1.0;
-
-    vec4 viewPos = uInvProj * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-    viewPos /= viewPos.w;
-    vec3 v = uOrthographic ? vec3(0.0, 0.0, -1.0) : normalize(viewPos.xyz);
-    vec3 n = octDecode(nr.xy);
-    vec3 rWorld = normalize(mat3(uInvView) * reflect(v, n));
-    // The roughness the forward pass wrote for a reflective pixel (2 for the others: no weight).
-    vec3 environment = environmentSpecular(rWorld, clamp(nr.z, 0.0, 1.0));
-    // The colour of the weight (forward.frag): a gold mirror tints what it reflects, traced or
-    // not, exactly as the forward pass tints the environment when SSR is off.
-    vec3 weight = reflective ? nr.w * texelFetch(uSpecularChroma, p, 0).rgb : vec3(0.0);
-
-    // Pixels on the mirror plane: where the planar reference is exact.
-    float worldY = (uInvView * viewPos).y;
-    bool onPlane = reflective && abs(worldY - uPlaneHeight) < 0.02;
-
-    vec4 traced = textureLod(uReflection, uv, 0.0);
-    float confidence = clamp(traced.a * uIntensity, 0.0, 1.0);
-    vec3 reflection = mix(environment, traced.rgb, confidence);
+    Composited c =
+        compositePixel(uv, base.rgb, texelFetch(uNormalRoughness, p, 0), texelFetch(uDepth, p, 0).r,
+                       texelFetch(uSpecularChroma, p, 0).rgb, textureLod(uReflection, uv, 0.0));
     if (uUsePlanar) {
-        reflection = onPlane ? texelFetch(uPlanar, p, 0).rgb : environment;
-        confidence = onPlane ? 1.0 : 0.0;
+        c.reflection = c.onPlane ? texelFetch(uPlanar, p, 0).rgb : c.environment;
+        c.confidence = c.onPlane ? 1.0 : 0.0;
+        c.colour = base.rgb + c.reflection * c.weight;
     }
-    vec3 composite = base.rgb + reflection * weight;
-
+    bool reflective = c.reflective;
+    vec3 composite = c.colour;
     vec3 outColour = composite;
     if (uView == SSR_VIEW_REFLECTION) {
-        outColour = reflective ? reflection : vec3(0.0);
+        outColour = reflective ? c.reflection : vec3(0.0);
     } else if (uView == SSR_VIEW_CONFIDENCE) {
-        outColour = reflective ? mix(vec3(0.6, 0.05, 0.05), vec3(0.05, 0.7, 0.1), confidence)
+        outColour = reflective ? mix(vec3(0.6, 0.05, 0.05), vec3(0.05, 0.7, 0.1), c.confidence)
                                : base.rgb * 0.15;
     } else if (uView == SSR_VIEW_STEPS) {
         outColour = reflective ? heat(texelFetch(uSteps, p, 0).r) : base.rgb * 0.15;
     } else if (uView == SSR_VIEW_DIFFERENCE) {
-        vec3 reference = base.rgb + (uHavePlanar && onPlane ? texelFetch(uPlanar, p, 0).rgb
-                                                            : environment) * weight;
+        vec3 reference = base.rgb + (uHavePlanar && c.onPlane ? texelFetch(uPlanar, p, 0).rgb
+                                                              : c.environment) * c.weight;
         // Scaled up 4x so small errors show; only where the reference is exact.
-        outColour = onPlane ? abs(composite - reference) * 4.0 : base.rgb * 0.15;
+        outColour = c.onPlane ? abs(composite - reference) * 4.0 : base.rgb * 0.15;
     }
-    if (any(isnan(outColour)) || any(isinf(outColour))) {
-        outColour = base.rgb;
-    }
-    imageStore(oColour, p, vec4(outColour, base.a));
+    imageStore(oColour, p, vec4(finite(outColour, base.rgb), base.a));
 }

@@ -28,9 +28,12 @@
 #define SSR_TRACE_HIZ 4              // closest depth, all mips (hiz only)
 #define SSR_TRACE_HITS 5             // resolve: the half-resolution hits
 #define SSR_TRACE_TRACE_STEPS 6      // resolve: the half-resolution trace's steps
-#define SSR_TRACE_UNITS 7            // units above are unbound after the pass
+#define SSR_TRACE_BASE 7             // resolve with COMPOSITE: this frame's lit colour
+#define SSR_TRACE_SPECULAR_CHROMA 8  // resolve with COMPOSITE: the weight over its largest
+#define SSR_TRACE_UNITS 9            // units above are unbound after the pass
 // ... and image units.
-#define SSR_TRACE_OUT_REFLECTION 0 // colour and confidence, or (HITS) hit uv and confidence
+#define SSR_TRACE_OUT_REFLECTION 0 // colour and confidence, or (HITS) hit uv and confidence, or
+                                   // (COMPOSITE) the lit colour with reflections
 #define SSR_TRACE_OUT_STEPS 1      // DEBUG_STEPS: steps taken / maxSteps
 
 // ssr-composite (ssr_composite.comp): texture units.

@@ -16,6 +16,9 @@
 // and kept only if the depth buffer has a surface there, then the colour is that texel's.
 // Reflections keep full-resolution edges, and a neighbour's hit on another object is never
 // smeared across a silhouette the way a bilinear upsample of colours would.
+// COMPOSITE (with RESOLVE): adds each pixel's reflection to its lit colour in the same pass
+// (ssr_composite.glsl) and writes that colour, not the reflection: one full-resolution pass,
+// target and barrier fewer than resolve then ssr-composite.
 #include "ssr_interface.h"
 #ifdef FRAGMENT
 // The same march as a fragment shader, kept to measure against the compute version.
@@ -35,6 +38,10 @@ layout(binding = SSR_TRACE_HITS) uniform sampler2D uHits; // half resolution: hi
 #ifdef DEBUG_STEPS
 layout(binding = SSR_TRACE_TRACE_STEPS) uniform sampler2D uTraceSteps; // half resolution: the trace's steps
 #endif
+#endif
+#ifdef COMPOSITE
+layout(binding = SSR_TRACE_BASE) uniform sampler2D uBase; // this frame's lit colour
+layout(binding = SSR_TRACE_SPECULAR_CHROMA) uniform sampler2D uSpecularChroma; // weight / its max
 #endif
 #if defined(HITS) && !defined(FRAGMENT)
 layout(binding = SSR_TRACE_OUT_REFLECTION, rgba32f) uniform writeonly image2D oReflection;
@@ -62,14 +69,11 @@ uniform float uJitter; // 0..1 strength
 uniform int uFrame;
 uniform int uHiZLevels;
 
-
-vec3 octDecode(vec2 e) {
-    vec3 v = vec3(e, 1.0 - abs(e.x) - abs(e.y));
-    if (v.z < 0.0) {
-        v.xy = (1.0 - abs(v.yx)) * vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
-    }
-    return normalize(v);
-}
+// Outside the #ifdef: the loader pastes each file once, wherever it first meets it.
+#include "oct_normal.glsl"
+#ifdef COMPOSITE
+#include "ssr_composite.glsl"
+#endif
 
 // Size of the marched depth buffer (the reflection target may be half of it).
 ivec2 fullSize() { return textureSize(uDepth, 0); }
@@ -471,7 +475,16 @@ void main() {
             result = vec4(c, confidence);
         }
     }
+#ifdef COMPOSITE
+    vec4 base = texelFetch(uBase, q, 0);
+    vec2 uv = (vec2(q) + 0.5) / vec2(outSize);
+    Composited c = compositePixel(uv, base.rgb, texelFetch(uNormalRoughness, q, 0),
+                                  texelFetch(uOriginDepth, q, 0).r,
+                                  texelFetch(uSpecularChroma, q, 0).rgb, result);
+    imageStore(oReflection, q, vec4(finite(c.colour, base.rgb), base.a));
+#else
     imageStore(oReflection, q, result);
+#endif
 #ifdef DEBUG_STEPS
     // One half-resolution ray serves a 2x2 quad: a quarter of its steps is this pixel's.
     ivec2 traced = clamp(q / 2, ivec2(0), textureSize(uTraceSteps, 0) - 1);

@@ -89,7 +89,8 @@ SsrPass::SsrPass()
     mEmptyVao = gl::VertexArrayHandle(vao);
 }
 
-const gl::Program& SsrPass::traceProgram(const SsrOptions& o, bool fragment, bool resolve) {
+const gl::Program& SsrPass::traceProgram(const SsrOptions& o, bool fragment, bool resolve,
+                                         bool composite) {
     // The define values are the enum's own (options.h takes them from ssr_interface.h).
     std::string defines = "#define METHOD " + std::to_string(int(o.method)) + "\n";
     if (o.debug == SsrDebug::Steps && !fragment) {
@@ -97,6 +98,9 @@ const gl::Program& SsrPass::traceProgram(const SsrOptions& o, bool fragment, boo
     }
     if (resolve) {
         defines = "#define RESOLVE 1\n" + defines;
+        if (composite) {
+            defines += "#define COMPOSITE 1\n";
+        }
     } else if (o.resolution == SsrResolution::Half) {
         defines += "#define HITS 1\n";
     }
@@ -249,8 +253,63 @@ void SsrPass::addResolve(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
     });
 }
 
+namespace {
+
+// The composite's own uniforms (ssr_composite.glsl), in either program that composites.
+void setCompositeUniforms(const gl::Program& program, const SsrFrame& f) {
+    program.set("uIntensity", f.options.intensity);
+    program.set("uInvView", glm::inverse(f.camera.view()));
+    program.set("uPlaneHeight", f.planeHeight);
+    if (f.environment) {
+        f.environment->bind(program, f.env);
+    } else {
+        program.set("uEnvIrradiance", ENV_IRRADIANCE_NONE);
+    }
+}
+
+} // namespace
+
+void SsrPass::addResolvingComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
+                                    const std::string& reason) {
+    const Rays rays =
+        raysOf(f, useHistory(f), mHistoryColour.name(), mHistoryDepth.name(), mHistoryViewProj);
+    graph.addPass("ssr-composite", reason, [&](PassBuilder& b) {
+        b.read(f.colour);
+        b.read(f.depth);
+        b.read(f.normalRoughness);
+        b.read(f.specularChroma);
+        b.read(t.traced);
+        if (t.hiz >= 0) {
+            b.read(t.hiz);
+        }
+        t.result = b.create("hdr + reflections", b.desc(f.colour));
+        const gl::Program* program = &traceProgram(f.options, false, true, true);
+        const ResourceId hits = t.traced;
+        const ResourceId out = t.result;
+        const ResourceId pyramid = t.hiz;
+        const SsrFrame fr = f;
+        return [=](PassContext& ctx) {
+            bind(*program, rays, ctx);
+            setCompositeUniforms(*program, fr);
+            glBindTextureUnit(SSR_TRACE_HIZ, pyramid >= 0 ? ctx.texture(pyramid) : 0);
+            glBindTextureUnit(SSR_TRACE_HITS, ctx.texture(hits));
+            glBindTextureUnit(SSR_TRACE_BASE, ctx.texture(fr.colour));
+            glBindTextureUnit(SSR_TRACE_SPECULAR_CHROMA, ctx.texture(fr.specularChroma));
+            glBindImageTexture(SSR_TRACE_OUT_REFLECTION, ctx.texture(out), 0, GL_FALSE, 0,
+                               GL_WRITE_ONLY, GL_RGBA16F);
+            dispatchOver(fr.width, fr.height);
+            unbindUnits(SSR_TRACE_UNITS);
+            EnvironmentLighting::unbind();
+        };
+    });
+}
+
 void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
                            const std::string& reason) {
+    if (f.resolveInComposite) {
+        addResolvingComposite(graph, f, t, reason);
+        return;
+    }
     graph.addPass("ssr-composite", reason, [&](PassBuilder& b) {
         b.read(f.colour);
         b.read(f.depth);
@@ -269,23 +328,15 @@ void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
         const SsrFrame fr = f;
         const gl::Program* program = &mComposite;
         const glm::mat4 proj = f.camera.projection(f.aspect);
-        const glm::mat4 view = f.camera.view();
         return [=](PassContext& ctx) {
             program->use();
-            program->set("uIntensity", fr.options.intensity);
+            setCompositeUniforms(*program, fr);
             program->set("uRoughnessCutoff", fr.options.roughnessCutoff);
             program->set("uView", int(fr.options.debug)); // SSR_VIEW_* (options.h)
             program->set("uUsePlanar", fr.options.method == SsrMethod::Planar ? 1 : 0);
             program->set("uHavePlanar", pl >= 0 ? 1 : 0);
             program->set("uInvProj", glm::inverse(proj));
             program->set("uOrthographic", fr.camera.orthographic ? 1 : 0);
-            program->set("uInvView", glm::inverse(view));
-            program->set("uPlaneHeight", fr.planeHeight);
-            if (fr.environment) {
-                fr.environment->bind(*program, fr.env);
-            } else {
-                program->set("uEnvIrradiance", ENV_IRRADIANCE_NONE);
-            }
             glBindTextureUnit(SSR_COMPOSITE_COLOUR, ctx.texture(fr.colour));
             glBindTextureUnit(SSR_COMPOSITE_REFLECTION, refl >= 0 ? ctx.texture(refl) : 0);
             glBindTextureUnit(SSR_COMPOSITE_NORMAL_ROUGHNESS, ctx.texture(fr.normalRoughness));

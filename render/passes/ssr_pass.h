@@ -4,7 +4,10 @@
 //   hiz-build       ssr.method=hiz: the closest-depth pyramid the trace descends
 //   ssr-trace       one ray per pixel (full) or per 2x2 pixels (half: hit positions)
 //   ssr-resolve     half resolution: each full-resolution pixel's own hit from its neighbours'
-//   ssr-composite   adds reflections (or the planar render, or a debug view) to the colour
+//                   (a target of its own only for a debug view)
+//   ssr-composite   adds reflections (or the planar render, or a debug view) to the colour;
+//                   without a debug view it resolves the half-resolution hits itself, one
+//                   full-resolution pass instead of two
 //   ssr-history     ssr.source=previous: keeps this frame's colour and depth for the next
 // The planar reference (forward-planar) is the forward pass mirrored about the road plane.
 // Texture and image units and the METHOD define values come from shaders/ssr_interface.h, which
@@ -41,6 +44,7 @@ struct SsrFrame {
     // What misses show: the forward pass's prefiltered environment at the pixel's roughness.
     const EnvironmentLighting* environment = nullptr;
     EnvironmentOptions env;
+    bool resolveInComposite = false; // the frame plan's: ssr-composite resolves the hits itself
 };
 
 // The targets the SSR passes hand on to each other; -1 where a pass did not run.
@@ -78,8 +82,11 @@ public:
 
 private:
     // The march's program for these options: METHOD, HITS (half resolution), DEBUG_STEPS, the
-    // stage; resolve: the ssr-resolve variant.
-    const gl::Program& traceProgram(const SsrOptions& options, bool fragment, bool resolve);
+    // stage; resolve: the ssr-resolve variant, composite: the one that composites in place.
+    const gl::Program& traceProgram(const SsrOptions& options, bool fragment, bool resolve,
+                                    bool composite = false);
+    void addResolvingComposite(FrameGraph& graph, const SsrFrame& frame, SsrTargets& t,
+                               const std::string& reason);
     bool useHistory(const SsrFrame& frame) const {
         return frame.options.source == SsrSource::Previous && mHistoryValid;
     }

@@ -186,11 +186,12 @@ TEST(Cli, StatsFileListsPassesTimesAndTargets) {
         }
     }
     // The road scene has tracked objects, so the HUD's depth test and overlay run too, and
-    // glass car windows, so the scene colour is copied for them; the sun casts shadows.
+    // glass car windows, so the scene colour is copied for them; the sun casts shadows. The
+    // composite resolves the half-resolution hits itself.
     EXPECT_EQ(ran, (std::vector<std::string>{"shadow-cascades", "forward", "transmission-copy",
                                              "transmission", "msaa-resolve", "hiz-build",
-                                             "ssr-trace", "ssr-resolve", "ssr-composite", "tonemap",
-                                             "present", "overlay-occlusion", "overlay"}));
+                                             "ssr-trace", "ssr-composite", "tonemap", "present",
+                                             "overlay-occlusion", "overlay"}));
     std::size_t bytes = 0;
     for (const auto& t : f["targets"]) {
         bytes += t["bytes"].get<std::size_t>();
@@ -327,7 +328,9 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
     EXPECT_NE(csv[1].find(";ssr-composite="), std::string::npos) << csv[1];
     EXPECT_NE(r.out.find("| hiz 64 thick 0.6, half | "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("ssr-trace "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(", ssr-resolve "), std::string::npos) << r.out;
+    // The default's composite resolves its hits: no pass of its own.
+    EXPECT_NE(r.out.find("hiz-build "), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find(", ssr-resolve "), std::string::npos) << r.out;
     EXPECT_NE(readText(dir + "/ssr.gp").find("Pareto front"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/ssr.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {

@@ -3,7 +3,7 @@
 // be right at all) the Hi-Z trace must come within 27 dB PSNR of the exact planar reference
 // at full resolution. It stayed near 20 dB while the edge fade removed correct reflections near
 // the left border and rays stopped 120 m out, short of the buildings further down the road.
-// At half resolution (the default) 25 dB: ssr-resolve gives each pixel its own hit; the
+// At half resolution (the default) 25 dB: the resolve gives each pixel its own hit; the
 // bilinear upsample of half-size colours it replaced stayed near 22 dB. At this small size
 // half resolution misses more of the one-pixel lamp posts than at the sizes the default is for.
 

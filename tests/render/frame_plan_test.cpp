@@ -44,8 +44,8 @@ Scene sceneWithRoughness(float roughness) {
 // built-in one of a scene without lights) casts shadows by default.
 const std::set<std::string> kBase{"env-prefilter", "shadow-cascades", "forward", "tonemap",
                                   "present"};
-// The default SSR: Hi-Z at half resolution.
-const std::set<std::string> kDefaultSsr{"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"};
+// The default SSR: Hi-Z at half resolution, each pixel's hit resolved in the composite.
+const std::set<std::string> kDefaultSsr{"hiz-build", "ssr-trace", "ssr-composite"};
 
 TEST(FramePlan, MatteSceneRunsNoSsr) {
     Settings settings;
@@ -78,19 +78,17 @@ TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
         bool adds;
     } toggles[] = {
         {"render.msaa", "4", {"msaa-resolve"}, true},
-        {"ssr.enabled", "false", {"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"}, false},
+        {"ssr.enabled", "false", {"hiz-build", "ssr-trace", "ssr-composite"}, false},
         {"ssr.method", "dda", {"hiz-build"}, false},
-        {"ssr.method", "planar", {"hiz-build", "ssr-trace", "ssr-resolve"}, false},
-        {"ssr.resolution", "full", {"ssr-resolve"}, false},
-        {"ssr.debug", "difference", {"forward-planar"}, true},
+        {"ssr.method", "planar", {"hiz-build", "ssr-trace"}, false},
+        // A debug view shows the reflection apart from the colour: its own target and pass.
+        {"ssr.debug", "reflection", {"ssr-resolve"}, true},
+        {"ssr.debug", "difference", {"forward-planar", "ssr-resolve"}, true},
         {"ssr.source", "previous", {"ssr-history"}, true},
         // The overlay's depth test goes with it.
         {"overlay.enabled", "false", {"overlay", "overlay-occlusion"}, false},
         {"overlay.occlusion", "show", {"overlay-occlusion"}, false},
-        {"ssr.roughnessCutoff",
-         "0.05",
-         {"hiz-build", "ssr-trace", "ssr-resolve", "ssr-composite"},
-         false},
+        {"ssr.roughnessCutoff", "0.05", {"hiz-build", "ssr-trace", "ssr-composite"}, false},
     };
     for (const Toggle& t : toggles) {
         Settings changed;

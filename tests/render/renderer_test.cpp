@@ -63,13 +63,13 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     auto r = testSession(wetRoadScene());
     Settings s;
     const FrameStats on = frame(*r, s); // a copy: the next frame replaces stats()
-    // The default method is hiz: its pyramid pass runs before the trace; the default half
-    // resolution resolves the trace's hits to full size before the composite. The car windows
+    // The default method is hiz: its pyramid pass runs before the trace; at the default half
+    // resolution the composite resolves the trace's hits to full size itself. The car windows
     // are glass: the scene colour is copied for them to refract.
-    EXPECT_EQ(ran(on), (std::vector<std::string>{"env-prefilter", "shadow-cascades", "forward",
-                                                 "transmission-copy", "transmission", "hiz-build",
-                                                 "ssr-trace", "ssr-resolve", "ssr-composite",
-                                                 "tonemap", "present"}));
+    EXPECT_EQ(ran(on),
+              (std::vector<std::string>{"env-prefilter", "shadow-cascades", "forward",
+                                        "transmission-copy", "transmission", "hiz-build",
+                                        "ssr-trace", "ssr-composite", "tonemap", "present"}));
     EXPECT_TRUE(hasTarget(on, "hi-z pyramid"));
     EXPECT_TRUE(hasTarget(on, "normal+roughness"));
     std::size_t withSsr = on.poolBytes;
@@ -80,8 +80,9 @@ TEST_F(RendererTest, TurningSsrOffFreesItsTargets) {
     EXPECT_FALSE(hasTarget(off, "normal+roughness"));
     EXPECT_FALSE(hasTarget(off, "ssr reflection"));
     EXPECT_FALSE(hasTarget(off, "hi-z pyramid"));
-    // A 96x54 RGBA16F target is 41472 bytes; SSR's (normals, reflection, composite, the R32F
-    // pyramid with its mips) are freed the frame after it is turned off.
+    // A 96x54 RGBA16F target is 41472 bytes; SSR's (normals, specular chroma, composite, the
+    // half-resolution hits, the R32F pyramid with its mips) are freed the frame after it is
+    // turned off.
     const std::size_t target = 96u * 54u * 8u;
     const std::size_t pyramid = 96u * 54u * 4u; // level 0 alone
     ASSERT_GT(withSsr, off.poolBytes);
@@ -95,8 +96,8 @@ TEST_F(RendererTest, MsaaAddsTheResolveAndMultisampledTargets) {
     const FrameStats& f = frame(*r, s);
     EXPECT_EQ(ran(f), (std::vector<std::string>{"env-prefilter", "shadow-cascades", "forward",
                                                 "transmission-copy", "transmission", "msaa-resolve",
-                                                "hiz-build", "ssr-trace", "ssr-resolve",
-                                                "ssr-composite", "tonemap", "present"}));
+                                                "hiz-build", "ssr-trace", "ssr-composite",
+                                                "tonemap", "present"}));
     for (const TargetRecord& t : f.targets) {
         if (t.name == "hdr colour" || t.name == "depth") {
             EXPECT_EQ(t.desc.samples, 4) << t.name;

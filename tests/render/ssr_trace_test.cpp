@@ -45,9 +45,10 @@ Settings hizFullResolution() {
     return s;
 }
 
-void expectHitColoursAreTexels(const std::string& resolution) {
+void expectHitColoursAreTexels(const std::string& resolution, const std::string& debug = "none") {
     Settings s = hizFullResolution();
     s.set("ssr.resolution", resolution);
+    s.set("ssr.debug", debug);
     Readback rb = renderDefault(s);
     const std::vector<float>& colour = rb["hdr colour"];
     const std::vector<float>& reflection = rb["ssr reflection"];
@@ -75,9 +76,11 @@ TEST_F(SsrTrace, HitColoursAreTexelsOfTheMarchedColour) {
 }
 
 // At half resolution ssr-resolve gives each pixel its own hit: still one texel's colour, not a
-// bilinear upsample that blends reflections of different objects along their edges.
+// bilinear upsample that blends reflections of different objects along their edges. (The
+// reflection view keeps the resolved reflection as a target of its own; without a view the
+// composite resolves the same way in place.)
 TEST_F(SsrTrace, HalfResolutionHitColoursAreTexelsToo) {
-    expectHitColoursAreTexels("half");
+    expectHitColoursAreTexels("half", "reflection");
 }
 
 TEST_F(SsrTrace, EdgeFadeKeepsRaysThatLeaveThroughAnotherBorder) {
