@@ -37,6 +37,7 @@ add_library(cliphud_render STATIC
     graph/texture_desc.cpp
     passes/deform_pass.cpp
     passes/light_cull_pass.cpp
+    passes/deferred_lighting_pass.cpp
     passes/forward_pass.cpp
     passes/hiz_pyramid.cpp
     passes/occlusion_pass.cpp

@@ -80,6 +80,18 @@ Reflective transmissiveMaterials(const Scene& scene, const std::vector<int>* vis
     return r;
 }
 
+// How many of the visible (or used) materials blend (alpha mode BLEND).
+int blendedMaterials(const Scene& scene, const std::vector<int>* visible) {
+    int count = 0;
+    for (int index : usedMaterials(scene, visible)) {
+        count += index >= 0 && std::size_t(index) < scene.materials.size() &&
+                         scene.materials[std::size_t(index)].alphaMode == AlphaMode::Blend
+                     ? 1
+                     : 0;
+    }
+    return count;
+}
+
 class PlanBuilder {
 public:
     explicit PlanBuilder(FramePlan& plan) : mPlan(plan) {}
@@ -203,6 +215,28 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
     add.add("forward", true, "draws the scene into HDR colour and depth");
     const Reflective glass = transmissiveMaterials(scene, view.visibleMaterials);
     plan.transmission = glass.count > 0;
+    const bool deferredAsked = options.render.shading == Shading::Deferred;
+    plan.deferredLighting = deferredAsked && plan.samples == 1;
+    add.add("deferred-lighting", plan.deferredLighting,
+            !deferredAsked ? "render.shading=forward: the forward pass shades every light"
+            : !plan.deferredLighting
+                ? std::to_string(plan.samples) +
+                      "x MSAA: deferred shading is for single-sample frames; shaded forward"
+                : "render.shading=deferred: " + std::to_string(scene.lights.size()) + " light" +
+                      (scene.lights.size() == 1 ? "" : "s") +
+                      " (or the built-in sun) on the opaque base-lobe pixels, in a compute "
+                      "pass over their surface data; layered, glass and blended materials "
+                      "are shaded forward");
+    const int blended = blendedMaterials(scene, view.visibleMaterials);
+    const bool blendLater = plan.deferredLighting && !plan.transmission && blended > 0;
+    add.add("forward-blend", blendLater,
+            blendLater ? std::to_string(blended) + " blended material" + (blended == 1 ? "" : "s") +
+                             ": drawn over the opaque pixels once deferred-lighting has lit them"
+            : !plan.deferredLighting ? "the forward pass draws the blended materials itself"
+            : plan.transmission
+                ? "the transmission pass draws the blended materials"
+                : std::string("no ") + (view.visibleMaterials ? "visible" : "used") +
+                      " material is blended");
     if (glass.count == 0) {
         const std::string none = std::string("no ") + (view.visibleMaterials ? "visible" : "used") +
                                  " material is transmissive";

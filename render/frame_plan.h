@@ -12,6 +12,10 @@
 //   light-cull         the scene has at least lights.clusterThreshold point and spot lights:
 //                      they are sorted into clusters of the view for the forward pass
 //   forward            always: draws the scene
+//   deferred-lighting  render.shading=deferred in a single-sample frame: the lights on the
+//                      opaque base-lobe pixels, in a compute pass over their surface data
+//   forward-blend      deferred-lighting runs, blended materials are visible and transmission
+//                      does not run: the blended draws, after the opaque pixels are lit
 //   transmission-copy  a visible transmissive material (KHR_materials_transmission): the opaque
 //                      scene's colour copied into a mip chain for the refraction to read
 //   transmission       the same: the transmissive draws (then the blended ones) over the copy
@@ -52,6 +56,7 @@ struct FramePlan {
     bool ssr = false;                // the SSR passes run (ssr-composite and what feeds it)
     bool resolveInComposite = false; // ssr-composite resolves the half-resolution hits itself
     bool transmission = false;       // transmission-copy and transmission run
+    bool deferredLighting = false;   // deferred-lighting runs
     bool bloom = false;
     bool overlay = false;
     bool overlayOcclusion = false;

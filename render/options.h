@@ -17,9 +17,16 @@ enum class MsaaDepth {
     Average,     // the mean: a depth where no surface is; kept to measure the halos it makes
 };
 
+// Where the scene's punctual lights are shaded.
+enum class Shading {
+    Forward,  // in the forward pass's fragment shader, per drawn fragment
+    Deferred, // opaque base-lobe pixels in a compute pass over their surface data (single-sample)
+};
+
 struct RenderOptions {
     int msaa = 1; // samples per pixel: 1, 2, 4 or 8
     MsaaDepth msaaDepth = MsaaDepth::Closest;
+    Shading shading = Shading::Forward;
     float exposure = 1.0f;
     bool culling = true; // skip nodes outside the view frustum
     // POINTS primitives: pixels at 720 image rows, scaled with the image height, at least 1.

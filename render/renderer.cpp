@@ -61,6 +61,17 @@ Renderer::Renderer() {
 Renderer::Lit Renderer::addScene(FrameGraph& graph, const FrameInput& in, const ForwardFrame& ff,
                                  const CullResult& cull) {
     ForwardOutputs fwd = mForward.add(graph, ff, cull, mPlan.reason("forward"));
+    if (mPlan.runs("deferred-lighting")) {
+        if (!mDeferredLighting) {
+            mDeferredLighting = std::make_unique<DeferredLightingPass>();
+        }
+        mDeferredLighting->add(graph, ff, fwd, mPlan.reason("deferred-lighting"));
+    } else {
+        mDeferredLighting.reset(); // forward shading holds no deferred program
+    }
+    if (mPlan.runs("forward-blend")) {
+        mForward.addTransmission(graph, ff, cull, fwd, -1, mPlan.reason("forward-blend"));
+    }
     if (mPlan.runs("transmission-copy")) {
         if (!mTransmissionCopy) {
             mTransmissionCopy = std::make_unique<TransmissionCopyPass>();
@@ -188,6 +199,7 @@ void Renderer::render(const FrameInput& in) {
     ff.culling = culling;
     ff.writeNormals = mPlan.ssr;
     ff.transmission = mPlan.runs("transmission");
+    ff.deferDirect = mPlan.deferredLighting;
     ff.roughnessCutoff = options.ssr.roughnessCutoff;
     ff.pointSize = std::max(1.0f, options.render.pointSize * float(target.height) / 720.0f);
     ff.environment = &mEnvironment;

@@ -12,6 +12,7 @@
 #include "render/graph/pass_timer.h"
 #include "render/graph/target_pool.h"
 #include "render/passes/bloom_pass.h"
+#include "render/passes/deferred_lighting_pass.h"
 #include "render/passes/deform_pass.h"
 #include "render/passes/forward_pass.h"
 #include "render/passes/light_cull_pass.h"
@@ -95,6 +96,7 @@ private:
 
     std::unique_ptr<DeformPass> mDeform; // made on the first frame that plans it
     std::unique_ptr<TransmissionCopyPass> mTransmissionCopy; // likewise
+    std::unique_ptr<DeferredLightingPass> mDeferredLighting; // likewise
     std::unique_ptr<BloomPass> mBloom;                       // likewise
     std::unique_ptr<ShadowMaps> mShadows; // likewise; its maps freed when no light casts
     EnvironmentLighting mEnvironment;

@@ -13,6 +13,8 @@ namespace {
 // The words of each choice, with the enumerator each stands for: the rows and settingWord()
 // both read them.
 template <class E> using Words = std::initializer_list<std::pair<const char*, E>>;
+constexpr Words<Shading> kShadingWords = {{"forward", Shading::Forward},
+                                          {"deferred", Shading::Deferred}};
 constexpr Words<MsaaDepth> kMsaaDepthWords = {{"closest", MsaaDepth::Closest},
                                               {"sample0", MsaaDepth::FirstSample},
                                               {"average", MsaaDepth::Average}};
@@ -142,6 +144,10 @@ std::vector<SettingSpec> makeTable() {
                           "MSAA depth resolve for SSR: closest sample (no halos), sample 0, or "
                           "the average (wrong: a depth where no surface is; it shows the halos "
                           "that makes)")),
+        choice("render.shading", &O::render, &R::shading, kShadingWords,
+               "where the lights are shaded: forward (each drawn fragment) or deferred (a "
+               "compute pass over the opaque pixels' surface data; single-sample frames, "
+               "layered, glass and blended materials stay forward)"),
         row("render.exposure", &O::render, &R::exposure, 0.01, 64.0,
             "exposure multiplier before tone mapping"),
         row("render.pointSize", &O::render, &R::pointSize, 1.0, 32.0,
@@ -343,6 +349,9 @@ const std::vector<SettingSpec>& settingSpecs() {
     return table;
 }
 
+template <> const char* settingWord(Shading v) {
+    return wordIn(kShadingWords, v);
+}
 template <> const char* settingWord(MsaaDepth v) {
     return wordIn(kMsaaDepthWords, v);
 }

@@ -39,6 +39,9 @@ uniform bool uUnlit;
 // SSR is on: reflective pixels leave their environment specular out of the colour and write its
 // weight instead, and the SSR composite adds the reflection (or the environment where rays miss).
 uniform bool uDeferReflections;
+// Deferred shading: pixels with only the base lobes leave the punctual lights to
+// deferred_lighting.comp and write their surface data instead.
+uniform bool uDeferDirect;
 
 #include "forward_interface.h"
 // Texture slots (forward_interface.h): unit N is element N.
@@ -51,6 +54,11 @@ layout(location = 0) out vec4 oColour;
 layout(location = 1) out vec4 oNormalRoughness;
 // Only attached in frames where SSR runs: the chroma of the specular weight (see the end).
 layout(location = 2) out vec4 oSpecularChroma;
+// Only attached in frames with deferred shading: what deferred_lighting.comp lights a pixel
+// from. Base colour (sRGB target) and metallic; the geometric normal (view space, octahedral),
+// the roughness (0: the pixel is lit already) and the dielectric F0.
+layout(location = 3) out vec4 oSurfaceBase;
+layout(location = 4) out vec4 oSurfaceShape;
 
 #include "brdf.glsl"
 #include "environment.glsl"
@@ -94,6 +102,15 @@ vec3 mappedNormal(vec3 n, int slot, float scale) {
 
 #include "material_lobes.glsl"
 
+// A world-space normal in view space, octahedral-encoded (Cigolle et al. 2014): two channels,
+// leaving room for the roughness and the weight beside it.
+vec2 octView(vec3 n) {
+    vec3 vn = normalize(mat3(uView) * n);
+    vn /= abs(vn.x) + abs(vn.y) + abs(vn.z);
+    return vn.z >= 0.0 ? vn.xy
+                       : (1.0 - abs(vn.yx)) * vec2(vn.x >= 0.0 ? 1.0 : -1.0, vn.y >= 0.0 ? 1.0 : -1.0);
+}
+
 void main() {
     vec4 base = uBaseColour * vColour * sampleSlot(FORWARD_SLOT_BASE_COLOUR, vec4(1.0));
     if (uAlphaMode == 1 && base.a < uAlphaCutoff) {
@@ -115,6 +132,7 @@ void main() {
         oColour = vec4(base.rgb + emissive, outAlpha);
         // What the target is cleared to: no normal worth a ray, roughness 2 (never reflects).
         oNormalRoughness = vec4(0.0, 0.0, 2.0, 0.0);
+        oSurfaceShape = vec4(0.0); // lit already
         return;
     }
 
@@ -143,9 +161,18 @@ void main() {
         sheen = sheenLayer(nDotV);
     }
 
+    // Deferred shading lights this pixel later (deferred_lighting.comp) when the base lobes are
+    // all it has: no layer, no F0 of its own, opaque. Its surface data goes out instead.
+    bool deferDirect = uDeferDirect && !layered && !uSpecularGlossiness && !uSpecularLayer &&
+                       transmission <= 0.0 && uAlphaMode != 2;
+    oSurfaceBase = vec4(base.rgb, metallic);
+    oSurfaceShape = vec4(octView(geometricNormal()), deferDirect ? roughness : 0.0, dielectricF0);
     vec3 direct = vec3(0.0);
     // Every light, or only the directional ones and those of this pixel's cluster.
-    LightLoop lights = lightLoop(-(uView * vec4(vWorldPos, 1.0)).z);
+    LightLoop lights = lightLoop(gl_FragCoord.xy, -(uView * vec4(vWorldPos, 1.0)).z);
+    if (deferDirect) {
+        lights.count = 0;
+    }
     for (int k = 0; k < lights.count; ++k) {
         int i = lightLoopIndex(lights, k);
         vec3 l;
@@ -158,13 +185,9 @@ void main() {
         if (nDotL <= 0.0) {
             continue;
         }
-        vec3 h = normalize(v + l);
-        float nDotH = max(dot(n, h), 0.0);
-        float vDotH = max(dot(v, h), 0.0);
-        vec3 fresnel = fresnelSchlick(f0, f90, vDotH);
-        vec3 specular = fresnel * distributionGgx(nDotH, alpha) * visibilitySmith(nDotV, nDotL, alpha);
-        vec3 diffuse = (1.0 - fresnel) * diffuseColour / PI;
-        vec3 lit = (diffuse + specular) * radiance * nDotL;
+        float nDotH;
+        vec3 lit = baseLobes(n, v, l, nDotV, nDotL, alpha, f0, f90, diffuseColour, nDotH) *
+                   radiance * nDotL;
         if (layered) {
             if (uSheen) {
                 lit = lit * sheenScaling(sheen, nDotL) +
@@ -202,11 +225,7 @@ void main() {
         oColour = transmissionOutput(oColour.rgb, outAlpha, transmission * (1.0 - metallic), n, v,
                                      roughness, base.rgb, environmentReflectance);
     }
-    // View-space normal, octahedral-encoded (Cigolle et al. 2014) to leave room for the weight.
-    vec3 vn = normalize(mat3(uView) * n);
-    vn /= abs(vn.x) + abs(vn.y) + abs(vn.z);
-    vec2 oct = vn.z >= 0.0 ? vn.xy : (1.0 - abs(vn.yx)) * vec2(vn.x >= 0.0 ? 1.0 : -1.0,
-                                                                 vn.y >= 0.0 ? 1.0 : -1.0);
+    vec2 oct = octView(n);
     // The weight SSR's composite multiplies the reflection by is a colour (a gold or tinted F0),
     // split in two: its largest component in the 16-bit float alpha here and its chroma (the
     // weight over that component, in [0, 1]) in a 10-bit unorm target. A grey dielectric's

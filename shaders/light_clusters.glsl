@@ -2,7 +2,8 @@
 // clusters (uClustered false: the light-cull pass does not run, or this view has none) every
 // light, 0 to uLightCount. With them: the directional lights (the first uDirectionalCount
 // entries of the index list, never culled), then the point and spot lights of the pixel's
-// cluster (shaders/light_cull.comp), found from gl_FragCoord.xy and the view depth.
+// cluster (shaders/light_cull.comp), found from the pixel (window coordinates, as
+// gl_FragCoord.xy) and the view depth.
 #include "light_cluster_interface.h"
 
 uniform bool uClustered;
@@ -26,7 +27,7 @@ struct LightLoop {
 };
 
 // `viewDepth`: the pixel's distance in front of the camera along the view axis.
-LightLoop lightLoop(float viewDepth) {
+LightLoop lightLoop(vec2 pixel, float viewDepth) {
     if (!uClustered) {
         return LightLoop(uLightCount, 0, 0);
     }
@@ -36,7 +37,7 @@ LightLoop lightLoop(float viewDepth) {
     if (viewDepth > uClusterDepth.y) {
         return LightLoop(uDirectionalCount, 0, uDirectionalCount); // no culled light reaches
     }
-    ivec2 tile = clamp(ivec2(gl_FragCoord.xy * vec2(uClusterGrid.xy) / uClusterViewport),
+    ivec2 tile = clamp(ivec2(pixel * vec2(uClusterGrid.xy) / uClusterViewport),
                        ivec2(0), uClusterGrid.xy - 1);
     int slice = clamp(int(t * float(uClusterGrid.z)), 0, uClusterGrid.z - 1);
     uvec2 cell = uClusterCells[(slice * uClusterGrid.y + tile.y) * uClusterGrid.x + tile.x];

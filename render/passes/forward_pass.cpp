@@ -46,6 +46,10 @@ void beginPass(const ForwardFrame& f, GLuint framebuffer, const CullResult& cull
     }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, f.width, f.height);
+    // The surface base colour target is sRGB: stored with 8 bits where the eye needs them.
+    if (f.deferDirect) {
+        glEnable(GL_FRAMEBUFFER_SRGB);
+    }
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -57,11 +61,13 @@ void beginPass(const ForwardFrame& f, GLuint framebuffer, const CullResult& cull
     cull.instances.bind(instanceStream, FORWARD_INSTANCES); // the view's visible instances
 }
 
-// Attachments 1 and 2 (normal+roughness, specular chroma) are written only by the opaque draws.
+// Attachments 1 and up (normal+roughness, specular chroma, the deferred surface data) are
+// written only by the opaque draws; unused ones are masked too, which costs nothing.
 void maskReflectionTargets(bool withNormals, GLboolean write) {
     if (withNormals) {
-        glColorMaski(1, write, write, write, write);
-        glColorMaski(2, write, write, write, write);
+        for (GLuint i = 1; i <= 4; ++i) {
+            glColorMaski(i, write, write, write, write);
+        }
     }
 }
 
@@ -76,6 +82,7 @@ void beginBlending(bool withNormals) {
 
 // Back to the state the other passes assume, textures and vertex array unbound.
 void endPass(bool withNormals) {
+    glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
     glEnable(GL_CULL_FACE);
@@ -145,7 +152,9 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     } else {
         p.set("uEnvIrradiance", ENV_IRRADIANCE_NONE);
     }
-    p.set("uDeferReflections", withNormals ? 1 : 0);
+    // Deferred shading writes normals for itself: reflections wait for SSR only when it runs.
+    p.set("uDeferReflections", withNormals && f.writeNormals ? 1 : 0);
+    p.set("uDeferDirect", f.deferDirect ? 1 : 0);
     p.set("uHasSceneColour", 0); // the transmission stage sets it after binding the copy
     f.lights->bind(FORWARD_LIGHTS);
     p.set("uLightCount", f.lights->count());
@@ -474,35 +483,51 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
         std::string prefix = frame.mirrored ? "planar " : "";
         out.colour = b.create(prefix + "hdr colour", colour);
         out.depth = b.create(prefix + "depth", depth);
-        if (frame.writeNormals) {
+        if (frame.writeNormals || frame.deferDirect) {
             out.normalRoughness = b.create("normal+roughness", colour);
             TextureDesc chroma = colour;
             chroma.format = GL_RGB10_A2;
             out.specularChroma = b.create("specular chroma", chroma);
         }
+        if (frame.deferDirect) {
+            TextureDesc base = colour;
+            base.format = GL_SRGB8_ALPHA8;
+            out.surfaceBase = b.create("surface base", base);
+            out.surfaceShape = b.create("surface shape", colour);
+        }
         ForwardOutputs ids = out;
         ForwardFrame f = frame;
         const CullResult* c = &cull;
         return [this, ids, f, c](PassContext& ctx) {
-            std::vector<ResourceId> colours{ids.colour};
-            if (ids.normalRoughness >= 0) {
-                colours.push_back(ids.normalRoughness);
-                colours.push_back(ids.specularChroma);
-            }
-            GLuint fb = ctx.framebuffer(colours, ids.depth);
+            GLuint fb = ctx.framebuffer(attachments(ids), ids.depth);
             const float black[4] = {0.0f, 0.0f, 0.0f, 1.0f};
             const float noReflection[4] = {0.0f, 0.0f, 2.0f, 0.0f};
+            const float unlit[4] = {0.0f, 0.0f, 0.0f, 0.0f}; // roughness 0: nothing to light
             const float far = 1.0f;
             glClearNamedFramebufferfv(fb, GL_COLOR, 0, black);
             if (ids.normalRoughness >= 0) {
                 glClearNamedFramebufferfv(fb, GL_COLOR, 1, noReflection);
                 glClearNamedFramebufferfv(fb, GL_COLOR, 2, black);
             }
+            if (ids.surfaceShape >= 0) {
+                glClearNamedFramebufferfv(fb, GL_COLOR, 3, unlit);
+                glClearNamedFramebufferfv(fb, GL_COLOR, 4, unlit);
+            }
             glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &far);
             draw(f, *c, fb, ids.normalRoughness >= 0);
         };
     });
     return out;
+}
+
+std::vector<ResourceId> ForwardPass::attachments(const ForwardOutputs& t) {
+    std::vector<ResourceId> colours{t.colour};
+    for (ResourceId r : {t.normalRoughness, t.specularChroma, t.surfaceBase, t.surfaceShape}) {
+        if (r >= 0) {
+            colours.push_back(r);
+        }
+    }
+    return colours;
 }
 
 void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint framebuffer,
@@ -516,8 +541,9 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
     const auto firstOther = firstOf(items, DrawStage::Transmissive);
     drawItems(mMaterial, f, cull, items.begin(), firstOther);
     drawSky(mSky, mMaterial, mEmptyVao.get(), f, v, withNormals);
-    // With the copy, the rest waits for the transmission stage; without, it is all blended.
-    if (!withCopy && firstOther != items.end()) {
+    // With the copy, the rest waits for the transmission stage; with deferred shading for the
+    // opaque pixels to be lit (forward-blend); otherwise it is all blended here.
+    if (!withCopy && !f.deferDirect && firstOther != items.end()) {
         beginBlending(withNormals);
         drawItems(mMaterial, f, cull, firstOther, items.end());
     }
@@ -527,8 +553,10 @@ void ForwardPass::draw(const ForwardFrame& f, const CullResult& cull, GLuint fra
 void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
                                   const CullResult& cull, const ForwardOutputs& targets,
                                   ResourceId sceneColour, const std::string& reason) {
-    graph.addPass("transmission", reason, [&](PassBuilder& b) {
-        b.read(sceneColour);
+    graph.addPass(sceneColour >= 0 ? "transmission" : "forward-blend", reason, [&](PassBuilder& b) {
+        if (sceneColour >= 0) {
+            b.read(sceneColour);
+        }
         b.write(targets.colour);
         b.write(targets.depth);
         if (targets.normalRoughness >= 0) {
@@ -545,7 +573,7 @@ void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
                 colours.push_back(ids.specularChroma);
             }
             drawTransmission(f, *c, ctx.framebuffer(colours, ids.depth), ids.normalRoughness >= 0,
-                             ctx.texture(sceneColour));
+                             sceneColour >= 0 ? ctx.texture(sceneColour) : 0);
         };
     });
 }
@@ -553,11 +581,15 @@ void ForwardPass::addTransmission(FrameGraph& graph, const ForwardFrame& frame,
 void ForwardPass::drawTransmission(const ForwardFrame& f, const CullResult& cull,
                                    GLuint framebuffer, bool withNormals, GLuint sceneColour) {
     const FrameView v = frameView(f);
-    beginPass(f, framebuffer, cull, mInstanceStream);
-    setFrameUniforms(mMaterial, f, v, withNormals);
-    mMaterial.set("uHasSceneColour", 1);
+    // What is drawn here is never deferred: no surface data to write, no sRGB target.
+    ForwardFrame stage = f;
+    stage.deferDirect = false;
+    beginPass(stage, framebuffer, cull, mInstanceStream);
+    setFrameUniforms(mMaterial, stage, v, withNormals);
+    const bool withCopy = sceneColour != 0;
+    mMaterial.set("uHasSceneColour", withCopy ? 1 : 0);
     glBindTextureUnit(FORWARD_UNIT_SCENE_COLOUR, sceneColour);
-    const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v, true);
+    const std::vector<DrawItem> items = sortedItems(*f.scene, *f.gpu, cull, v, withCopy);
     // Transmissive draws write depth (a double-sided glass keeps its nearest face) and, with
     // roughness 2, mark their pixels as not reflecting; blended ones after them, over both.
     const auto first = firstOf(items, DrawStage::Transmissive);

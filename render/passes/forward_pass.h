@@ -32,6 +32,10 @@ struct ForwardOutputs {
     // full (two for the normal, roughness, the weight's size) and a 4-byte RGB10_A2 target only
     // in SSR frames is cheaper than widening normal+roughness in every one.
     ResourceId specularChroma = -1;
+    // Deferred shading only (ForwardFrame::deferDirect): what deferred_lighting.comp lights the
+    // pixels from (forward.frag's oSurfaceBase, oSurfaceShape).
+    ResourceId surfaceBase = -1;
+    ResourceId surfaceShape = -1;
 };
 
 struct ForwardFrame {
@@ -51,6 +55,10 @@ struct ForwardFrame {
     float mirrorHeight = 0.0f;
     // The transmission stage runs: transmissive and blended draws are left to it.
     bool transmission = false;
+    // Deferred shading: opaque base-lobe pixels leave the punctual lights to deferred-lighting
+    // and write their surface data (needs writeNormals); blended draws wait for forward-blend
+    // (or the transmission stage). Single-sample only.
+    bool deferDirect = false;
     // The scene's punctual lights, packed and uploaded for this frame.
     const LightBuffer* lights = nullptr;
     // This frame's shadow maps; null when no light casts (every light's record is then -1).
@@ -97,7 +105,8 @@ public:
     ForwardOutputs add(FrameGraph& graph, const ForwardFrame& frame, const CullResult& cull,
                        const std::string& reason, const std::string& passName = "forward");
     // The transmission stage ("transmission"): into `targets` (add's, frame.transmission on),
-    // reading `sceneColour`, the copy of their colour (TransmissionCopyPass).
+    // reading `sceneColour`, the copy of their colour (TransmissionCopyPass). Without a copy
+    // (-1), "forward-blend": the blended draws alone, after deferred-lighting.
     void addTransmission(FrameGraph& graph, const ForwardFrame& frame, const CullResult& cull,
                          const ForwardOutputs& targets, ResourceId sceneColour,
                          const std::string& reason);
@@ -107,6 +116,8 @@ private:
               bool withNormals);
     void drawTransmission(const ForwardFrame& frame, const CullResult& cull, GLuint framebuffer,
                           bool withNormals, GLuint sceneColour);
+    // Attachments of the opaque draws, colour first (forward.frag's output locations).
+    static std::vector<ResourceId> attachments(const ForwardOutputs& targets);
     gl::Program mMaterial;
     gl::Program mSky;
     gl::VertexArrayHandle mEmptyVao;

@@ -40,6 +40,7 @@ add_executable(test_render
     renderer_test.cpp
     road_scenes_test.cpp
     night_road_test.cpp
+    deferred_lighting_test.cpp
     night_golden_test.cpp
     bloom_pass_test.cpp
     bloom_plan_test.cpp

@@ -54,7 +54,7 @@ TEST(FramePlan, MatteSceneRunsNoSsr) {
     EXPECT_FALSE(plan.ssr);
     EXPECT_NE(plan.reason("ssr-composite").find("no used material is reflective"),
               std::string::npos);
-    EXPECT_EQ(plan.decisions.size(), 21u) << "every pass is named, running or not";
+    EXPECT_EQ(plan.decisions.size(), 23u) << "every pass is named, running or not";
 }
 
 TEST(FramePlan, WetSceneRunsSsrAndSaysWhy) {

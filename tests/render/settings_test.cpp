@@ -180,6 +180,7 @@ TEST(Settings, SettingWordIsTheRowsWord) {
             s.set(spec.key, word);
             const Options& o = s.options();
             const std::map<std::string, std::string> words = {
+                {"render.shading", settingWord(o.render.shading)},
                 {"render.msaaDepth", settingWord(o.render.msaaDepth)},
                 {"ssr.method", settingWord(o.ssr.method)},
                 {"ssr.stage", settingWord(o.ssr.stage)},

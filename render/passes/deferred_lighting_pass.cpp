@@ -1,0 +1,55 @@
+#include "render/passes/deferred_lighting_pass.h"
+
+#include "render/passes/compute_dispatch.h"
+#include "shaders/forward_interface.h"
+#include "shaders/light_cluster_interface.h"
+
+namespace cliphud {
+
+void DeferredLightingPass::add(FrameGraph& graph, const ForwardFrame& frame,
+                               const ForwardOutputs& targets, const std::string& reason) {
+    graph.addPass("deferred-lighting", reason, [&](PassBuilder& b) {
+        b.read(targets.depth);
+        b.read(targets.normalRoughness);
+        b.read(targets.surfaceBase);
+        b.read(targets.surfaceShape);
+        b.write(targets.colour);
+        const ForwardOutputs t = targets;
+        const ForwardFrame f = frame;
+        const gl::Program* program = &mProgram;
+        return [t, f, program](PassContext& ctx) {
+            const glm::mat4 view = f.camera.view();
+            const glm::mat4 proj = f.camera.projection(f.aspect);
+            program->use();
+            program->set("uEye", f.camera.eye);
+            program->set("uOrthographic", f.camera.orthographic ? 1 : 0);
+            program->set("uTowardEye", f.camera.backward());
+            program->set("uView", view);
+            program->set("uInvView", glm::inverse(view));
+            program->set("uInvViewProj", glm::inverse(proj * view));
+            f.lights->bind(FORWARD_LIGHTS);
+            program->set("uLightCount", f.lights->count());
+            if (f.shadows) {
+                f.shadows->bind();
+            }
+            if (f.clusters) {
+                f.clusters->bind(*program);
+            } else {
+                program->set("uClustered", 0);
+            }
+            glBindTextureUnit(DEFERRED_IN_DEPTH, ctx.texture(t.depth));
+            glBindTextureUnit(DEFERRED_IN_NORMAL, ctx.texture(t.normalRoughness));
+            glBindTextureUnit(DEFERRED_IN_BASE, ctx.texture(t.surfaceBase));
+            glBindTextureUnit(DEFERRED_IN_SHAPE, ctx.texture(t.surfaceShape));
+            glBindImageTexture(DEFERRED_OUT_COLOUR, ctx.texture(t.colour), 0, GL_FALSE, 0,
+                               GL_READ_WRITE, GL_RGBA16F);
+            dispatchOver(f.width, f.height);
+            unbindUnits(DEFERRED_IN_UNITS);
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_GRID, 0);
+            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_INDICES, 0);
+            ShadowMaps::unbind();
+        };
+    });
+}
+
+} // namespace cliphud
