@@ -116,6 +116,7 @@ ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, con
         mf.mirrored = true;
         mf.mirrorHeight = sf.planeHeight;
         mf.writeNormals = false;
+        mf.deferDirect = false; // no deferred-lighting runs for the mirrored view
         mf.samples = 1;
         mf.clusters = nullptr;
         if (mPlan.runs("light-cull-planar") && mLightCull) {

@@ -23,13 +23,15 @@ struct Frame {
     FrameStats stats;
 };
 
-Frame render(Scene scene, const std::string& shading, int msaa = 1) {
+Frame render(Scene scene, const std::string& shading, int msaa = 1,
+             const std::string& ssrMethod = "hiz") {
     EglContext& context = sharedContext();
     context.resize(320, 180);
     auto session = testSession(std::move(scene));
     Settings settings;
     settings.set("render.shading", shading);
     settings.set("render.msaa", std::to_string(msaa));
+    settings.set("ssr.method", ssrMethod);
     session->draw(defaultView(*session, settings));
     RenderTarget t = context.target();
     return {gl::readPixels(t.framebuffer, t.width, t.height), session->stats()};
@@ -61,9 +63,10 @@ double psnr(const Image& a, const Image& b) {
     return mse == 0.0 ? 100.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
-void expectSameAsForward(const Scene& scene, const char* what) {
-    const Frame forward = render(scene, "forward");
-    const Frame deferred = render(scene, "deferred");
+void expectSameAsForward(const Scene& scene, const char* what,
+                         const std::string& ssrMethod = "hiz") {
+    const Frame forward = render(scene, "forward", 1, ssrMethod);
+    const Frame deferred = render(scene, "deferred", 1, ssrMethod);
     EXPECT_FALSE(ran(forward.stats, "deferred-lighting")) << what;
     EXPECT_TRUE(ran(deferred.stats, "deferred-lighting")) << what;
     const ImageDifference d = compareImages(forward.image, deferred.image);
@@ -81,6 +84,12 @@ TEST_F(DeferredShading, TheDayRoadLooksAsForward) {
 
 TEST_F(DeferredShading, TheNightRoadLooksAsForward) {
     expectSameAsForward(nightRoadScene(), "night road");
+}
+
+// The planar reference draws the mirrored scene forward (no deferred-lighting runs for it): its
+// reflection is lit as with forward shading.
+TEST_F(DeferredShading, ThePlanarReflectionIsLitToo) {
+    expectSameAsForward(wetRoadScene(), "planar reflection", "planar");
 }
 
 // Without glass there is no transmission stage to draw the blended car bodies after the lights:
