@@ -32,9 +32,9 @@
 #define SSR_TRACE_SPECULAR_CHROMA 8  // resolve with COMPOSITE: the weight over its largest
 #define SSR_TRACE_UNITS 9            // units above are unbound after the pass
 // ... and image units.
-#define SSR_TRACE_OUT_REFLECTION                                                                   \
-    0                         // colour and confidence, or (HITS) hit uv and confidence, or
-                              // (COMPOSITE) the lit colour with reflections
+// Colour and confidence, or (HITS) hit uv and confidence, or (COMPOSITE) the lit colour with
+// reflections.
+#define SSR_TRACE_OUT_REFLECTION 0
 #define SSR_TRACE_OUT_STEPS 1 // DEBUG_STEPS: steps taken / maxSteps
 
 // ssr-composite (ssr_composite.comp): texture units.
