@@ -222,11 +222,12 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
             : !plan.deferredLighting
                 ? std::to_string(plan.samples) +
                       "x MSAA: deferred shading is for single-sample frames; shaded forward"
-                : "render.shading=deferred: " + std::to_string(scene.lights.size()) + " light" +
-                      (scene.lights.size() == 1 ? "" : "s") +
-                      " (or the built-in sun) on the opaque base-lobe pixels, in a compute "
-                      "pass over their surface data; layered, glass and blended materials "
-                      "are shaded forward");
+                : "render.shading=deferred: " +
+                      (scene.lights.empty() ? std::string("the built-in sun")
+                                            : std::to_string(scene.lights.size()) + " light" +
+                                                  (scene.lights.size() == 1 ? "" : "s")) +
+                      " on the opaque base-lobe pixels, in a compute pass over their surface "
+                      "data; layered, glass and blended materials are shaded forward");
     const int blended = blendedMaterials(scene, view.visibleMaterials);
     const bool blendLater = plan.deferredLighting && !plan.transmission && blended > 0;
     add.add("forward-blend", blendLater,

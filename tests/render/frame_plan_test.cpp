@@ -78,6 +78,8 @@ TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
         bool adds;
     } toggles[] = {
         {"render.msaa", "4", {"msaa-resolve"}, true},
+        // The scene has no blended material: forward-blend has nothing to draw.
+        {"render.shading", "deferred", {"deferred-lighting"}, true},
         {"ssr.enabled", "false", {"hiz-build", "ssr-trace", "ssr-composite"}, false},
         {"ssr.method", "dda", {"hiz-build"}, false},
         {"ssr.method", "planar", {"hiz-build", "ssr-trace"}, false},
