@@ -14,10 +14,11 @@ namespace {
 
 const std::string kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
 
+// Quoted for the shell: the checkout may lie under a path with spaces.
 std::string nightRoad() {
-    return (std::filesystem::path(CLIPHUD_GOLDEN_DIR).parent_path().parent_path() / "assets" /
-            "scenes" / "night_road.gltf")
-        .string();
+    return shellQuote((std::filesystem::path(CLIPHUD_GOLDEN_DIR).parent_path().parent_path() /
+                       "assets" / "scenes" / "night_road.gltf")
+                          .string());
 }
 
 bool has(const std::string& text, const std::string& part) {
