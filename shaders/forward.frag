@@ -169,10 +169,8 @@ void main() {
     oSurfaceShape = vec4(octView(geometricNormal()), deferDirect ? roughness : 0.0, dielectricF0);
     vec3 direct = vec3(0.0);
     // Every light, or only the directional ones and those of this pixel's cluster.
-    LightLoop lights = lightLoop(gl_FragCoord.xy, -(uView * vec4(vWorldPos, 1.0)).z);
-    if (deferDirect) {
-        lights.count = 0;
-    }
+    LightLoop lights = deferDirect ? LightLoop(0, 0, 0)
+                                   : lightLoop(gl_FragCoord.xy, -(uView * vec4(vWorldPos, 1.0)).z);
     for (int k = 0; k < lights.count; ++k) {
         int i = lightLoopIndex(lights, k);
         vec3 l;

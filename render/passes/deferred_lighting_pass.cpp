@@ -2,7 +2,6 @@
 
 #include "render/passes/compute_dispatch.h"
 #include "shaders/forward_interface.h"
-#include "shaders/light_cluster_interface.h"
 
 namespace cliphud {
 
@@ -27,16 +26,7 @@ void DeferredLightingPass::add(FrameGraph& graph, const ForwardFrame& frame,
             program->set("uView", view);
             program->set("uInvView", glm::inverse(view));
             program->set("uInvViewProj", glm::inverse(proj * view));
-            f.lights->bind(FORWARD_LIGHTS);
-            program->set("uLightCount", f.lights->count());
-            if (f.shadows) {
-                f.shadows->bind();
-            }
-            if (f.clusters) {
-                f.clusters->bind(*program);
-            } else {
-                program->set("uClustered", 0);
-            }
+            bindPunctualLights(*program, f);
             glBindTextureUnit(DEFERRED_IN_DEPTH, ctx.texture(t.depth));
             glBindTextureUnit(DEFERRED_IN_NORMAL, ctx.texture(t.normalRoughness));
             glBindTextureUnit(DEFERRED_IN_BASE, ctx.texture(t.surfaceBase));
@@ -45,9 +35,7 @@ void DeferredLightingPass::add(FrameGraph& graph, const ForwardFrame& frame,
                                GL_READ_WRITE, GL_RGBA16F);
             dispatchOver(f.width, f.height);
             unbindUnits(DEFERRED_IN_UNITS);
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_GRID, 0);
-            glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_INDICES, 0);
-            ShadowMaps::unbind();
+            unbindPunctualLights();
         };
     });
 }

@@ -96,11 +96,9 @@ void endPass(bool withNormals) {
     glBindTextureUnit(FORWARD_UNIT_SCENE_COLOUR, 0);
     glBindVertexArray(0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, FORWARD_INSTANCES, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_GRID, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_INDICES, 0);
     glPointSize(1.0f);
     EnvironmentLighting::unbind();
-    ShadowMaps::unbind();
+    unbindPunctualLights();
 }
 
 // Where no opaque draw wrote depth, the background: the environment (the built-in sky drawn with
@@ -156,16 +154,7 @@ void setFrameUniforms(const gl::Program& p, const ForwardFrame& f, const FrameVi
     p.set("uDeferReflections", withNormals && f.writeNormals ? 1 : 0);
     p.set("uDeferDirect", f.deferDirect ? 1 : 0);
     p.set("uHasSceneColour", 0); // the transmission stage sets it after binding the copy
-    f.lights->bind(FORWARD_LIGHTS);
-    p.set("uLightCount", f.lights->count());
-    if (f.shadows) {
-        f.shadows->bind();
-    }
-    if (f.clusters) {
-        f.clusters->bind(p);
-    } else {
-        p.set("uClustered", 0);
-    }
+    bindPunctualLights(p, f);
 }
 
 const Material& materialOf(const Scene& scene, const GpuDraw& d) {
@@ -406,6 +395,25 @@ void drawItems(const gl::Program& p, const ForwardFrame& f, const CullResult& cu
 }
 
 } // namespace
+
+void bindPunctualLights(const gl::Program& p, const ForwardFrame& f) {
+    f.lights->bind(FORWARD_LIGHTS);
+    p.set("uLightCount", f.lights->count());
+    if (f.shadows) {
+        f.shadows->bind();
+    }
+    if (f.clusters) {
+        f.clusters->bind(p);
+    } else {
+        p.set("uClustered", 0);
+    }
+}
+
+void unbindPunctualLights() {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_GRID, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, LIGHT_CLUSTER_INDICES, 0);
+    ShadowMaps::unbind();
+}
 
 SkyParameters skyParameters(const Scene& scene) {
     SkyParameters sky{scene.skyZenith, scene.skyHorizon, glm::normalize(scene.sun.direction),

@@ -96,6 +96,12 @@ struct SkyParameters {
 };
 SkyParameters skyParameters(const Scene& scene);
 
+// The frame's punctual lights for a program that includes punctual_lights.glsl, shadows.glsl
+// and light_clusters.glsl (the forward pass, deferred-lighting): the light buffer and count,
+// the shadow maps and the view's clusters (or uClustered off); and their unbinding.
+void bindPunctualLights(const gl::Program& program, const ForwardFrame& frame);
+void unbindPunctualLights();
+
 // The reflection about the horizontal plane y = height (its own inverse).
 glm::mat4 mirrorAboutHeight(float height);
 

@@ -211,48 +211,6 @@ void SsrPass::addTrace(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
     });
 }
 
-void SsrPass::addResolve(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
-                         const std::string& reason) {
-    const Rays rays =
-        raysOf(f, useHistory(f), mHistoryColour.name(), mHistoryDepth.name(), mHistoryViewProj);
-    graph.addPass("ssr-resolve", reason, [&](PassBuilder& b) {
-        b.read(f.colour);
-        b.read(f.depth);
-        b.read(f.normalRoughness);
-        b.read(t.traced);
-        if (t.hiz >= 0) {
-            b.read(t.hiz);
-        }
-        const ResourceId traceSteps = t.steps;
-        if (traceSteps >= 0) {
-            b.read(traceSteps);
-            t.steps = b.create("ssr steps", {GL_R32F, f.width, f.height, 1, 1});
-        }
-        t.reflection = b.create("ssr reflection", {GL_RGBA16F, f.width, f.height, 1, 1});
-        const gl::Program* program = &traceProgram(f.options, false, true);
-        const ResourceId stepsOut = t.steps;
-        const ResourceId hits = t.traced;
-        const ResourceId out = t.reflection;
-        const ResourceId pyramid = t.hiz;
-        const int w = f.width;
-        const int h = f.height;
-        return [=](PassContext& ctx) {
-            bind(*program, rays, ctx);
-            glBindTextureUnit(SSR_TRACE_HIZ, pyramid >= 0 ? ctx.texture(pyramid) : 0);
-            glBindTextureUnit(SSR_TRACE_HITS, ctx.texture(hits));
-            glBindTextureUnit(SSR_TRACE_TRACE_STEPS, traceSteps >= 0 ? ctx.texture(traceSteps) : 0);
-            glBindImageTexture(SSR_TRACE_OUT_REFLECTION, ctx.texture(out), 0, GL_FALSE, 0,
-                               GL_WRITE_ONLY, GL_RGBA16F);
-            if (stepsOut >= 0) {
-                glBindImageTexture(SSR_TRACE_OUT_STEPS, ctx.texture(stepsOut), 0, GL_FALSE, 0,
-                                   GL_WRITE_ONLY, GL_R32F);
-            }
-            dispatchOver(w, h);
-            unbindUnits(SSR_TRACE_UNITS);
-        };
-    });
-}
-
 namespace {
 
 // The composite's own uniforms (ssr_composite.glsl), in either program that composites.
@@ -269,37 +227,58 @@ void setCompositeUniforms(const gl::Program& program, const SsrFrame& f) {
 
 } // namespace
 
-void SsrPass::addResolvingComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
-                                    const std::string& reason) {
+void SsrPass::addResolve(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
+                         const std::string& reason) {
     const Rays rays =
         raysOf(f, useHistory(f), mHistoryColour.name(), mHistoryDepth.name(), mHistoryViewProj);
-    graph.addPass("ssr-composite", reason, [&](PassBuilder& b) {
+    // Resolving in the composite: the pass writes the lit colour with reflections, not them.
+    const bool composite = f.resolveInComposite;
+    graph.addPass(composite ? "ssr-composite" : "ssr-resolve", reason, [&](PassBuilder& b) {
         b.read(f.colour);
         b.read(f.depth);
         b.read(f.normalRoughness);
-        b.read(f.specularChroma);
         b.read(t.traced);
         if (t.hiz >= 0) {
             b.read(t.hiz);
         }
-        t.result = b.create("hdr + reflections", b.desc(f.colour));
-        const gl::Program* program = &traceProgram(f.options, false, true, true);
+        const ResourceId traceSteps = t.steps;
+        if (traceSteps >= 0) {
+            b.read(traceSteps);
+            t.steps = b.create("ssr steps", {GL_R32F, f.width, f.height, 1, 1});
+        }
+        ResourceId out = -1;
+        if (composite) {
+            b.read(f.specularChroma);
+            out = t.result = b.create("hdr + reflections", b.desc(f.colour));
+        } else {
+            out = t.reflection = b.create("ssr reflection", {GL_RGBA16F, f.width, f.height, 1, 1});
+        }
+        const gl::Program* program = &traceProgram(f.options, false, true, composite);
+        const ResourceId stepsOut = t.steps;
         const ResourceId hits = t.traced;
-        const ResourceId out = t.result;
         const ResourceId pyramid = t.hiz;
         const SsrFrame fr = f;
         return [=](PassContext& ctx) {
             bind(*program, rays, ctx);
-            setCompositeUniforms(*program, fr);
             glBindTextureUnit(SSR_TRACE_HIZ, pyramid >= 0 ? ctx.texture(pyramid) : 0);
             glBindTextureUnit(SSR_TRACE_HITS, ctx.texture(hits));
-            glBindTextureUnit(SSR_TRACE_BASE, ctx.texture(fr.colour));
-            glBindTextureUnit(SSR_TRACE_SPECULAR_CHROMA, ctx.texture(fr.specularChroma));
+            glBindTextureUnit(SSR_TRACE_TRACE_STEPS, traceSteps >= 0 ? ctx.texture(traceSteps) : 0);
+            if (composite) {
+                setCompositeUniforms(*program, fr);
+                glBindTextureUnit(SSR_TRACE_BASE, ctx.texture(fr.colour));
+                glBindTextureUnit(SSR_TRACE_SPECULAR_CHROMA, ctx.texture(fr.specularChroma));
+            }
             glBindImageTexture(SSR_TRACE_OUT_REFLECTION, ctx.texture(out), 0, GL_FALSE, 0,
                                GL_WRITE_ONLY, GL_RGBA16F);
+            if (stepsOut >= 0) {
+                glBindImageTexture(SSR_TRACE_OUT_STEPS, ctx.texture(stepsOut), 0, GL_FALSE, 0,
+                                   GL_WRITE_ONLY, GL_R32F);
+            }
             dispatchOver(fr.width, fr.height);
             unbindUnits(SSR_TRACE_UNITS);
-            EnvironmentLighting::unbind();
+            if (composite) {
+                EnvironmentLighting::unbind();
+            }
         };
     });
 }
@@ -307,7 +286,7 @@ void SsrPass::addResolvingComposite(FrameGraph& graph, const SsrFrame& f, SsrTar
 void SsrPass::addComposite(FrameGraph& graph, const SsrFrame& f, SsrTargets& t,
                            const std::string& reason) {
     if (f.resolveInComposite) {
-        addResolvingComposite(graph, f, t, reason);
+        addResolve(graph, f, t, reason); // as ssr-composite
         return;
     }
     graph.addPass("ssr-composite", reason, [&](PassBuilder& b) {

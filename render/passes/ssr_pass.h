@@ -85,8 +85,6 @@ private:
     // stage; resolve: the ssr-resolve variant, composite: the one that composites in place.
     const gl::Program& traceProgram(const SsrOptions& options, bool fragment, bool resolve,
                                     bool composite = false);
-    void addResolvingComposite(FrameGraph& graph, const SsrFrame& frame, SsrTargets& t,
-                               const std::string& reason);
     bool useHistory(const SsrFrame& frame) const {
         return frame.options.source == SsrSource::Previous && mHistoryValid;
     }
