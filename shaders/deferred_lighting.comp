@@ -3,14 +3,14 @@
 // pixel the forward pass left them to (forward.frag's deferDirect: the base lobes alone, opaque),
 // added to its colour, which already holds emission and the environment. The same BRDF, light
 // loop and shadow lookups as the forward pass, from the surface data it wrote: the position
-// from the depth buffer, the shading normal from normal+roughness, the base colour, metallic,
+// from the view depth, the shading normal from normal+roughness, the base colour, metallic,
 // roughness, dielectric F0 and geometric normal (the shadow lookup's offset) from the surface
 // targets. One invocation per pixel: on GPUs that run fragment shaders on a small part of the
 // chip, the light loop runs on all of it.
 #include "forward_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 
-layout(binding = DEFERRED_IN_DEPTH) uniform sampler2D uDepth;
+layout(binding = DEFERRED_IN_DEPTH) uniform sampler2D uViewDepth;
 layout(binding = DEFERRED_IN_NORMAL) uniform sampler2D uNormalRoughness;
 layout(binding = DEFERRED_IN_BASE) uniform sampler2D uSurfaceBase;
 layout(binding = DEFERRED_IN_SHAPE) uniform sampler2D uSurfaceShape;
@@ -20,9 +20,8 @@ uniform int uLightCount; // lights in the punctual_lights.glsl buffer
 uniform vec3 uEye;
 uniform bool uOrthographic;
 uniform vec3 uTowardEye;
-uniform mat4 uView;
 uniform mat4 uInvView;
-uniform mat4 uInvViewProj;
+uniform mat4 uInvProj;
 
 #include "brdf.glsl"
 #include "punctual_lights.glsl"
@@ -41,10 +40,16 @@ void main() {
     if (roughness <= 0.0) {
         return; // sky, or shaded forward
     }
-    float depth = texelFetch(uDepth, p, 0).r;
-    vec2 uv = (vec2(p) + 0.5) / vec2(size);
-    vec4 world = uInvViewProj * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-    vec3 worldPos = world.xyz / world.w;
+    // The pixel's view ray through two points (perspective or orthographic), and the point on
+    // it at the stored view depth.
+    vec2 ndc = (vec2(p) + 0.5) / vec2(size) * 2.0 - 1.0;
+    vec4 a = uInvProj * vec4(ndc, -1.0, 1.0);
+    vec4 b = uInvProj * vec4(ndc, 0.0, 1.0);
+    vec3 near = a.xyz / a.w;
+    vec3 far = b.xyz / b.w;
+    float viewDepth = texelFetch(uViewDepth, p, 0).r;
+    vec3 viewPos = mix(near, far, (-viewDepth - near.z) / (far.z - near.z));
+    vec3 worldPos = (uInvView * vec4(viewPos, 1.0)).xyz;
     mat3 toWorld = mat3(uInvView);
     vec3 n = normalize(toWorld * octDecode(texelFetch(uNormalRoughness, p, 0).xy));
     vec3 geometric = normalize(toWorld * octDecode(shape.xy));
@@ -58,7 +63,7 @@ void main() {
     vec3 diffuseColour = (1.0 - metallic) * base.rgb;
 
     vec3 direct = vec3(0.0);
-    LightLoop lights = lightLoop(vec2(p) + 0.5, -(uView * vec4(worldPos, 1.0)).z);
+    LightLoop lights = lightLoop(vec2(p) + 0.5, viewDepth);
     for (int k = 0; k < lights.count; ++k) {
         int i = lightLoopIndex(lights, k);
         vec3 l;

@@ -56,9 +56,12 @@ layout(location = 1) out vec4 oNormalRoughness;
 layout(location = 2) out vec4 oSpecularChroma;
 // Only attached in frames with deferred shading: what deferred_lighting.comp lights a pixel
 // from. Base colour (sRGB target) and metallic; the geometric normal (view space, octahedral),
-// the roughness (0: the pixel is lit already) and the dielectric F0.
+// the roughness (0: the pixel is lit already) and the dielectric F0; the view depth.
 layout(location = 3) out vec4 oSurfaceBase;
 layout(location = 4) out vec4 oSurfaceShape;
+// The view depth (metres in front of the eye) in 32 bits: a position rebuilt from the window
+// depth instead is centimetres off with a near plane of 1e-4 m, which shadow lookups see.
+layout(location = 5) out float oSurfaceDepth;
 
 #include "brdf.glsl"
 #include "environment.glsl"
@@ -167,6 +170,7 @@ void main() {
                        transmission <= 0.0 && uAlphaMode != 2;
     oSurfaceBase = vec4(base.rgb, metallic);
     oSurfaceShape = vec4(octView(geometricNormal()), deferDirect ? roughness : 0.0, dielectricF0);
+    oSurfaceDepth = -(uView * vec4(vWorldPos, 1.0)).z;
     vec3 direct = vec3(0.0);
     // Every light, or only the directional ones and those of this pixel's cluster.
     LightLoop lights = deferDirect ? LightLoop(0, 0, 0)

@@ -47,7 +47,7 @@
 
 // deferred-lighting (deferred_lighting.comp): what it reads, below the shadow units; the colour
 // it adds to is image unit 0.
-#define DEFERRED_IN_DEPTH 0
+#define DEFERRED_IN_DEPTH 0  // surface depth: the view depth
 #define DEFERRED_IN_NORMAL 1 // normal+roughness: the shading normal
 #define DEFERRED_IN_BASE 2   // surface base: base colour, metallic
 #define DEFERRED_IN_SHAPE 3  // surface shape: geometric normal, roughness (0: lit), F0

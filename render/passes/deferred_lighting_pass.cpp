@@ -8,7 +8,7 @@ namespace cliphud {
 void DeferredLightingPass::add(FrameGraph& graph, const ForwardFrame& frame,
                                const ForwardOutputs& targets, const std::string& reason) {
     graph.addPass("deferred-lighting", reason, [&](PassBuilder& b) {
-        b.read(targets.depth);
+        b.read(targets.surfaceDepth);
         b.read(targets.normalRoughness);
         b.read(targets.surfaceBase);
         b.read(targets.surfaceShape);
@@ -23,11 +23,10 @@ void DeferredLightingPass::add(FrameGraph& graph, const ForwardFrame& frame,
             program->set("uEye", f.camera.eye);
             program->set("uOrthographic", f.camera.orthographic ? 1 : 0);
             program->set("uTowardEye", f.camera.backward());
-            program->set("uView", view);
             program->set("uInvView", glm::inverse(view));
-            program->set("uInvViewProj", glm::inverse(proj * view));
+            program->set("uInvProj", glm::inverse(proj));
             bindPunctualLights(*program, f);
-            glBindTextureUnit(DEFERRED_IN_DEPTH, ctx.texture(t.depth));
+            glBindTextureUnit(DEFERRED_IN_DEPTH, ctx.texture(t.surfaceDepth));
             glBindTextureUnit(DEFERRED_IN_NORMAL, ctx.texture(t.normalRoughness));
             glBindTextureUnit(DEFERRED_IN_BASE, ctx.texture(t.surfaceBase));
             glBindTextureUnit(DEFERRED_IN_SHAPE, ctx.texture(t.surfaceShape));

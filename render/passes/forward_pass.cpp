@@ -65,7 +65,7 @@ void beginPass(const ForwardFrame& f, GLuint framebuffer, const CullResult& cull
 // written only by the opaque draws; unused ones are masked too, which costs nothing.
 void maskReflectionTargets(bool withNormals, GLboolean write) {
     if (withNormals) {
-        for (GLuint i = 1; i <= 4; ++i) {
+        for (GLuint i = 1; i <= 5; ++i) {
             glColorMaski(i, write, write, write, write);
         }
     }
@@ -502,6 +502,9 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
             base.format = GL_SRGB8_ALPHA8;
             out.surfaceBase = b.create("surface base", base);
             out.surfaceShape = b.create("surface shape", colour);
+            TextureDesc viewDepth = colour;
+            viewDepth.format = GL_R32F;
+            out.surfaceDepth = b.create("surface depth", viewDepth);
         }
         ForwardOutputs ids = out;
         ForwardFrame f = frame;
@@ -520,6 +523,7 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
             if (ids.surfaceShape >= 0) {
                 glClearNamedFramebufferfv(fb, GL_COLOR, 3, unlit);
                 glClearNamedFramebufferfv(fb, GL_COLOR, 4, unlit);
+                glClearNamedFramebufferfv(fb, GL_COLOR, 5, unlit);
             }
             glClearNamedFramebufferfv(fb, GL_DEPTH, 0, &far);
             draw(f, *c, fb, ids.normalRoughness >= 0);
@@ -530,7 +534,8 @@ ForwardOutputs ForwardPass::add(FrameGraph& graph, const ForwardFrame& frame,
 
 std::vector<ResourceId> ForwardPass::attachments(const ForwardOutputs& t) {
     std::vector<ResourceId> colours{t.colour};
-    for (ResourceId r : {t.normalRoughness, t.specularChroma, t.surfaceBase, t.surfaceShape}) {
+    for (ResourceId r :
+         {t.normalRoughness, t.specularChroma, t.surfaceBase, t.surfaceShape, t.surfaceDepth}) {
         if (r >= 0) {
             colours.push_back(r);
         }

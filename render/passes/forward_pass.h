@@ -33,9 +33,10 @@ struct ForwardOutputs {
     // in SSR frames is cheaper than widening normal+roughness in every one.
     ResourceId specularChroma = -1;
     // Deferred shading only (ForwardFrame::deferDirect): what deferred_lighting.comp lights the
-    // pixels from (forward.frag's oSurfaceBase, oSurfaceShape).
+    // pixels from (forward.frag's oSurfaceBase, oSurfaceShape, oSurfaceDepth).
     ResourceId surfaceBase = -1;
     ResourceId surfaceShape = -1;
+    ResourceId surfaceDepth = -1;
 };
 
 struct ForwardFrame {

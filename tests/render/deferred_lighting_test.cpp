@@ -1,6 +1,6 @@
 // Deferred shading (render.shading=deferred): the same pictures as forward shading, to within
-// what its surface data rounds (an sRGB 8-bit base colour, half-float normals, positions from the
-// depth buffer): the day road with its sun shadows and glass, the night road with 35 clustered
+// what its surface data rounds (an sRGB 8-bit base colour, half-float normals, positions from a
+// 32-bit view depth): the day road with its sun shadows and glass, the night road with 35 clustered
 // lights and the lamps' and headlights' shadows, and a road whose car bodies blend, drawn over
 // the lit road by forward-blend. Its passes and targets exist only in frames that use it, and
 // a multisampled frame shades forward.
@@ -24,7 +24,7 @@ struct Frame {
 };
 
 Frame render(Scene scene, const std::string& shading, int msaa = 1,
-             const std::string& ssrMethod = "hiz") {
+             const std::string& ssrMethod = "hiz", float zNear = 0.0f) {
     EglContext& context = sharedContext();
     context.resize(320, 180);
     auto session = testSession(std::move(scene));
@@ -32,7 +32,11 @@ Frame render(Scene scene, const std::string& shading, int msaa = 1,
     settings.set("render.shading", shading);
     settings.set("render.msaa", std::to_string(msaa));
     settings.set("ssr.method", ssrMethod);
-    session->draw(defaultView(*session, settings));
+    FrameView view = defaultView(*session, settings);
+    if (zNear > 0.0f) {
+        view.camera.zNear = zNear;
+    }
+    session->draw(view);
     RenderTarget t = context.target();
     return {gl::readPixels(t.framebuffer, t.width, t.height), session->stats()};
 }
@@ -63,10 +67,10 @@ double psnr(const Image& a, const Image& b) {
     return mse == 0.0 ? 100.0 : 10.0 * std::log10(255.0 * 255.0 / mse);
 }
 
-void expectSameAsForward(const Scene& scene, const char* what,
-                         const std::string& ssrMethod = "hiz") {
-    const Frame forward = render(scene, "forward", 1, ssrMethod);
-    const Frame deferred = render(scene, "deferred", 1, ssrMethod);
+void expectSameAsForward(const Scene& scene, const char* what, const std::string& ssrMethod = "hiz",
+                         float zNear = 0.0f) {
+    const Frame forward = render(scene, "forward", 1, ssrMethod, zNear);
+    const Frame deferred = render(scene, "deferred", 1, ssrMethod, zNear);
     EXPECT_FALSE(ran(forward.stats, "deferred-lighting")) << what;
     EXPECT_TRUE(ran(deferred.stats, "deferred-lighting")) << what;
     const ImageDifference d = compareImages(forward.image, deferred.image);
@@ -84,6 +88,13 @@ TEST_F(DeferredShading, TheDayRoadLooksAsForward) {
 
 TEST_F(DeferredShading, TheNightRoadLooksAsForward) {
     expectSameAsForward(nightRoadScene(), "night road");
+}
+
+// The Khronos TransmissionTest sample's camera has its near plane at 5.6e-5 m: a position
+// rebuilt from the window depth was centimetres off there and the sun's shadow lookups broke
+// into noise (22.9 dB against forward). The stored view depth keeps it in place.
+TEST_F(DeferredShading, ATinyNearPlaneKeepsTheShadowsInPlace) {
+    expectSameAsForward(wetRoadScene(), "near plane 5e-5 m", "hiz", 5e-5f);
 }
 
 // The planar reference draws the mirrored scene forward (no deferred-lighting runs for it): its
