@@ -70,6 +70,7 @@ add_library(cliphud_render STATIC
     scene/gltf_transmission.cpp
     scene/gltf_material_extensions.cpp
     scene/gltf_instancing.cpp
+    scene/gltf_lod.cpp
     scene/gltf_mesh.cpp
     scene/gltf_morph.cpp
     scene/gltf_meshopt.cpp
@@ -80,6 +81,7 @@ add_library(cliphud_render STATIC
     scene/gpu_deformation.cpp
     scene/gpu_scene.cpp
     scene/instance_culling.cpp
+    scene/lod_selection.cpp
     scene/mikktspace.cpp
     scene/lamp_road.cpp
     scene/road_scenes.cpp

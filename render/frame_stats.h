@@ -33,6 +33,13 @@ struct FrameStats {
     // buffer's size; both 0 in a scene without instances.
     long instancesDrawn = 0;
     std::size_t instanceBytes = 0;
+    // Triangles the camera's view drew (every instance counted), and MSFT_lod: the objects (and
+    // instances) with levels, those drawn coarser than their finest and those too small to draw;
+    // all 0 in a scene without levels.
+    long trianglesDrawn = 0;
+    long lodObjects = 0;
+    long lodCoarser = 0;
+    long lodHidden = 0;
     // The deform pass's work (all zero when it did not run): draws and vertices it moved, and
     // the vertex, joint, weight and delta buffers that skinning and morphing hold.
     // The punctual lights' buffer, and the light-cull pass's cluster grid and index list (0

@@ -29,6 +29,10 @@ struct RenderOptions {
     Shading shading = Shading::Forward;
     float exposure = 1.0f;
     bool culling = true; // skip nodes outside the view frustum
+    // MSFT_lod objects: draw the level their screen coverage, times lodScale, calls for (off:
+    // always the finest level).
+    bool lod = true;
+    float lodScale = 1.0f;
     // POINTS primitives: pixels at 720 image rows, scaled with the image height, at least 1.
     float pointSize = 4.0f;
 };

@@ -27,8 +27,8 @@ float reflectionPlaneHeight(const Scene& scene, float roughnessCutoff) {
     float height = 0.0f;
     for (std::size_t n = 0; n < scene.nodes.size(); ++n) {
         const Node& node = scene.nodes[n];
-        if (node.mesh < 0) {
-            continue;
+        if (node.mesh < 0 || node.lodLevel > 0) {
+            continue; // an object's coarser levels stand where its finest does
         }
         const Mesh& mesh = scene.meshes[std::size_t(node.mesh)];
         for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
@@ -133,7 +133,7 @@ ResourceId Renderer::addReflections(FrameGraph& graph, const FrameInput& in, con
         const glm::mat4 viewProj = in.camera.projection(ff.aspect) * in.camera.view();
         // Kept as a member: the pass reads it when the graph runs.
         mMirroredCull = cullDraws(*in.scene, *in.gpu, viewProj * mirrorAboutHeight(sf.planeHeight),
-                                  in.camera.zFar <= 0.0f, ff.culling);
+                                  in.camera.zFar <= 0.0f, ff.culling, &mLod);
         t.planar = mForward
                        .add(graph, mf, mMirroredCull,
                             mPlan.reason("forward-planar") +
@@ -166,8 +166,10 @@ void Renderer::render(const FrameInput& in) {
     const float aspect = float(target.width) / float(target.height);
     const glm::mat4 proj = in.camera.projection(aspect);
     const bool culling = options.render.culling;
-    CullResult cull =
-        cullDraws(*in.scene, *in.gpu, proj * in.camera.view(), in.camera.zFar <= 0.0f, culling);
+    mLod.choose(*in.scene, *in.gpu, in.camera.view(), proj, options.render.lod,
+                options.render.lodScale);
+    CullResult cull = cullDraws(*in.scene, *in.gpu, proj * in.camera.view(), in.camera.zFar <= 0.0f,
+                                culling, &mLod);
     PlanView view;
     view.visibleMaterials = &cull.visibleMaterials;
     view.trackedObjects = in.overlay ? in.trackedObjects : 0;
@@ -212,7 +214,8 @@ void Renderer::render(const FrameInput& in) {
         }
         // Writes each casting light's shadow record into its cone.z.
         mShadows->prepare(
-            layoutShadows(shadows, lights, in.camera, aspect, options.shadows, in.scene->bounds()));
+            layoutShadows(shadows, lights, in.camera, aspect, options.shadows, in.scene->bounds()),
+            &mLod);
     } else if (mShadows) {
         mShadows->release(); // no casting light: no shadow texture held
     }
@@ -365,8 +368,18 @@ void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const 
     mStats.drawsCulled = cull.culled;
     mStats.instanceBytes = in.gpu->instanceBytes();
     for (int i : cull.visibleDraws) {
-        mStats.instancesDrawn += cull.ranges[std::size_t(i)].count();
+        const InstanceRange& r = cull.ranges[std::size_t(i)];
+        mStats.instancesDrawn += r.count();
+        const GpuPrimitive& p =
+            in.gpu->primitives()[std::size_t(in.gpu->draws()[std::size_t(i)].primitive)];
+        if (p.mode == GL_TRIANGLES) {
+            mStats.trianglesDrawn += long(p.count / 3) * (r.first < 0 ? 1 : r.count());
+        }
     }
+    const LodCounts lod = mLod.counts();
+    mStats.lodObjects = lod.objects;
+    mStats.lodCoarser = lod.coarser;
+    mStats.lodHidden = lod.hidden;
     mStats.lightCount = mLights.count();
     mStats.lightBufferBytes = mLights.byteSize();
     if (mLightCull) {

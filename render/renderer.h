@@ -22,6 +22,7 @@
 #include "render/passes/transmission_copy_pass.h"
 #include "render/render_target.h"
 #include "render/scene/gpu_scene.h"
+#include "render/scene/lod_selection.h"
 #include "render/shadows/shadow_maps.h"
 #include "render/options.h"
 
@@ -114,6 +115,7 @@ private:
     std::unique_ptr<PassTimer> mTimer;
     FramePlan mPlan;
     CullResult mMirroredCull; // forward-planar's draws
+    LodSelection mLod;        // this frame's levels of detail, for every view
     FrameStats mStats;
     int mFrame = 0;
     int mMaxSamples = 1;

@@ -156,6 +156,13 @@ std::vector<SettingSpec> makeTable() {
         comparison(toggle("render.culling", &R::culling, &O::render,
                           "skip nodes outside the view frustum (off: draw everything, to measure "
                           "what culling saves)")),
+        comparison(toggle("render.lod", &R::lod, &O::render,
+                          "draw each MSFT_lod object at the level of detail its screen coverage "
+                          "calls for (off: always the finest level, to measure what the coarser "
+                          "ones save and cost)")),
+        row("render.lodScale", &O::render, &R::lodScale, 0.01, 100.0,
+            "MSFT_lod objects count as this many times the screen they cover: above 1 keeps "
+            "finer levels further away"),
         // view.*: the framed view of a file without a camera (render/view_framing.h).
         row("view.yaw", &O::view, &W::yaw, -360.0, 360.0,
             "degrees the framed view turns round the model, counter-clockwise seen from above "

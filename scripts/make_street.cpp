@@ -6,7 +6,9 @@
 // the road (`--path scene`) and a few tracked cars in node extras. The defaults, one kilometre,
 // 400 buildings, 2,000 vehicles and 1,000 lamps, make about 2.6 million triangles in a file of
 // a few megabytes: the cars, buildings and lamp posts are instanced (EXT_mesh_gpu_instancing),
-// so the file holds each shape once.
+// so the file holds each shape once, and the cars and buildings have two coarser levels of
+// detail each (MSFT_lod, with MSFT_screencoverage thresholds). The triangle count printed is
+// the finest levels'.
 //
 // usage: make_street [--length M] [--buildings N] [--vehicles N] [--lamps N] OUT.glb
 //
@@ -169,7 +171,9 @@ enum Materials {
 
 // A building of w x h x d metres (x across, z along the road) with a grid of lit windows on its
 // four walls, each pane just proud of the wall with a sill under it, so the facade has depth.
-MeshDesc building(const std::string& name, float w, float h, float d, int facade) {
+// Coarser levels of detail (MSFT_lod): 1 drops the sills, 2 lights each floor with one band
+// of glass per wall.
+MeshDesc building(const std::string& name, float w, float h, float d, int facade, int detail) {
     MeshDesc m{name, {}};
     Shape walls, glass;
     walls.box({-w * 0.5f, 0.0f, -d * 0.5f}, {w * 0.5f, h, d * 0.5f});
@@ -184,6 +188,19 @@ MeshDesc building(const std::string& name, float w, float h, float d, int facade
         const glm::vec3 n = alongZ ? glm::vec3(outward, 0, 0) : glm::vec3(0, 0, outward);
         const bool ccw = (outward > 0) != alongZ;
         for (int f = 0; f < floors; ++f) {
+            if (detail >= 2) {
+                const float u0 = -along * 0.5f + 0.2f * along / float(count);
+                const float u1 = along * 0.5f - 0.2f * along / float(count);
+                const float y0 = float(f) * 3.2f + 0.9f, y1 = y0 + 1.6f;
+                if (ccw) {
+                    glass.quad(at(u0, y0, 0.02f), at(u1, y0, 0.02f), at(u1, y1, 0.02f),
+                               at(u0, y1, 0.02f), n);
+                } else {
+                    glass.quad(at(u1, y0, 0.02f), at(u0, y0, 0.02f), at(u0, y1, 0.02f),
+                               at(u1, y1, 0.02f), n);
+                }
+                continue;
+            }
             for (int i = 0; i < count; ++i) {
                 const float u0 = -along * 0.5f + (float(i) + 0.2f) * along / float(count);
                 const float u1 = -along * 0.5f + (float(i) + 0.8f) * along / float(count);
@@ -195,8 +212,11 @@ MeshDesc building(const std::string& name, float w, float h, float d, int facade
                     glass.quad(at(u1, y0, 0.02f), at(u0, y0, 0.02f), at(u0, y1, 0.02f),
                                at(u1, y1, 0.02f), n);
                 }
-                const glm::vec3 a = at(u0 - 0.1f, y0 - 0.12f, 0.0f), b = at(u1 + 0.1f, y0, 0.15f);
-                walls.box(glm::min(a, b), glm::max(a, b)); // the sill
+                if (detail == 0) {
+                    const glm::vec3 a = at(u0 - 0.1f, y0 - 0.12f, 0.0f);
+                    const glm::vec3 b = at(u1 + 0.1f, y0, 0.15f);
+                    walls.box(glm::min(a, b), glm::max(a, b)); // the sill
+                }
             }
         }
     };
@@ -209,22 +229,27 @@ MeshDesc building(const std::string& name, float w, float h, float d, int facade
     return m;
 }
 
-// A small car, 3.6 m long, facing -z: body, cabin, four 48-sided wheels, lamps.
-MeshDesc car(const std::string& name, int paint) {
+// A small car, 3.6 m long, facing -z: body, cabin, four 48-sided wheels, lamps. Coarser levels
+// of detail (MSFT_lod): 1 has 10-sided wheels, 2 none (the body reaches the road).
+MeshDesc car(const std::string& name, int paint, int detail) {
     MeshDesc m{name, {}};
     Shape body, tyres, lamps;
-    body.box({-0.85f, 0.3f, -1.8f}, {0.85f, 0.95f, 1.8f});
+    body.box({-0.85f, detail >= 2 ? 0.0f : 0.3f, -1.8f}, {0.85f, 0.95f, 1.8f});
     body.box({-0.75f, 0.95f, -0.9f}, {0.75f, 1.45f, 1.0f});
     for (const float x : {-0.8f, 0.8f}) {
         for (const float z : {-1.2f, 1.2f}) {
-            tyres.wheel({x, 0.32f, z}, 0.32f, 0.22f, 48);
+            if (detail < 2) {
+                tyres.wheel({x, 0.32f, z}, 0.32f, 0.22f, detail == 0 ? 48 : 10);
+            }
         }
     }
     for (const float x : {-0.6f, 0.6f}) {
         lamps.box({x - 0.15f, 0.65f, -1.82f}, {x + 0.15f, 0.8f, -1.8f});
     }
     m.parts.push_back({body, paint});
-    m.parts.push_back({tyres, kTyre});
+    if (detail < 2) {
+        m.parts.push_back({tyres, kTyre});
+    }
     m.parts.push_back({lamps, kLampHead});
     return m;
 }
@@ -347,22 +372,29 @@ int main(int argc, char** argv) {
         road.parts = {{asphalt, kAsphalt}, {paint, kPaint}, {pavement, kPavement}};
         meshes.push_back(road);
     }
+    // Each building and car shape at three levels of detail, finest first: mesh first + 3k + l.
     const int firstBuilding = int(meshes.size());
-    meshes.push_back(building("building low", 18.0f, 12.8f, 22.0f, kFacadeA));
-    meshes.push_back(building("building mid", 20.0f, 22.4f, 26.0f, kFacadeB));
-    meshes.push_back(building("building tall", 22.0f, 38.4f, 24.0f, kFacadeC));
+    for (int detail = 0; detail < 3; ++detail) {
+        const std::string level = detail == 0 ? "" : " lod" + std::to_string(detail);
+        meshes.push_back(building("building low" + level, 18.0f, 12.8f, 22.0f, kFacadeA, detail));
+        meshes.push_back(building("building mid" + level, 20.0f, 22.4f, 26.0f, kFacadeB, detail));
+        meshes.push_back(building("building tall" + level, 22.0f, 38.4f, 24.0f, kFacadeC, detail));
+    }
     const int firstCar = int(meshes.size());
-    for (const auto& [name, paint] :
-         {std::pair{"car red", kCarRed}, std::pair{"car blue", kCarBlue},
-          std::pair{"car white", kCarWhite}, std::pair{"car grey", kCarGrey}}) {
-        meshes.push_back(car(name, paint));
+    for (int detail = 0; detail < 3; ++detail) {
+        const std::string level = detail == 0 ? "" : " lod" + std::to_string(detail);
+        for (const auto& [name, paint] :
+             {std::pair{"car red", kCarRed}, std::pair{"car blue", kCarBlue},
+              std::pair{"car white", kCarWhite}, std::pair{"car grey", kCarGrey}}) {
+            meshes.push_back(car(name + level, paint, detail));
+        }
     }
     const int lampMesh = int(meshes.size());
     meshes.push_back(lampPost());
 
     Writer writer;
     Json meshJson = Json::array();
-    std::size_t triangles[16] = {};
+    std::vector<std::size_t> triangles(meshes.size(), 0);
     for (std::size_t i = 0; i < meshes.size(); ++i) {
         Json prims = Json::array();
         for (const auto& [shape, mat] : meshes[i].parts) {
@@ -386,12 +418,35 @@ int main(int argc, char** argv) {
         children.push_back(int(nodes.size()) - 1);
         return int(nodes.size()) - 1;
     };
+    // MSFT_lod: `node` (mesh `finest`) gets the two coarser meshes finest + stride and
+    // finest + 2 * stride as level nodes outside the scene, each a copy of `node` (the same
+    // transform and instance accessors), switched at the screen coverages given.
+    auto withLevels = [&](Json node, int finest, int stride, float coarse, float coarsest) {
+        Json ids = Json::array();
+        for (int level = 1; level <= 2; ++level) {
+            Json copy = node;
+            copy["name"] = node["name"].get<std::string>() + " lod" + std::to_string(level);
+            copy["mesh"] = finest + level * stride;
+            copy.erase("extras");
+            nodes.push_back(std::move(copy));
+            ids.push_back(int(nodes.size()) - 1);
+        }
+        node["extensions"]["MSFT_lod"] = {{"ids", ids}};
+        node["extras"]["MSFT_screencoverage"] = {coarse, coarsest};
+        return node;
+    };
+    // Thresholds where a coarser level is about one pixel off at 1080 rows: a car (2.1 m
+    // sphere) switches at about 50 and 130 m, a building (20 m) at 80 and 180 m.
+    constexpr float kCarCoverage[2] = {0.003f, 0.0004f};
+    constexpr float kBuildingCoverage[2] = {0.1f, 0.02f};
     addNode({{"name", "road"}, {"mesh", 0}});
     total += triangles[0];
     // Instanced nodes: TRANSLATION, ROTATION and SCALE accessors of the instances.
+    // With `lodStride`, the mesh has coarser levels (withLevels).
     auto instanced = [&](const std::string& name, int mesh, const std::vector<glm::vec3>& at,
                          const std::vector<std::vector<float>>& rotation,
-                         const std::vector<glm::vec3>& scale) {
+                         const std::vector<glm::vec3>& scale, int lodStride = 0,
+                         const float* coverage = nullptr) {
         if (at.empty()) {
             return;
         }
@@ -405,10 +460,14 @@ int main(int argc, char** argv) {
         if (!scale.empty()) {
             attributes["SCALE"] = writer.vec3s(scale, false, 0);
         }
-        addNode({{"name", name},
-                 {"mesh", mesh},
-                 {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", attributes}}}}}});
-        total += triangles[mesh] * at.size();
+        Json node{{"name", name},
+                  {"mesh", mesh},
+                  {"extensions", {{"EXT_mesh_gpu_instancing", {{"attributes", attributes}}}}}};
+        if (lodStride > 0) {
+            node = withLevels(std::move(node), mesh, lodStride, coverage[0], coverage[1]);
+        }
+        addNode(std::move(node));
+        total += triangles[std::size_t(mesh)] * at.size();
     };
 
     // Buildings: along both building lines, in blocks with a cross street every 120 m.
@@ -431,7 +490,8 @@ int main(int argc, char** argv) {
         }
         const char* names[3] = {"buildings low", "buildings mid", "buildings tall"};
         for (int kind = 0; kind < 3; ++kind) {
-            instanced(names[kind], firstBuilding + kind, at[kind], rot[kind], scale[kind]);
+            instanced(names[kind], firstBuilding + kind, at[kind], rot[kind], scale[kind], 3,
+                      kBuildingCoverage);
         }
     }
     // Vehicles: eight lanes of queued traffic, the four on the left oncoming. The first cars of
@@ -451,16 +511,17 @@ int main(int argc, char** argv) {
             const int paint = (k * 3 + lane) % 4;
             if (lane >= 4 && (k == 0 || (k == 1 && lane < 6))) {
                 ++tracked;
-                addNode({{"name", "tracked car " + std::to_string(tracked)},
-                         {"mesh", firstCar + paint},
-                         {"translation", {x, 0.0f, z}},
-                         {"extras",
-                          {{"cliphud",
-                            {{"track",
-                              {{"label", "Car " + std::to_string(tracked)},
-                               {"kind", "vehicle"},
-                               {"priority", 6 - tracked}}}}}}}});
-                total += triangles[firstCar + paint];
+                addNode(withLevels({{"name", "tracked car " + std::to_string(tracked)},
+                                    {"mesh", firstCar + paint},
+                                    {"translation", {x, 0.0f, z}},
+                                    {"extras",
+                                     {{"cliphud",
+                                       {{"track",
+                                         {{"label", "Car " + std::to_string(tracked)},
+                                          {"kind", "vehicle"},
+                                          {"priority", 6 - tracked}}}}}}}},
+                                   firstCar + paint, 4, kCarCoverage[0], kCarCoverage[1]));
+                total += triangles[std::size_t(firstCar + paint)];
                 continue;
             }
             at[paint].push_back({x, 0.0f, z});
@@ -468,7 +529,7 @@ int main(int argc, char** argv) {
         }
         const char* names[4] = {"traffic red", "traffic blue", "traffic white", "traffic grey"};
         for (int paint = 0; paint < 4; ++paint) {
-            instanced(names[paint], firstCar + paint, at[paint], rot[paint], {});
+            instanced(names[paint], firstCar + paint, at[paint], rot[paint], {}, 4, kCarCoverage);
         }
     }
     // Lamps: posts along both kerbs, a spot light (even) or a point light (odd) at each head.
@@ -530,8 +591,8 @@ int main(int argc, char** argv) {
     doc["asset"] = {
         {"version", "2.0"},
         {"generator", "cliphud scripts/make_street (" + std::to_string(total) + " triangles)"}};
-    doc["extensionsUsed"] = Json::array(
-        {"EXT_mesh_gpu_instancing", "KHR_lights_punctual", "KHR_materials_emissive_strength"});
+    doc["extensionsUsed"] = Json::array({"EXT_mesh_gpu_instancing", "KHR_lights_punctual",
+                                         "KHR_materials_emissive_strength", "MSFT_lod"});
     doc["extensionsRequired"] = Json::array({"EXT_mesh_gpu_instancing"});
     doc["scene"] = 0;
     doc["scenes"] = Json::array(

@@ -205,6 +205,7 @@ FrameBenchRow FrameBench::run(const FrameBenchConfig& config) {
     row.cpuMs = median(cpu);
     row.tracked = session.tracked().size();
     row.targetBytes = session.stats().poolBytes;
+    row.triangles = session.stats().trianglesDrawn;
     row.passMs = passTimes.medians();
     return row;
 }

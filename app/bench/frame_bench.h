@@ -15,7 +15,7 @@
 //  * passMs: each pass's median, in the order the passes ran;
 //  * tracked: the tracked objects of the frame (those of a generated tracks file, written to
 //    the output folder as tracks_N.json, and the scene's own);
-//  * targetBytes: render-target memory the frame holds.
+//  * targetBytes: render-target memory the frame holds; triangles: what the camera view drew.
 
 #include "render/settings.h"
 
@@ -41,6 +41,7 @@ struct FrameBenchRow {
     double cpuMs = 0.0;
     std::size_t tracked = 0;
     std::size_t targetBytes = 0;
+    long triangles = 0; // the camera view's triangles in the last timed frame
     std::vector<std::pair<std::string, double>> passMs;
     double passesMatching(bool (*which)(const std::string& pass)) const;
 };

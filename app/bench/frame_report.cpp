@@ -70,7 +70,7 @@ const FrameBenchRow* find(const std::vector<FrameBenchRow>& rows, const std::str
 std::string frameCsv(const std::vector<FrameBenchRow>& rows) {
     std::ostringstream out;
     out << "name,scene,width,height,objects,tracked,msaa,frame_ms,cpu_ms,ssr_ms,hud_ms,"
-           "target_mib,pass_ms\n";
+           "target_mib,triangles,pass_ms\n";
     for (const FrameBenchRow& r : rows) {
         const FrameBenchConfig& c = r.config;
         out << '"' << c.name() << "\"," << c.scene << ',' << c.width << ',' << c.height << ','
@@ -78,7 +78,8 @@ std::string frameCsv(const std::vector<FrameBenchRow>& rows) {
             << formatNumber("%.4f", r.frameMs) << ',' << formatNumber("%.4f", r.cpuMs) << ','
             << formatNumber("%.4f", r.passesMatching(ssrPass)) << ','
             << formatNumber("%.4f", r.passesMatching(hudPass)) << ','
-            << formatNumber("%.1f", mib(r.targetBytes)) << ",\"" << passList(r, "=", ";") << "\"\n";
+            << formatNumber("%.1f", mib(r.targetBytes)) << ',' << r.triangles << ",\""
+            << passList(r, "=", ";") << "\"\n";
     }
     return out.str();
 }
@@ -88,19 +89,22 @@ std::string frameMarkdown(const std::vector<FrameBenchRow>& rows, const FrameBen
     out << "The whole frame on the road scenes along their drives, median of " << info.timedFrames
         << " timed frames (of " << info.frames << ")\n\n"
         << "device: " << info.device << "  \nclock: " << info.clock << "\n\n"
-        << "| configuration | tracked | frame ms | CPU ms | SSR ms | HUD ms | targets MiB |\n"
-        << "|---|---:|---:|---:|---:|---:|---:|\n";
+        << "| configuration | tracked | frame ms | CPU ms | SSR ms | HUD ms | targets MiB | M "
+           "triangles |\n"
+        << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const FrameBenchRow& r : rows) {
         out << "| " << r.config.name() << " | " << r.tracked << " | "
             << formatNumber("%.3f", r.frameMs) << " | " << formatNumber("%.3f", r.cpuMs) << " | "
             << formatNumber("%.3f", r.passesMatching(ssrPass)) << " | "
             << formatNumber("%.3f", r.passesMatching(hudPass)) << " | "
-            << formatNumber("%.0f", mib(r.targetBytes)) << " |\n";
+            << formatNumber("%.0f", mib(r.targetBytes)) << " | "
+            << formatNumber("%.2f", double(r.triangles) / 1e6) << " |\n";
     }
     out << "\nframe: the sum of the frame's pass times on the clock above; CPU: the main "
            "thread's CPU time for the frame (scene clock, tracked objects, HUD layout, "
            "recording the passes); SSR: hiz-build and ssr-*; HUD: overlay-occlusion and "
-           "overlay.\n\nWhere the time goes (median ms of each pass):\n\n"
+           "overlay; triangles: those the camera's view drew.\n\nWhere the time goes (median ms of "
+           "each pass):\n\n"
         << "| configuration | passes |\n|---|---|\n";
     for (const FrameBenchRow& r : rows) {
         out << "| " << r.config.name() << " | " << passList(r, " ", ", ") << " |\n";

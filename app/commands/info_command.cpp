@@ -175,7 +175,7 @@ int runInfo(const std::vector<std::string>& args) {
                     scene.instancedNodeCount(), scene.instancedNodeCount() == 1 ? "" : "s",
                     scene.instanceCount());
         for (const Node& n : scene.nodes) {
-            if (n.mesh < 0 || n.instances.empty()) {
+            if (n.mesh < 0 || n.instances.empty() || n.lodLevel > 0) {
                 continue;
             }
             const auto mirrored =
@@ -186,6 +186,44 @@ int runInfo(const std::vector<std::string>& args) {
                         n.name.empty() ? "(unnamed)" : n.name.c_str(), n.mesh, n.instances.size(),
                         mirrored > 0 ? (" (" + std::to_string(mirrored) + " mirrored)").c_str()
                                      : "");
+        }
+    }
+    if (!scene.lodGroups.empty()) {
+        std::size_t levels = 0, hinted = 0;
+        for (const LodGroup& g : scene.lodGroups) {
+            levels += g.levels.size();
+            hinted += g.coverage.empty() ? 0 : 1;
+        }
+        std::printf("levels of detail: %zu object%s, %zu levels (MSFT_lod); ",
+                    scene.lodGroups.size(), scene.lodGroups.size() == 1 ? "" : "s", levels);
+        if (!settings.options().render.lod) {
+            std::printf("render.lod=off: every object at its finest\n");
+        } else if (hinted == 0) {
+            std::printf("no MSFT_screencoverage hints: every object at its finest\n");
+        } else {
+            std::printf("chosen each frame from screen coverage (x%g)%s\n",
+                        double(settings.options().render.lodScale),
+                        hinted < scene.lodGroups.size()
+                            ? (", " + std::to_string(scene.lodGroups.size() - hinted) +
+                               " without hints at their finest")
+                                  .c_str()
+                            : "");
+        }
+        for (const LodGroup& g : scene.lodGroups) {
+            const Node& finest = scene.nodes[std::size_t(g.levels[0])];
+            std::string text;
+            for (std::size_t k = 0; k < g.levels.size(); ++k) {
+                const Node& level = scene.nodes[std::size_t(g.levels[k])];
+                text +=
+                    (k ? ", " : "") + std::to_string(k) + ": mesh " + std::to_string(level.mesh);
+                if (k < g.coverage.size()) {
+                    char c[32];
+                    std::snprintf(c, sizeof c, " down to %g", double(g.coverage[k]));
+                    text += c;
+                }
+            }
+            std::printf("  %-16s %s\n", finest.name.empty() ? "(unnamed)" : finest.name.c_str(),
+                        text.c_str());
         }
     }
     std::string compression;

@@ -117,7 +117,12 @@ void drawViewerPanel(PanelState& s, const Scene& scene, Settings& settings,
         }
         ImGui::Text("targets %.1f MiB, textures %.1f MiB", double(stats.poolBytes) / 1048576.0,
                     double(stats.textureBytes) / 1048576.0);
-        ImGui::Text("draws %d visible, %d culled", stats.drawsVisible, stats.drawsCulled);
+        ImGui::Text("draws %d visible, %d culled; %.2f M triangles", stats.drawsVisible,
+                    stats.drawsCulled, double(stats.trianglesDrawn) / 1e6);
+        if (stats.lodObjects > 0) {
+            ImGui::Text("levels of detail: %ld of %ld coarser, %ld hidden", stats.lodCoarser,
+                        stats.lodObjects, stats.lodHidden);
+        }
         if (stats.instanceBytes > 0) {
             ImGui::Text("instances %ld drawn", stats.instancesDrawn);
         }

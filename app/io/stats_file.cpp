@@ -78,7 +78,14 @@ void StatsFile::write() const {
         frame["transientPeakBytes"] = f.transientPeakBytes;
         frame["targetPoolBytes"] = f.poolBytes;
         frame["sceneTextureBytes"] = f.textureBytes;
-        frame["draws"] = {{"visible", f.drawsVisible}, {"culled", f.drawsCulled}};
+        frame["draws"] = {{"visible", f.drawsVisible},
+                          {"culled", f.drawsCulled},
+                          {"triangles", f.trianglesDrawn}};
+        if (f.lodObjects > 0) {
+            // Only a scene with MSFT_lod levels (and render.lod on) chooses among them.
+            frame["levelsOfDetail"] = {
+                {"objects", f.lodObjects}, {"coarser", f.lodCoarser}, {"hidden", f.lodHidden}};
+        }
         if (f.instanceBytes > 0) {
             // Only a scene with EXT_mesh_gpu_instancing does this work.
             frame["draws"]["instances"] = f.instancesDrawn;

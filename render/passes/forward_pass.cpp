@@ -437,7 +437,7 @@ glm::mat4 mirrorAboutHeight(float height) {
 }
 
 CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& viewProj,
-                     bool infiniteFar, bool enabled) {
+                     bool infiniteFar, bool enabled, const LodSelection* lod) {
     CullResult result;
     Frustum frustum(viewProj, infiniteFar);
     std::vector<char> seen(scene.materials.size() + 1, 0);
@@ -445,6 +445,10 @@ CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& v
     result.ranges.assign(draws.size(), InstanceRange{});
     for (std::size_t i = 0; i < draws.size(); ++i) {
         const GpuDraw& d = draws[i];
+        if (lod && d.firstInstance < 0 && !lod->drawn(scene, d.node)) {
+            ++result.culled; // another level of its object is drawn
+            continue;
+        }
         // An instanced draw is kept while any of its instances may be seen (each instance is
         // tested then); a deformed one while its moved mesh may be.
         if (enabled && !frustum.intersects(scene.primitiveWorldBounds(
@@ -454,7 +458,7 @@ CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& v
         }
         if (d.firstInstance >= 0) {
             const InstanceRange r =
-                result.instances.add(scene, gpu, d, enabled ? &frustum : nullptr);
+                result.instances.add(scene, gpu, d, enabled ? &frustum : nullptr, lod);
             result.instancesCulled += d.upright + d.mirrored - r.count();
             if (r.count() == 0) {
                 ++result.culled;

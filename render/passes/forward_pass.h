@@ -83,9 +83,10 @@ struct CullResult {
     long instancesCulled = 0;
 };
 
-// Frustum culling on the CPU, done before the graph is built so the plan can use what is seen.
+// Frustum culling on the CPU, done before the graph is built so the plan can use what is seen;
+// with `lod`, only the levels of detail it chose are drawn.
 CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& viewProj,
-                     bool infiniteFar, bool enabled);
+                     bool infiniteFar, bool enabled, const LodSelection* lod = nullptr);
 
 // The sky the forward pass draws: gradient colours and the sun (the scene's first directional
 // light, or its built-in sun).

@@ -102,6 +102,9 @@ TriangleBvh TriangleBvh::fromScene(const Scene& scene) {
         if (node.mesh < 0 || std::size_t(node.mesh) >= scene.meshes.size()) {
             continue;
         }
+        if (node.lodLevel > 0) {
+            continue; // the reference casts against each object's finest level of detail
+        }
         for (const Primitive& p : scene.meshes[std::size_t(node.mesh)].primitives) {
             if (node.instances.empty()) {
                 addPrimitive(p, node.world, triangles);

@@ -126,6 +126,7 @@ void checkExtensions(gltf::ImportContext& ctx, const tinygltf::Model& model) {
                                              "KHR_materials_emissive_strength",
                                              "KHR_materials_ior",
                                              "EXT_mesh_gpu_instancing",
+                                             "MSFT_lod",
                                              "KHR_materials_variants",
                                              "KHR_draco_mesh_compression",
                                              "EXT_meshopt_compression",

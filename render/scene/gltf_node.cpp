@@ -3,6 +3,7 @@
 #include "render/scene/gltf_extras.h"
 #include "render/scene/gltf_instancing.h"
 #include "render/scene/gltf_light.h"
+#include "render/scene/gltf_lod.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -112,12 +113,31 @@ std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, i
                              Scene& scene) {
     std::vector<int> nodeMap(model.nodes.size(), -1);
     std::vector<int> roots = rootNodes(ctx, model, sceneIndex);
-    std::vector<std::pair<int, int>> stack; // (glTF node, parent index in scene.nodes)
+    // What the scene reaches through children: an MSFT_lod level must lie outside it.
+    std::vector<char> inTree(model.nodes.size(), 0);
+    for (std::vector<int> open = roots; !open.empty();) {
+        const int n = open.back();
+        open.pop_back();
+        if (n >= 0 && std::size_t(n) < model.nodes.size() && !inTree[std::size_t(n)]) {
+            inTree[std::size_t(n)] = 1;
+            const std::vector<int>& children = model.nodes[std::size_t(n)].children;
+            open.insert(open.end(), children.begin(), children.end());
+        }
+    }
+    std::vector<char> claimed(model.nodes.size(), 0); // already some object's coarser level
+    struct Open {
+        int node;   // glTF node
+        int parent; // index in scene.nodes
+        int lodGroup;
+        int lodLevel;
+    };
+    std::vector<Open> stack;
     for (auto it = roots.rbegin(); it != roots.rend(); ++it) {
-        stack.emplace_back(*it, -1);
+        stack.push_back({*it, -1, -1, -1});
     }
     while (!stack.empty()) {
-        auto [gi, parent] = stack.back();
+        const Open at = stack.back();
+        const int gi = at.node;
         stack.pop_back();
         if (gi < 0 || std::size_t(gi) >= model.nodes.size()) {
             ctx.fail("node " + std::to_string(gi) + " does not exist (" +
@@ -130,7 +150,9 @@ std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, i
         }
         Node node;
         node.name = src.name;
-        node.parent = parent;
+        node.parent = at.parent;
+        node.lodGroup = at.lodGroup;
+        node.lodLevel = at.lodLevel;
         readNodeTransform(ctx, src, where, node);
         if (src.mesh < -1 || src.mesh >= int(model.meshes.size())) {
             ctx.fail(where + " refers to missing mesh " + std::to_string(src.mesh));
@@ -156,11 +178,50 @@ std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, i
         if (node.light >= 0 && scene.lights[std::size_t(node.light)].node < 0) {
             scene.lights[std::size_t(node.light)].node = self;
         }
+        if (at.lodGroup >= 0 && at.lodLevel > 0 &&
+            scene.lodGroups[std::size_t(at.lodGroup)].levels[std::size_t(at.lodLevel)] == -2) {
+            scene.lodGroups[std::size_t(at.lodGroup)].levels[std::size_t(at.lodLevel)] = self;
+        }
+        LodLinks lod = readLodLinks(ctx, model, src, where);
+        if (!lod.ids.empty()) {
+            bool usable = at.lodGroup < 0;
+            std::string problem = "lies inside another object's level of detail";
+            for (std::size_t k = 0; usable && k < lod.ids.size(); ++k) {
+                const std::size_t id = std::size_t(lod.ids[k]);
+                usable = !inTree[id] && !claimed[id] && lod.ids[k] != gi;
+                problem = "has a level that is also part of the scene or of another object";
+                for (std::size_t j = 0; usable && j < k; ++j) {
+                    usable = lod.ids[j] != lod.ids[k];
+                    problem = "names one level twice";
+                }
+            }
+            if (!usable) {
+                ctx.warnOnce("lod-levels", where + " has MSFT_lod but " + problem +
+                                               "; it is drawn at its finest level");
+            } else {
+                const int group = int(scene.lodGroups.size());
+                LodGroup g;
+                g.levels.assign(lod.ids.size() + 1, -2); // -2: filled when the level is reached
+                g.levels[0] = self;
+                g.coverage = std::move(lod.coverage);
+                scene.lodGroups.push_back(std::move(g));
+                node.lodGroup = group;
+                node.lodLevel = 0;
+                // Coarser levels stand where this node stands: under its parent.
+                for (std::size_t k = lod.ids.size(); k-- > 0;) {
+                    claimed[std::size_t(lod.ids[k])] = 1;
+                    stack.push_back({lod.ids[k], at.parent, group, int(k + 1)});
+                }
+            }
+        }
+        const int childGroup = node.lodGroup;
+        const int childLevel = node.lodLevel;
         scene.nodes.push_back(std::move(node));
         for (auto c = src.children.rbegin(); c != src.children.rend(); ++c) {
-            stack.emplace_back(*c, self);
+            stack.push_back({*c, self, childGroup, childLevel});
         }
     }
+    finishLodGroups(ctx, scene);
     return nodeMap;
 }
 

@@ -5,7 +5,8 @@
 //
 // Nodes are flattened parents first (depth first, children in file order), so one forward
 // sweep resolves world matrices. A cycle, a child shared by two parents or a missing node is an
-// error. Nodes outside that scene are not imported. Each node's TRS (or matrix) must be
+// error. Nodes outside that scene are not imported, but for the levels of detail its nodes'
+// MSFT_lod names (gltf_lod.h). Each node's TRS (or matrix) must be
 // finite; its mesh, camera, skin and KHR_lights_punctual light must exist, and the first node
 // placing a camera or light becomes that CameraInfo's or Light's node. Extras are read as
 // gltf_extras.h says, EXT_mesh_gpu_instancing as gltf_instancing.h says. Skins and morph weights

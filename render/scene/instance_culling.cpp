@@ -24,7 +24,7 @@ Bounds worldBox(const Bounds& box, const glm::mat4& m) {
 } // namespace
 
 InstanceRange VisibleInstances::add(const Scene& scene, const GpuScene& gpu, const GpuDraw& draw,
-                                    const Frustum* frustum) {
+                                    const Frustum* frustum, const LodSelection* lod) {
     InstanceRange range;
     range.first = int(mData.size());
     const std::vector<GpuInstance>& all = gpu.instanceData();
@@ -40,6 +40,9 @@ InstanceRange VisibleInstances::add(const Scene& scene, const GpuScene& gpu, con
         const int end = begin + (group == 0 ? draw.upright : draw.mirrored);
         for (int i = begin; i < end; ++i) {
             const GpuInstance& instance = all[std::size_t(i)];
+            if (lod && !lod->instanceDrawn(scene, draw.node, i - draw.firstInstance)) {
+                continue;
+            }
             if (frustum && !local.empty &&
                 !frustum->intersects(worldBox(local, node.world * instance.model))) {
                 continue;

@@ -10,6 +10,7 @@
 #include "render/frustum.h"
 #include "render/gl/buffer.h"
 #include "render/scene/gpu_scene.h"
+#include "render/scene/lod_selection.h"
 #include "render/scene/scene.h"
 
 #include <vector>
@@ -25,10 +26,11 @@ struct InstanceRange {
 
 class VisibleInstances {
 public:
-    // Appends the instances of `draw` (an instanced draw of gpu) that meet `frustum`, or all of
-    // them without one, and returns where they are.
+    // Appends the instances of `draw` (an instanced draw of gpu) that meet `frustum` (all of
+    // them without one) and whose level of detail `lod` draws (all without one), and returns
+    // where they are.
     InstanceRange add(const Scene& scene, const GpuScene& gpu, const GpuDraw& draw,
-                      const Frustum* frustum);
+                      const Frustum* frustum, const LodSelection* lod = nullptr);
     void clear() { mData.clear(); }
     bool empty() const { return mData.empty(); }
     std::size_t count() const { return mData.size(); }

@@ -127,7 +127,7 @@ Bounds Scene::bounds() const {
 std::size_t Scene::triangleCount() const {
     std::size_t count = 0;
     for (const Node& node : nodes) {
-        if (node.mesh < 0) {
+        if (node.mesh < 0 || node.lodLevel > 0) {
             continue;
         }
         const std::size_t copies = node.instances.empty() ? 1 : node.instances.size();
@@ -143,14 +143,14 @@ std::size_t Scene::triangleCount() const {
 
 std::size_t Scene::instancedNodeCount() const {
     return std::size_t(std::count_if(nodes.begin(), nodes.end(), [](const Node& n) {
-        return n.mesh >= 0 && !n.instances.empty();
+        return n.mesh >= 0 && !n.instances.empty() && n.lodLevel <= 0;
     }));
 }
 
 std::size_t Scene::instanceCount() const {
     std::size_t count = 0;
     for (const Node& n : nodes) {
-        count += n.mesh >= 0 ? n.instances.size() : 0;
+        count += n.mesh >= 0 && n.lodLevel <= 0 ? n.instances.size() : 0;
     }
     return count;
 }

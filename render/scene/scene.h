@@ -302,6 +302,21 @@ struct Node {
     // World-space boxes of the deformed primitives of a skinned or morphed node's mesh, one per
     // primitive, kept current with the world matrices; empty for a node that does not deform.
     std::vector<Bounds> deformedBounds;
+    // MSFT_lod: the node lies in level `lodLevel` of Scene::lodGroups[lodGroup] (the level's
+    // own node or below it), drawn only while that level is chosen; -1: in no level.
+    int lodGroup = -1;
+    int lodLevel = -1;
+};
+
+// MSFT_lod: one object at several levels of detail, each level a node (with its children) that
+// takes the others' place under the same parent. The renderer draws one level per object, or per
+// instance of an instanced one, from how much of the screen it covers (lod_selection.h).
+struct LodGroup {
+    std::vector<int> levels; // into Scene::nodes, finest first: levels[0] carries the extension
+    // MSFT_screencoverage: level k is drawn while the object covers at least coverage[k] of the
+    // screen (non-increasing values); with one value per level nothing is drawn below the last.
+    // Empty: the file gives no hint, and level 0 is always drawn.
+    std::vector<float> coverage;
 };
 
 enum class Interpolation { Linear, Step, CubicSpline };
@@ -371,6 +386,7 @@ struct Scene {
     std::vector<std::string> variants;
     int variant = -1;
     std::vector<Skin> skins;
+    std::vector<LodGroup> lodGroups;
     GeometryCompression compression;
     // Used when the scene has no light of its own (a glTF without KHR_lights_punctual).
     DirectionalLight sun;
@@ -395,9 +411,11 @@ struct Scene {
     // World-space bounds of every drawn vertex (with the current world matrices), instances
     // and deformation included.
     Bounds bounds() const;
-    // Triangles drawn per frame: every instance counts.
+    // Triangles drawn per frame: every instance counts; each object at its finest level of
+    // detail (the count render.lod=off draws).
     std::size_t triangleCount() const;
-    // Nodes with EXT_mesh_gpu_instancing, and their instances together.
+    // Nodes with EXT_mesh_gpu_instancing, and their instances together (finest levels of detail
+    // only: a coarser level's instances are the same objects).
     std::size_t instancedNodeCount() const;
     std::size_t instanceCount() const;
     // Longest animation, 0 when the scene has none.

@@ -51,8 +51,9 @@ ShadowMaps::ShadowMaps() : mDepth(gl::Program::graphics("forward.vert", "shadow_
     mFramebuffer = gl::FramebufferHandle(fb);
 }
 
-void ShadowMaps::prepare(ShadowLayout layout) {
+void ShadowMaps::prepare(ShadowLayout layout, const LodSelection* lod) {
     mLayout = std::move(layout);
+    mLod = lod;
     if (mLayout.layers == 0) {
         mCascades.reset();
         mCascadeLayers = 0;
@@ -97,6 +98,7 @@ void ShadowMaps::prepare(ShadowLayout layout) {
 
 void ShadowMaps::release() {
     mLayout = ShadowLayout();
+    mLod = nullptr;
     mCascades.reset();
     mAtlas.reset();
     mRecords.reset();
@@ -169,7 +171,7 @@ void ShadowMaps::drawViews(const Scene& scene, GpuScene& gpu, const std::vector<
         const Frustum frustum(views[v].viewProj);
         for (std::size_t i = 0; i < draws.size(); ++i) {
             if (draws[i].firstInstance >= 0) {
-                ranges[v][i] = mVisible.add(scene, gpu, draws[i], &frustum);
+                ranges[v][i] = mVisible.add(scene, gpu, draws[i], &frustum, mLod);
             }
         }
     }
@@ -196,6 +198,9 @@ void ShadowMaps::drawViews(const Scene& scene, GpuScene& gpu, const std::vector<
             const InstanceRange& r = ranges[v][i];
             if (d.firstInstance >= 0 && r.count() == 0) {
                 continue; // none of its instances reach this view
+            }
+            if (mLod && d.firstInstance < 0 && !mLod->drawn(scene, d.node)) {
+                continue; // another level of its object is drawn
             }
             const GpuPrimitive& prim = gpu.primitives()[std::size_t(d.primitive)];
             const Material& m =

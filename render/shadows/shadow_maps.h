@@ -22,8 +22,9 @@ public:
     // Throws GlError when the device has fewer texture units than the forward pass needs.
     ShadowMaps();
     // Takes this frame's layout: (re)allocates the textures it needs, frees those it does not,
-    // uploads the records.
-    void prepare(ShadowLayout layout);
+    // uploads the records. With `lod` (kept until the next prepare), the depth passes draw the
+    // levels of detail it chose for the camera, so each shadow is its object's.
+    void prepare(ShadowLayout layout, const LodSelection* lod = nullptr);
     // The depth passes, as "shadow-cascades" and "shadow-spots" (their textures live outside
     // the graph, so the passes are outputs).
     void addPasses(FrameGraph& graph, const Scene& scene, GpuScene& gpu, float depthBias,
@@ -49,6 +50,7 @@ private:
     mutable VisibleInstances mVisible;
     mutable gl::Buffer mInstanceStream;
     ShadowLayout mLayout;
+    const LodSelection* mLod = nullptr;
     gl::TextureHandle mCascades;
     int mCascadeSize = 0;
     int mCascadeLayers = 0;

@@ -38,19 +38,37 @@ TEST(StreetScene, ASmallStreetOpensAsGeneratedAndRendersWithItsMarkers) {
     EXPECT_NE(info.out.find("light culling: yes, clustered"), std::string::npos) << info.out;
     EXPECT_NE(info.out.find("yes ssr-trace"), std::string::npos) << info.out;
     EXPECT_NE(info.out.find("0 drive"), std::string::npos) << info.out;
-    // The generator's triangle count is the one cliphud draws.
+    // Cars and buildings have two coarser levels each (MSFT_lod): 7 instanced objects and the 6
+    // tracked cars, with the generator's thresholds.
+    EXPECT_NE(info.out.find("levels of detail: 13 objects, 39 levels (MSFT_lod); chosen each "
+                            "frame from screen coverage"),
+              std::string::npos)
+        << info.out;
+    EXPECT_NE(info.out.find("traffic red      0: mesh 10 down to 0.003, 1: mesh 14 down to "
+                            "0.0004, 2: mesh 18"),
+              std::string::npos)
+        << info.out;
+    // The generator's triangle count is the finest levels', the one cliphud counts.
     const std::size_t at = made.out.find(" lamps, ");
     const std::string triangles = made.out.substr(at + 8, made.out.find(' ', at + 8) - at - 8);
-    EXPECT_NE(info.out.find("(23 primitives, " + triangles + " triangles drawn)"),
+    EXPECT_NE(info.out.find("(55 primitives, " + triangles + " triangles drawn)"),
               std::string::npos)
         << info.out;
 
     const CommandResult r = runCliphud("render " + file +
                                            " --path scene --frames 2 --size "
                                            "160x90 --out " +
-                                           dir + "/frames --markers " + dir + "/markers.jsonl",
+                                           dir + "/frames --markers " + dir +
+                                           "/markers.jsonl --stats " + dir + "/stats.json",
                                        kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
+    // The far cars and buildings are drawn coarser: fewer triangles than the finest levels.
+    std::ifstream statsFile(dir + "/stats.json");
+    const nlohmann::json stats = nlohmann::json::parse(statsFile);
+    const nlohmann::json& first = stats["frames"][0];
+    EXPECT_GT(first["levelsOfDetail"]["objects"], 40) << first.dump();
+    EXPECT_GT(first["levelsOfDetail"]["coarser"], 10) << first.dump();
+    EXPECT_LT(first["draws"]["triangles"].get<long>(), std::stol(triangles)) << first.dump();
     std::ifstream markers(dir + "/markers.jsonl");
     std::string line;
     ASSERT_TRUE(std::getline(markers, line));

@@ -69,6 +69,20 @@ def gltf_seeds():
     index_accessor = zeros['meshes'][0]['primitives'][0]['indices']
     del zeros['accessors'][index_accessor]['bufferView']
     write('gltf', 'indices_without_view.gltf', json.dumps(zeros))
+    # MSFT_lod: the quad with two coarser levels outside the scene (the second under the first's
+    # parent), then a level nested in a level and a level that is its own object.
+    lod = copy.deepcopy(quad)
+    lod['nodes'] = [{'children': [1]},
+                    {'mesh': 0, 'extensions': {'MSFT_lod': {'ids': [2, 3]}},
+                     'extras': {'MSFT_screencoverage': [0.5, 0.1, 0.01]}},
+                    {'mesh': 0, 'scale': [0.5, 0.5, 0.5]},
+                    {'mesh': 0, 'children': [4]}, {'mesh': 0}]
+    lod['scenes'] = [{'nodes': [0]}]
+    lod['extensionsUsed'] = lod.get('extensionsUsed', []) + ['MSFT_lod']
+    write('gltf', 'lod_levels.gltf', json.dumps(lod))
+    lod['nodes'][3]['extensions'] = {'MSFT_lod': {'ids': [1, 4]}}
+    lod['nodes'][1]['extensions']['MSFT_lod']['ids'] = [3, 1]
+    write('gltf', 'lod_nested.gltf', json.dumps(lod))
     write('gltf', 'empty_object.gltf', '{}')
     write('gltf', 'not_json.gltf', '{"asset": {"version": "2.0"}, "nodes": [')
 

@@ -29,6 +29,7 @@ add_executable(test_render
     ssr_environment_test.cpp
     ssr_colour_test.cpp
     instancing_test.cpp
+    lod_test.cpp
     light_list_test.cpp
     triangle_bvh_test.cpp
     light_culling_test.cpp
