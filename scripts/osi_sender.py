@@ -83,8 +83,10 @@ def frame(classes, t, message):
     walker.id.value = 9
     walker.type = MovingObject.TYPE_PEDESTRIAN
     walk_y = -6.0 + 1.2 * (t % 10.0)
+    # Kept 35 m ahead of the host, so its velocity carries the host's 20 m/s too: a receiver
+    # that interpolates with velocities follows the positions only if the two agree.
     set_base(walker.base, (ego_x + 35.0, walk_y, 0.9), (0.4, 0.6, 1.8), math.pi / 2,
-             (0.0, 1.2, 0.0))
+             (20.0, 1.2, 0.0))
     pole = gt.stationary_object.add()
     pole.id.value = 40
     pole.classification.type = StationaryObject.Classification.TYPE_POLE
