@@ -446,8 +446,7 @@ CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& v
     for (std::size_t i = 0; i < draws.size(); ++i) {
         const GpuDraw& d = draws[i];
         if (lod && d.firstInstance < 0 && !lod->drawn(scene, d.node)) {
-            ++result.culled; // another level of its object is drawn
-            continue;
+            continue; // another level of its object is drawn: not culled, not drawn
         }
         // An instanced draw is kept while any of its instances may be seen (each instance is
         // tested then); a deformed one while its moved mesh may be.

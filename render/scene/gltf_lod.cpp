@@ -1,5 +1,7 @@
 #include "render/scene/gltf_lod.h"
 
+#include <glm/glm.hpp>
+
 #include <cmath>
 
 namespace cliphud::gltf {
@@ -64,22 +66,32 @@ LodLinks readLodLinks(ImportContext& ctx, const tinygltf::Model& model, const ti
 }
 
 void finishLodGroups(ImportContext& ctx, Scene& scene) {
+    auto mirrors = [](const glm::mat4& m) { return glm::determinant(glm::mat3(m)) < 0.0f; };
     for (LodGroup& group : scene.lodGroups) {
         Node& finest = scene.nodes[std::size_t(group.levels[0])];
         bool ok = true;
         for (std::size_t k = 1; k < group.levels.size(); ++k) {
             Node& level = scene.nodes[std::size_t(group.levels[k])];
             if (level.instances.empty() && level.mesh >= 0) {
+                // The copies count against the file's decode budget like the finest's own.
+                ctx.reserveDecoded(finest.instances.size() * sizeof(glm::mat4),
+                                   "node '" + level.name + "' " + kExtension + " instances");
                 level.instances = finest.instances;
             } else if (level.instances.size() != finest.instances.size()) {
                 ok = false;
+            } else {
+                // Instances are matched by their place in GpuScene's order (upright first, then
+                // mirrored): the same place must be the same object in every level.
+                for (std::size_t i = 0; ok && i < level.instances.size(); ++i) {
+                    ok = mirrors(level.instances[i]) == mirrors(finest.instances[i]);
+                }
             }
         }
         if (!ok) {
             ctx.warnOnce("lod-instances",
                          "node '" + finest.name + "' has " + kExtension +
-                             " levels with other EXT_mesh_gpu_instancing counts than its own; "
-                             "it is drawn at its finest level");
+                             " levels with other EXT_mesh_gpu_instancing counts (or mirrorings) "
+                             "than its own; it is drawn at its finest level");
             group.levels.resize(1); // the coarser levels' nodes are then never chosen
             group.coverage.clear();
         }

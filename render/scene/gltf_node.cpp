@@ -169,6 +169,13 @@ std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, i
         }
         node.skin = src.skin;
         readNodeExtras(ctx, src.extras_json_string, std::size_t(gi), node);
+        if (at.lodLevel > 0) {
+            // A coarser level stands in for the finest level's geometry only: the object's
+            // lights, cameras and tracking are the finest level's, or they would double.
+            node.light = -1;
+            node.camera = -1;
+            node.track.reset();
+        }
 
         int self = int(scene.nodes.size());
         nodeMap[std::size_t(gi)] = self;
@@ -184,15 +191,31 @@ std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, i
         }
         LodLinks lod = readLodLinks(ctx, model, src, where);
         if (!lod.ids.empty()) {
+            // Every node of the coarser levels, their children too, must be outside the scene,
+            // outside other objects' levels, and in one level once; else the finest alone.
             bool usable = at.lodGroup < 0;
             std::string problem = "lies inside another object's level of detail";
+            std::vector<int> members;
+            std::vector<char> seen(model.nodes.size(), 0);
             for (std::size_t k = 0; usable && k < lod.ids.size(); ++k) {
-                const std::size_t id = std::size_t(lod.ids[k]);
-                usable = !inTree[id] && !claimed[id] && lod.ids[k] != gi;
-                problem = "has a level that is also part of the scene or of another object";
-                for (std::size_t j = 0; usable && j < k; ++j) {
-                    usable = lod.ids[j] != lod.ids[k];
-                    problem = "names one level twice";
+                for (std::vector<int> open{lod.ids[k]}; usable && !open.empty();) {
+                    const int n = open.back();
+                    open.pop_back();
+                    if (n < 0 || std::size_t(n) >= model.nodes.size()) {
+                        continue; // a missing child: the import of that level says so
+                    }
+                    if (inTree[std::size_t(n)] || claimed[std::size_t(n)]) {
+                        usable = false;
+                        problem = "has a level that is also part of the scene or of another object";
+                    } else if (seen[std::size_t(n)]) {
+                        usable = false;
+                        problem = "reaches one node twice through its levels";
+                    } else {
+                        seen[std::size_t(n)] = 1;
+                        members.push_back(n);
+                        const std::vector<int>& children = model.nodes[std::size_t(n)].children;
+                        open.insert(open.end(), children.begin(), children.end());
+                    }
                 }
             }
             if (!usable) {
@@ -207,9 +230,11 @@ std::vector<int> importNodes(ImportContext& ctx, const tinygltf::Model& model, i
                 scene.lodGroups.push_back(std::move(g));
                 node.lodGroup = group;
                 node.lodLevel = 0;
+                for (int n : members) {
+                    claimed[std::size_t(n)] = 1;
+                }
                 // Coarser levels stand where this node stands: under its parent.
                 for (std::size_t k = lod.ids.size(); k-- > 0;) {
-                    claimed[std::size_t(lod.ids[k])] = 1;
                     stack.push_back({lod.ids[k], at.parent, group, int(k + 1)});
                 }
             }

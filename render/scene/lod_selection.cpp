@@ -88,7 +88,7 @@ void LodSelection::choose(const Scene& scene, const GpuScene& gpu, const glm::ma
         if (first < 0 || local.empty) {
             continue;
         }
-        std::vector<signed char>& levels = mInstanceLevel[g];
+        std::vector<int>& levels = mInstanceLevel[g];
         levels.resize(root.instances.size(), 0);
         const std::vector<GpuInstance>& all = gpu.instanceData();
         for (std::size_t i = 0; i < levels.size(); ++i) {
@@ -97,7 +97,7 @@ void LodSelection::choose(const Scene& scene, const GpuScene& gpu, const glm::ma
             const float stretch =
                 std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])),
                           glm::length(glm::vec3(m[2]))});
-            levels[i] = static_cast<signed char>(pick(group, centre, local.radius() * stretch));
+            levels[i] = pick(group, centre, local.radius() * stretch);
         }
         if (!levels.empty()) {
             mLevel[g] = levels[0];
@@ -118,7 +118,7 @@ bool LodSelection::instanceDrawn(const Scene& scene, int node, int index) const 
     if (n.lodGroup < 0 || std::size_t(n.lodGroup) >= mLevel.size()) {
         return true;
     }
-    const std::vector<signed char>& levels = mInstanceLevel[std::size_t(n.lodGroup)];
+    const std::vector<int>& levels = mInstanceLevel[std::size_t(n.lodGroup)];
     if (index < 0 || std::size_t(index) >= levels.size()) {
         return mLevel[std::size_t(n.lodGroup)] == n.lodLevel;
     }

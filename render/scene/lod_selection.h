@@ -49,7 +49,7 @@ public:
 private:
     std::vector<int> mLevel; // per group, for its non-instanced draws
     // Per group, per instance of its finest level (empty for a group without instances).
-    std::vector<std::vector<signed char>> mInstanceLevel;
+    std::vector<std::vector<int>> mInstanceLevel;
     LodCounts mCounts;
 };
 

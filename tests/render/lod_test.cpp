@@ -152,7 +152,19 @@ TEST(LodImport, MalformedUsesFallBackToTheFinestLevelWithAWarning) {
         GltfBuilder b;
         json doc = carDoc(b);
         doc["nodes"][1]["extensions"]["MSFT_lod"]["ids"] = {2, 2};
-        expectFallback(doc, "names one level twice");
+        expectFallback(doc, "reaches one node twice through its levels");
+    }
+    {
+        GltfBuilder b;
+        json doc = carDoc(b);
+        doc["nodes"][2]["children"] = {3}; // level 2 is also below level 1
+        expectFallback(doc, "reaches one node twice through its levels");
+    }
+    {
+        GltfBuilder b;
+        json doc = carDoc(b);
+        doc["nodes"][3]["children"] = {0}; // below level 2 hangs the scene's own root
+        expectFallback(doc, "also part of the scene");
     }
     {
         GltfBuilder b;
@@ -187,6 +199,36 @@ TEST(LodImport, ALevelInsideAnotherObjectsLevelIsNotAnObjectOfItsOwn) {
         << log.warnings[0];
     ASSERT_EQ(s.lodGroups.size(), 1u);
     EXPECT_EQ(s.lodGroups[0].levels.size(), 2u);
+}
+
+TEST(LodImport, ACoarserLevelsLightsCamerasAndTracksAreTheFinestLevels) {
+    LogCapture log;
+    GltfBuilder b;
+    json doc = carDoc(b);
+    doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 5}}};
+    doc["extensionsUsed"].push_back("KHR_lights_punctual");
+    doc["nodes"][2]["extensions"]["KHR_lights_punctual"] = {{"light", 0}};
+    doc["nodes"][2]["extras"] = {{"cliphud", {{"track", {{"label", "Car"}}}}}};
+    const Scene s = importGltf(sourceOf(doc));
+    const Node& lod1 = s.nodes[std::size_t(nodeNamed(s, "car lod1"))];
+    EXPECT_EQ(lod1.light, -1);
+    EXPECT_FALSE(lod1.track);
+    ASSERT_EQ(s.lights.size(), 1u);
+    EXPECT_EQ(s.lights[0].node, -1); // placed by no node that is drawn as itself
+}
+
+TEST(LodImport, LevelsWhoseInstancesMirrorElsewhereFallBack) {
+    GltfBuilder b;
+    json doc = carDoc(b);
+    const int upright = b.addFloats({1, 1, 1, 1, 1, 1}, "VEC3");
+    const int mirrored = b.addFloats({1, 1, 1, -1, 1, 1}, "VEC3");
+    doc = b.gltf();
+    doc["nodes"][1]["extensions"]["EXT_mesh_gpu_instancing"] = {
+        {"attributes", {{"SCALE", upright}}}};
+    doc["nodes"][2]["extensions"]["EXT_mesh_gpu_instancing"] = {
+        {"attributes", {{"SCALE", mirrored}}}};
+    doc["extensionsUsed"] = {"MSFT_lod", "EXT_mesh_gpu_instancing"};
+    expectFallback(doc, "(or mirrorings)");
 }
 
 TEST(LodImport, LevelsWithOtherInstanceCountsFallBack) {
