@@ -187,31 +187,27 @@ MeshDesc building(const std::string& name, float w, float h, float d, int facade
         };
         const glm::vec3 n = alongZ ? glm::vec3(outward, 0, 0) : glm::vec3(0, 0, outward);
         const bool ccw = (outward > 0) != alongZ;
+        // One pane of glass from u0 to u1 along the wall, y0 to y1 up it, facing out.
+        auto pane = [&](float u0, float u1, float y0, float y1) {
+            if (ccw) {
+                glass.quad(at(u0, y0, 0.02f), at(u1, y0, 0.02f), at(u1, y1, 0.02f),
+                           at(u0, y1, 0.02f), n);
+            } else {
+                glass.quad(at(u1, y0, 0.02f), at(u0, y0, 0.02f), at(u0, y1, 0.02f),
+                           at(u1, y1, 0.02f), n);
+            }
+        };
         for (int f = 0; f < floors; ++f) {
+            const float y0 = float(f) * 3.2f + 0.9f, y1 = y0 + 1.6f;
             if (detail >= 2) {
-                const float u0 = -along * 0.5f + 0.2f * along / float(count);
-                const float u1 = along * 0.5f - 0.2f * along / float(count);
-                const float y0 = float(f) * 3.2f + 0.9f, y1 = y0 + 1.6f;
-                if (ccw) {
-                    glass.quad(at(u0, y0, 0.02f), at(u1, y0, 0.02f), at(u1, y1, 0.02f),
-                               at(u0, y1, 0.02f), n);
-                } else {
-                    glass.quad(at(u1, y0, 0.02f), at(u0, y0, 0.02f), at(u0, y1, 0.02f),
-                               at(u1, y1, 0.02f), n);
-                }
+                pane(-along * 0.5f + 0.2f * along / float(count),
+                     along * 0.5f - 0.2f * along / float(count), y0, y1);
                 continue;
             }
             for (int i = 0; i < count; ++i) {
                 const float u0 = -along * 0.5f + (float(i) + 0.2f) * along / float(count);
                 const float u1 = -along * 0.5f + (float(i) + 0.8f) * along / float(count);
-                const float y0 = float(f) * 3.2f + 0.9f, y1 = y0 + 1.6f;
-                if (ccw) {
-                    glass.quad(at(u0, y0, 0.02f), at(u1, y0, 0.02f), at(u1, y1, 0.02f),
-                               at(u0, y1, 0.02f), n);
-                } else {
-                    glass.quad(at(u1, y0, 0.02f), at(u0, y0, 0.02f), at(u0, y1, 0.02f),
-                               at(u1, y1, 0.02f), n);
-                }
+                pane(u0, u1, y0, y1);
                 if (detail == 0) {
                     const glm::vec3 a = at(u0 - 0.1f, y0 - 0.12f, 0.0f);
                     const glm::vec3 b = at(u1 + 0.1f, y0, 0.15f);

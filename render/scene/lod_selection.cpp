@@ -65,6 +65,13 @@ void LodSelection::choose(const Scene& scene, const GpuScene& gpu, const glm::ma
         mCounts.hidden += level < 0 ? 1 : 0;
         return level;
     };
+    // Where each node's instances start in GpuScene's order, from one walk over the draws.
+    std::vector<int> firstInstance(scene.nodes.size(), -1);
+    for (const GpuDraw& d : gpu.draws()) {
+        if (d.firstInstance >= 0) {
+            firstInstance[std::size_t(d.node)] = d.firstInstance;
+        }
+    }
     for (std::size_t g = 0; g < groups; ++g) {
         const LodGroup& group = scene.lodGroups[g];
         const Node& root = scene.nodes[std::size_t(group.levels[0])];
@@ -78,13 +85,7 @@ void LodSelection::choose(const Scene& scene, const GpuScene& gpu, const glm::ma
         for (const Primitive& p : scene.meshes[std::size_t(root.mesh)].primitives) {
             local.add(p.bounds);
         }
-        int first = -1;
-        for (const GpuDraw& d : gpu.draws()) {
-            if (d.node == group.levels[0] && d.firstInstance >= 0) {
-                first = d.firstInstance;
-                break;
-            }
-        }
+        const int first = firstInstance[std::size_t(group.levels[0])];
         if (first < 0 || local.empty) {
             continue;
         }
