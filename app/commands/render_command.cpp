@@ -55,7 +55,7 @@ int runRender(const std::vector<std::string>& args) {
         "Without SCENE, renders the built-in road scene from its default camera.\n"
         "With --path, the camera follows a camera path (its events change settings on the\n"
         "way) on a fixed time step of 1/fps; --frames defaults to the whole path.",
-        withEnvironmentOption(withSceneChoiceOptions(
+        withTrackingOptions(withEnvironmentOption(withSceneChoiceOptions(
             {{"out", "DIR",
               "folder for the PNG files (created if missing); without it, with --stats or "
               "--markers, "
@@ -77,17 +77,8 @@ int runRender(const std::vector<std::string>& args) {
              {"fps", "N", "scene clock steps per second between frames (default 30)"},
              {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
              {"stats", "FILE.json", "write per-frame passes, times and target memory"},
-             {"tracks", "FILE.json",
-              "tracked objects to add to the scene's (README: Tracked objects)"},
-             {"feed", "SOURCE",
-              "tracked-object updates: stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
-              "file:PATH (JSON lines or .osi trace, replayed) or ws://HOST:PORT[/TOPIC] "
-              "(Foxglove)"},
-             {"record-feed", "FILE",
-              "write every feed message with its arrival time (JSON "
-              "lines that --feed file:FILE replays)"},
              {"markers", "FILE.jsonl",
-              "write every tracked object's HUD state per frame (README: HUD overlay)"}})),
+              "write every tracked object's HUD state per frame (README: HUD overlay)"}}))),
         1);
     cl.parse(args);
     if (cl.helpRequested()) {

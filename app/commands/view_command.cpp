@@ -100,27 +100,18 @@ int runView(const std::vector<std::string>& args) {
         std::string("Opens the viewer window on SCENE (.gltf/.glb), or on the built-in "
                     "road scene.\n\nhotkeys:\n") +
             hotkeysHelpText(),
-        withEnvironmentOption(withSceneChoiceOptions(
+        withTrackingOptions(withEnvironmentOption(withSceneChoiceOptions(
             {{"size", "WxH", "initial window size (default 1280x720)"},
              {"frames", "N", "run N frames, then exit (for tests and screenshots)"},
              {"screenshot", "FILE", "with --frames: save the last frame as a PNG"},
              {"set", "KEY=VALUE", "change a setting (repeatable); see 'cliphud info --settings'"},
-             {"tracks", "FILE.json",
-              "tracked objects to add to the scene's (README: Tracked objects)"},
-             {"feed", "SOURCE",
-              "tracked-object updates: stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
-              "file:PATH (JSON lines or .osi trace, replayed) or ws://HOST:PORT[/TOPIC] "
-              "(Foxglove)"},
-             {"record-feed", "FILE",
-              "write every feed message with its arrival time (JSON "
-              "lines that --feed file:FILE replays)"},
              {"path", "PATH", "play a camera path: FILE.json, 'default', 'scene' or 'scene:N'"},
              {"camera", "ego",
               "ride the feed's host vehicle (an OSI feed's host_vehicle_id) at the driver's "
               "eye; the orbit until it appears"},
              {"step", "SECONDS",
               "advance the clocks by a fixed step per frame (tests, recordings)"},
-             {"shot", "N=FILE", "save frame N (1 = first) as a PNG (repeatable)"}})),
+             {"shot", "N=FILE", "save frame N (1 = first) as a PNG (repeatable)"}}))),
         1);
     cl.parse(args);
     if (cl.helpRequested()) {

@@ -14,6 +14,19 @@ std::optional<std::string> optionalValue(const CommandLine& cl, const std::strin
 
 } // namespace
 
+std::vector<OptionSpec> withTrackingOptions(std::vector<OptionSpec> options) {
+    options.push_back(
+        {"tracks", "FILE.json", "tracked objects to add to the scene's (README: Tracked objects)"});
+    options.push_back({"feed", "SOURCE",
+                       "tracked-object updates: stdin, udp:[ADDR:]PORT, osi+udp:[ADDR:]PORT, "
+                       "file:PATH (JSON lines or .osi trace, replayed) or ws://HOST:PORT[/TOPIC] "
+                       "(Foxglove)"});
+    options.push_back({"record-feed", "FILE",
+                       "write every feed message with its arrival time (JSON lines that --feed "
+                       "file:FILE replays)"});
+    return options;
+}
+
 TrackingSources::TrackingSources(const Scene& scene, const std::optional<std::string>& tracksPath,
                                  const std::optional<FeedSpec>& feed, FeedClock clock,
                                  const std::optional<std::string>& recordPath)

@@ -35,6 +35,10 @@ namespace cliphud {
 
 enum class FeedClock { Steady, Scene };
 
+// `options` with --tracks, --feed and --record-feed appended, for the option list of a command
+// that builds its TrackingSources from its command line.
+std::vector<OptionSpec> withTrackingOptions(std::vector<OptionSpec> options);
+
 class TrackingSources {
 public:
     // Throws BadInputError (the tracks file: bad field, unknown node; a feed file that cannot

@@ -6,6 +6,7 @@
 #include "app/hud/hud_draw.h"
 #include "app/hud/hud_settings.h"
 #include "render/settings.h"
+#include "tests/support/hud_camera.h"
 
 #include <gtest/gtest.h>
 
@@ -22,12 +23,7 @@ namespace {
 const glm::vec3 kEye(0.0f, 1.2f, 0.0f);
 
 HudCamera camera() {
-    HudCamera c;
-    c.viewProj = glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 1000.0f) *
-                 glm::lookAt(kEye, kEye + glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
-    c.eye = kEye;
-    c.viewport = {0, 0, 1280, 720};
-    return c;
+    return forwardCamera(kEye);
 }
 
 TrackedObject truck(glm::vec3 position, bool stale = false) {

@@ -1,33 +1,20 @@
 // Fuzz target: KHR_draco_mesh_compression streams through importGltf, in a
-// .glb whose JSON a small header of the input sets (compressed_input.h). Rejected inputs must
-// give one line of SceneError; anything else that escapes, a crash or a sanitizer report is a
-// bug, and so is an allocation the size budget should have stopped (libFuzzer's -rss_limit_mb
-// and -malloc_limit_mb catch those).
+// .glb whose JSON a small header of the input sets (compressed_input.h). Beyond fuzz_import.h's
+// contract, it is a bug to make an allocation the size budget should have stopped (libFuzzer's
+// -rss_limit_mb and -malloc_limit_mb catch those).
 
-#include "render/log.h"
-#include "render/scene/gltf_import.h"
 #include "tests/fuzz/compressed_input.h"
-#include "tests/fuzz/fuzz_check.h"
+#include "tests/fuzz/fuzz_import.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const bool quiet = [] {
-        cliphud::setLogSink([](cliphud::LogLevel, std::string_view) {});
-        return true;
-    }();
-    (void)quiet;
-    cliphud::GltfSource source;
-    source.displayName = "fuzz_draco.glb";
-    source.bytes = cliphud::fuzz::dracoGlb(data, size);
-    if (source.bytes.empty()) {
-        return 0;
-    }
-    try {
-        cliphud::importGltf(source);
-    } catch (const cliphud::SceneError& e) {
-        cliphud::fuzz::requireOneLine(e.what());
+    std::vector<std::uint8_t> bytes = cliphud::fuzz::dracoGlb(data, size);
+    if (!bytes.empty()) {
+        cliphud::fuzz::importRejectsInOneLine("fuzz_draco.glb", std::move(bytes));
     }
     return 0;
 }

@@ -5,6 +5,7 @@
 
 #include "overlay/box_bounds.h"
 #include "overlay/marker_layout.h"
+#include "tests/support/hud_camera.h"
 
 #include <gtest/gtest.h>
 
@@ -23,12 +24,7 @@ const glm::vec3 kEye(0.0f, 1.2f, 0.0f);
 const glm::vec3 kTruckHalf(0.95f, 0.8f, 2.25f); // 1.9 m wide, 1.6 m high, 4.5 m long (z)
 
 HudCamera camera() {
-    HudCamera c;
-    c.viewProj = glm::perspective(glm::radians(60.0f), 16.0f / 9.0f, 0.1f, 1000.0f) *
-                 glm::lookAt(kEye, kEye + glm::vec3(0, 0, -1), glm::vec3(0, 1, 0));
-    c.eye = kEye;
-    c.viewport = kView;
-    return c;
+    return forwardCamera(kEye, kView);
 }
 
 TrackedObject truck(const std::string& id, glm::vec3 position, float headingDegrees = 0.0f) {
