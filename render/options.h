@@ -163,7 +163,7 @@ struct ShadowOptions {
     int mapSize = 1024;        // texels per side of each cascade
     float distance = 80.0f;    // metres from the eye the sun's shadows reach
     float splitLambda = 0.75f; // 0: uniform splits, 1: logarithmic
-    int atlasSize = 2048;      // texels per side of the spot-light atlas
+    int atlasSize = 4096;      // texels per side the spot-light atlas may grow to
     int spotTileSize = 512;    // texels per side of one spot light's tile in the atlas
     float filter = 1.0f;       // PCF width in texels; 0 or 1: one hardware-filtered tap
     float depthBias = 1.5f;    // glPolygonOffset factor and units of the depth passes

@@ -271,7 +271,8 @@ std::vector<SettingSpec> makeTable() {
         row("shadows.splitLambda", &O::shadows, &H::splitLambda, 0.0, 1.0,
             "cascade split scheme: 0 uniform, 1 logarithmic (more resolution near the eye)"),
         row("shadows.atlasSize", &O::shadows, &H::atlasSize, 64, 8192,
-            "texels per side of the spot-light shadow atlas"),
+            "texels per side the spot-light shadow atlas may grow to (it holds only the tiles "
+            "in use; beyond its tiles the lights nearest the eye cast)"),
         row("shadows.spotTileSize", &O::shadows, &H::spotTileSize, 16, 8192,
             "texels per side of one spot light's shadow in the atlas (fewer fit when larger)"),
         row("shadows.filter", &O::shadows, &H::filter, 0.0, 32.0,

@@ -2,6 +2,7 @@
 
 #include "render/frustum.h"
 #include "render/settings.h"
+#include "render/shadows/shadow_layout.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -159,7 +160,6 @@ ShadowPassReason spotsReason(const ShadowSelection& s, const ShadowOptions& opti
     }
     const int rendering = s.spots();
     r.runs = rendering > 0;
-    const int tiles = std::max(1, options.atlasSize / std::max(1, options.spotTileSize));
     if (casting == 0) {
         r.why = options.lights == ShadowLights::None ? "shadows.lights=none"
                                                      : "no spot light casts shadows";
@@ -167,13 +167,13 @@ ShadowPassReason spotsReason(const ShadowSelection& s, const ShadowOptions& opti
         r.why = "no visible receiver in the cone of any of the " + std::to_string(casting) +
                 " casting spot light" + (casting > 1 ? "s" : "");
     } else {
-        const int drawn = std::min(rendering, tiles * tiles);
+        const SpotAtlas atlas = spotAtlas(options, rendering);
         r.why = std::to_string(rendering) + " of " + std::to_string(casting) +
                 " casting spot light" + (casting > 1 ? "s" : "") +
-                " light visible receivers: " + std::to_string(drawn) + " tile" +
-                (drawn > 1 ? "s" : "") + " of " + std::to_string(options.spotTileSize) +
-                "^2 in a " + std::to_string(options.atlasSize) + "^2 atlas" +
-                (drawn < rendering ? " (the rest do not fit)" : "");
+                " light visible receivers: " + std::to_string(atlas.placed) + " tile" +
+                (atlas.placed > 1 ? "s" : "") + " of " + std::to_string(atlas.tile) + "^2 in a " +
+                std::to_string(atlas.size.x) + "x" + std::to_string(atlas.size.y) + " atlas" +
+                (atlas.placed < rendering ? " (the nearest to the eye; the rest do not fit)" : "");
     }
     return r;
 }

@@ -6,8 +6,33 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace cliphud {
+namespace {
+
+int powerOfTwoAtLeast(int n) {
+    int p = 1;
+    while (p < n) {
+        p *= 2;
+    }
+    return p;
+}
+
+} // namespace
+
+SpotAtlas spotAtlas(const ShadowOptions& options, int lights) {
+    SpotAtlas a;
+    a.tile = std::max(1, std::min(options.spotTileSize, options.atlasSize));
+    a.perSide = std::max(1, options.atlasSize / a.tile);
+    a.placed = std::clamp(lights, 0, a.perSide * a.perSide);
+    if (a.placed > 0) {
+        const int columns = std::min(a.perSide, powerOfTwoAtLeast(a.placed));
+        a.size = glm::ivec2(columns, (a.placed + columns - 1) / columns) * a.tile;
+    }
+    return a;
+}
 
 ShadowLayout layoutShadows(const ShadowSelection& selection, std::vector<GpuLight>& lights,
                            const Camera& camera, float aspect, const ShadowOptions& options,
@@ -28,15 +53,15 @@ ShadowLayout layoutShadows(const ShadowSelection& selection, std::vector<GpuLigh
     out.header.forward = glm::vec4(-camera.backward(), options.normalOffset);
     out.mapSize = options.mapSize;
 
-    const int perSide = std::max(1, options.atlasSize / std::max(1, options.spotTileSize));
-    const int tile = std::min(options.spotTileSize, options.atlasSize);
-    const int tiles = perSide * perSide;
+    std::vector<std::pair<float, int>> spots; // distance from the eye, GPU light index
     for (const ShadowChoice& c : selection.lights) {
         if (!c.renders() || std::size_t(c.light) >= lights.size()) {
             continue;
         }
         GpuLight& g = lights[std::size_t(c.light)];
-        if (c.type == Light::Type::Directional) {
+        if (c.type == Light::Type::Spot) {
+            spots.emplace_back(glm::distance(glm::vec3(g.position), camera.eye), c.light);
+        } else if (c.type == Light::Type::Directional) {
             g.cone.z = float(out.records.size());
             for (int i = 0; i < cascades; ++i) {
                 const CascadeFit fit =
@@ -52,41 +77,52 @@ ShadowLayout layoutShadows(const ShadowSelection& selection, std::vector<GpuLigh
                                         glm::ivec4(0, 0, options.mapSize, options.mapSize)});
                 ++out.layers;
             }
-        } else if (c.type == Light::Type::Spot) {
-            const int index = int(out.spots.size());
-            if (index >= tiles) {
-                ++out.skippedSpots;
-                continue;
-            }
-            const glm::mat4 viewProj = spotShadowViewProj(g);
-            const int x = (index % perSide) * tile;
-            const int y = (index / perSide) * tile;
-            GpuShadowRecord r;
-            r.viewProj = viewProj;
-            const float s = float(options.atlasSize);
-            r.rect = glm::vec4(float(x) / s, float(y) / s, float(tile) / s, float(tile) / s);
-            // The frustum's width at one metre is 2 / proj[0][0]; over the tile's texels.
-            const float cosOuter = g.cone.x != 0.0f ? -g.cone.y / g.cone.x : 0.7071f;
-            const float halfAngle =
-                std::min(std::acos(std::clamp(cosOuter, 0.0f, 1.0f)) * 1.05f + 0.01f, 1.48f);
-            r.info = glm::vec4(-1.0f, 1.0f, 2.0f * std::tan(halfAngle) / float(tile), 0.0f);
-            g.cone.z = float(out.records.size());
-            out.records.push_back(r);
-            out.spots.push_back({viewProj, c.light, -1, glm::ivec4(x, y, tile, tile)});
         }
     }
-    if (!out.spots.empty()) {
-        out.atlasSize = options.atlasSize;
+    if (spots.empty()) {
+        return out;
+    }
+    // The nearest lights take the tiles: a far lamp's shadow covers fewer pixels than a near
+    // one's, so that is the loss a full atlas should take.
+    std::stable_sort(spots.begin(), spots.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    const SpotAtlas geometry = spotAtlas(options, int(spots.size()));
+    const int placed = geometry.placed;
+    const int tile = geometry.tile;
+    const int columns = geometry.columns();
+    out.skippedSpots = int(spots.size()) - placed;
+    out.atlasSize = geometry.size;
+    const glm::vec2 atlas(out.atlasSize);
+    for (int index = 0; index < placed; ++index) {
+        GpuLight& g = lights[std::size_t(spots[std::size_t(index)].second)];
+        const glm::mat4 viewProj = spotShadowViewProj(g);
+        const int x = (index % columns) * tile;
+        const int y = (index / columns) * tile;
+        GpuShadowRecord r;
+        r.viewProj = viewProj;
+        r.rect = glm::vec4(float(x) / atlas.x, float(y) / atlas.y, float(tile) / atlas.x,
+                           float(tile) / atlas.y);
+        // The frustum's width at one metre is 2 / proj[0][0]; over the tile's texels.
+        const float cosOuter = g.cone.x != 0.0f ? -g.cone.y / g.cone.x : 0.7071f;
+        const float halfAngle =
+            std::min(std::acos(std::clamp(cosOuter, 0.0f, 1.0f)) * 1.05f + 0.01f, 1.48f);
+        r.info = glm::vec4(-1.0f, 1.0f, 2.0f * std::tan(halfAngle) / float(tile), 0.0f);
+        g.cone.z = float(out.records.size());
+        out.records.push_back(r);
+        out.spots.push_back(
+            {viewProj, spots[std::size_t(index)].second, -1, glm::ivec4(x, y, tile, tile)});
     }
     if (out.skippedSpots > 0) {
-        static int warnedAt = -1;
-        if (warnedAt != out.skippedSpots) {
-            warnedAt = out.skippedSpots;
-            logWarning(std::to_string(out.skippedSpots) +
-                       " shadow-casting spot light(s) left without shadows: the " +
+        // Once a run: a drive past many lamps would otherwise repeat it as the count changes.
+        static bool warned = false;
+        if (!warned) {
+            warned = true;
+            logWarning(std::to_string(spots.size()) +
+                       " shadow-casting spot lights reach the view, but the " +
                        std::to_string(options.atlasSize) + "^2 shadow atlas holds " +
-                       std::to_string(tiles) + " tiles of " + std::to_string(tile) +
-                       "^2 (raise shadows.atlasSize or lower shadows.spotTileSize)");
+                       std::to_string(placed) + " tiles of " + std::to_string(tile) +
+                       "^2: the nearest " + std::to_string(placed) +
+                       " cast shadows (raise shadows.atlasSize or lower shadows.spotTileSize)");
         }
     }
     return out;

@@ -2,8 +2,9 @@
 // Where this frame's shadows go (no GL): one view per cascade of each casting directional light
 // (a layer each of the cascade array texture) and one per casting spot light (a tile each of the
 // atlas), and the records the forward shader reads (shaders/shadows.glsl): GPU light i's
-// cone.z becomes the index of its first record. A spot light that finds no free tile casts
-// none this frame, with a warning once.
+// cone.z becomes the index of its first record. When more casting spot lights reach the view
+// than the atlas has tiles, the nearest to the eye get them and the rest cast none this frame,
+// with a warning once a run.
 
 #include "render/camera.h"
 #include "render/lighting/light_list.h"
@@ -48,9 +49,21 @@ struct ShadowLayout {
     std::vector<ShadowView> spots;    // tile order
     int layers = 0;                   // cascade array layers (0: no cascade texture)
     int mapSize = 0;
-    int atlasSize = 0; // 0: no atlas
-    int skippedSpots = 0;
+    glm::ivec2 atlasSize{0}; // the atlas's texels, as many tiles as are placed (0: no atlas)
+    int skippedSpots = 0;    // casting spot lights in view left without a tile
 };
+
+// The spot-light atlas for `lights` casting spot lights in view: tiles of `tile` texels, at
+// most `perSide` a side (shadows.atlasSize / shadows.spotTileSize), `placed` of the lights
+// given one, in an atlas of `size` texels: a power of two of columns, then the rows they fill.
+struct SpotAtlas {
+    int tile = 0;
+    int perSide = 0;
+    int placed = 0;
+    glm::ivec2 size{0}; // 0: no atlas
+    int columns() const { return size.x / tile; }
+};
+SpotAtlas spotAtlas(const ShadowOptions& options, int lights);
 
 // Lays out the selection's rendering lights and writes their record indices into `lights`.
 ShadowLayout layoutShadows(const ShadowSelection& selection, std::vector<GpuLight>& lights,

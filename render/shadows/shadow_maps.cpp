@@ -67,13 +67,13 @@ void ShadowMaps::prepare(ShadowLayout layout, const LodSelection* lod) {
         mCascadeSize = mLayout.mapSize;
         mCascadeLayers = mLayout.layers;
     }
-    if (mLayout.atlasSize == 0) {
+    if (mLayout.atlasSize.x == 0) {
         mAtlas.reset();
-        mAtlasSize = 0;
+        mAtlasSize = glm::ivec2(0);
     } else if (!mAtlas || mAtlasSize != mLayout.atlasSize) {
         GLuint t = 0;
         glCreateTextures(GL_TEXTURE_2D, 1, &t);
-        glTextureStorage2D(t, 1, GL_DEPTH_COMPONENT32F, mLayout.atlasSize, mLayout.atlasSize);
+        glTextureStorage2D(t, 1, GL_DEPTH_COMPONENT32F, mLayout.atlasSize.x, mLayout.atlasSize.y);
         setComparison(t);
         mAtlas = gl::TextureHandle(t);
         mAtlasSize = mLayout.atlasSize;
@@ -102,13 +102,14 @@ void ShadowMaps::release() {
     mCascades.reset();
     mAtlas.reset();
     mRecords.reset();
-    mCascadeLayers = mCascadeSize = mAtlasSize = 0;
+    mCascadeLayers = mCascadeSize = 0;
+    mAtlasSize = glm::ivec2(0);
     mRecordCapacity = 0;
 }
 
 std::size_t ShadowMaps::byteSize() const {
     const std::size_t cascade = std::size_t(mCascadeSize) * std::size_t(mCascadeSize) * 4u;
-    const std::size_t atlas = std::size_t(mAtlasSize) * std::size_t(mAtlasSize) * 4u;
+    const std::size_t atlas = std::size_t(mAtlasSize.x) * std::size_t(mAtlasSize.y) * 4u;
     return cascade * std::size_t(mCascadeLayers) + atlas + mRecordCapacity;
 }
 

@@ -55,7 +55,7 @@ private:
     int mCascadeSize = 0;
     int mCascadeLayers = 0;
     gl::TextureHandle mAtlas;
-    int mAtlasSize = 0;
+    glm::ivec2 mAtlasSize{0};
     gl::BufferHandle mRecords;
     std::size_t mRecordCapacity = 0;
     gl::FramebufferHandle mFramebuffer;

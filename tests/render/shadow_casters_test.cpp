@@ -153,8 +153,9 @@ TEST(ShadowCasters, ThePlanHasNoShadowPassWithoutACastingLight) {
     EXPECT_EQ(plan.reason("shadow-spots"), "shadows.lights=none");
 }
 
-// Four 512^2 tiles fit a 1024^2 atlas: the fifth casting spot light gets no record (and the
-// log a warning); the sun's cascades take the first records, one per cascade.
+// Four 512^2 tiles fit a 1024^2 atlas: the fifth casting spot light (all are as far from the
+// eye: the first four in file order win) gets no record (and the log a warning); the sun's
+// cascades take the first records, one per cascade.
 TEST(ShadowLayout, SpotsBeyondTheAtlasCastNone) {
     std::vector<Light> lights{light(Light::Type::Directional)};
     for (int i = 0; i < 5; ++i) {
@@ -172,7 +173,7 @@ TEST(ShadowLayout, SpotsBeyondTheAtlasCastNone) {
     EXPECT_EQ(layout.layers, 2);
     EXPECT_EQ(layout.spots.size(), 4u);
     EXPECT_EQ(layout.skippedSpots, 1);
-    EXPECT_EQ(layout.atlasSize, 1024);
+    EXPECT_EQ(layout.atlasSize, glm::ivec2(1024, 1024));
     EXPECT_EQ(layout.records.size(), 6u);
     EXPECT_EQ(packed[0].cone.z, 0.0f); // the sun: records 0 and 1
     for (int i = 1; i <= 4; ++i) {
@@ -190,13 +191,66 @@ TEST(ShadowLayout, SpotsBeyondTheAtlasCastNone) {
     }
 }
 
+// More casting spot lights than tiles: the ones nearest the eye get them, whatever their order
+// in the file, so a drive along a lamp-lit road keeps the shadows it is passing.
+TEST(ShadowLayout, TheNearestSpotsTakeTheTiles) {
+    const std::vector<float> metres{40.0f, 5.0f, 30.0f, 10.0f, 20.0f, 50.0f};
+    Scene s = sceneWith(std::vector<Light>(metres.size(), light(Light::Type::Spot, true)));
+    for (std::size_t i = 0; i < metres.size(); ++i) {
+        s.nodes[i].translation = glm::vec3(0.0f, 5.0f, -metres[i]);
+    }
+    s.updateWorldTransforms();
+    std::vector<GpuLight> packed = packLights(s, LightingOptions());
+    ShadowOptions o;
+    o.atlasSize = 1024;
+    o.spotTileSize = 512;
+    Camera camera;
+    camera.eye = glm::vec3(0.0f, 5.0f, 0.0f);
+    const ShadowLayout layout =
+        layoutShadows(chooseShadowCasters(s, o), packed, camera, 1.0f, o, s.bounds());
+    ASSERT_EQ(layout.spots.size(), 4u);
+    EXPECT_EQ(layout.skippedSpots, 2);
+    // Tiles in order of distance: 5, 10, 20, 30 m (lights 1, 3, 4, 2); 40 and 50 m cast none.
+    const std::vector<int> nearestFirst{1, 3, 4, 2};
+    for (std::size_t t = 0; t < nearestFirst.size(); ++t) {
+        EXPECT_EQ(layout.spots[t].light, nearestFirst[t]);
+        EXPECT_EQ(packed[std::size_t(nearestFirst[t])].cone.z, float(t));
+    }
+    EXPECT_EQ(packed[0].cone.z, -1.0f);
+    EXPECT_EQ(packed[5].cone.z, -1.0f);
+}
+
+// The atlas holds the tiles in use, not all shadows.atlasSize allows: one spot light takes one
+// tile's texels, three a row of four (columns come in powers of two, then the rows they fill), and
+// its records' rects are fractions of that atlas.
+TEST(ShadowLayout, TheAtlasHoldsOnlyTheTilesInUse) {
+    ShadowOptions o;
+    o.atlasSize = 4096;
+    o.spotTileSize = 512;
+    for (const auto& [count, size] : std::vector<std::pair<int, glm::ivec2>>{
+             {1, {512, 512}}, {3, {2048, 512}}, {8, {4096, 512}}, {20, {4096, 1536}}}) {
+        Scene s = sceneWith(std::vector<Light>(std::size_t(count), light(Light::Type::Spot, true)));
+        std::vector<GpuLight> packed = packLights(s, LightingOptions());
+        const ShadowLayout layout =
+            layoutShadows(chooseShadowCasters(s, o), packed, Camera(), 1.0f, o, s.bounds());
+        EXPECT_EQ(layout.atlasSize, size) << count << " spot lights";
+        EXPECT_EQ(int(layout.spots.size()), count);
+        EXPECT_EQ(layout.skippedSpots, 0);
+        const GpuShadowRecord& last = layout.records.back();
+        EXPECT_FLOAT_EQ(last.rect.z, 512.0f / float(size.x));
+        EXPECT_FLOAT_EQ(last.rect.w, 512.0f / float(size.y));
+        EXPECT_LE(last.rect.x + last.rect.z, 1.0f);
+        EXPECT_LE(last.rect.y + last.rect.w, 1.0f);
+    }
+}
+
 TEST(ShadowLayout, NoCasterNoRecordsNoTextures) {
     Scene s = sceneWith({light(Light::Type::Point), light(Light::Type::Spot)});
     std::vector<GpuLight> packed = packLights(s, LightingOptions());
     const ShadowLayout layout = layoutShadows(chooseShadowCasters(s, ShadowOptions()), packed,
                                               Camera(), 1.0f, ShadowOptions(), s.bounds());
     EXPECT_EQ(layout.layers, 0);
-    EXPECT_EQ(layout.atlasSize, 0);
+    EXPECT_EQ(layout.atlasSize, glm::ivec2(0));
     EXPECT_TRUE(layout.records.empty());
     for (const GpuLight& g : packed) {
         EXPECT_EQ(g.cone.z, -1.0f);
