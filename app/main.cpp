@@ -22,7 +22,8 @@ commands:
   view [SCENE]     open the viewer window (the default when no command is given)
   render [SCENE]   render frames headless into PNG files (no display needed)
   info [SCENE]     print what a scene holds and the passes it calls for
-  bench [ssr|ibl|lights]  measure what accuracy costs in time (reflections, IBL, many lights)
+  bench [ssr|frame|ibl|lights|shadows|tracking]
+                   measure what accuracy and scale cost in time (cliphud bench --help)
 
 SCENE is a .gltf or .glb file; without one, the built-in road scene is used.
 Run 'cliphud COMMAND --help' for a command's options.

@@ -139,14 +139,16 @@ int runBench(const std::vector<std::string>& args) {
         return runBenchTracking(std::vector<std::string>(args.begin() + 1, args.end()));
     }
     CommandLine cl(
-        "cliphud bench", "[ssr|ibl|lights|shadows|tracking]",
+        "cliphud bench", "[ssr|frame|ibl|lights|shadows|tracking]",
         "Measures what accuracy costs in time, headless. 'ssr': every reflection method\n"
-        "and setting against the exact planar reference on the built-in road scene. 'ibl':\n"
-        "the environment prefilter's knobs against a Monte Carlo reference (bench ibl --help).\n"
-        "'lights': frame time against the number of lamps, clustered light culling against\n"
-        "the plain loop over every light (bench lights --help). 'shadows': the sun's shadow\n"
-        "maps against ray-cast shadows (bench shadows --help). 'tracking': a timed feed's\n"
-        "delay and extrapolation against analytic vehicle paths, CPU only (bench tracking --help).",
+        "and setting against the exact planar reference on the built-in road scene.\n"
+        "'frame': the whole frame, every pass, on the road scenes or a scene file (bench\n"
+        "frame --help). 'ibl': the environment prefilter's knobs against a Monte Carlo\n"
+        "reference (bench ibl --help). 'lights': frame time against the number of lamps,\n"
+        "clustered light culling against the plain loop over every light (bench lights\n"
+        "--help). 'shadows': the sun's shadow maps against ray-cast shadows (bench shadows\n"
+        "--help). 'tracking': a timed feed's delay and extrapolation against analytic\n"
+        "vehicle paths, CPU only (bench tracking --help).",
         {{"size", "WxH", "image size (default 1920x1080)"},
          {"frames", "N", "frames per configuration, 3 of them warm-up (default 20)"},
          {"only", "TEXT", "run only configurations whose name contains TEXT (repeatable: any)"},
