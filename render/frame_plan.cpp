@@ -344,15 +344,14 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
                                  ", intensity " + formatSettingNumber(double(bloom.intensity)) +
                                  ", " + std::to_string(bloom.mips) + " half-resolution mips";
     if (bloom.enabled == BloomMode::Off) {
-        plan.bloom = add.add("bloom", false, "bloom.enabled=off");
+        add.add("bloom", false, "bloom.enabled=off");
     } else if (bloom.enabled == BloomMode::On) {
-        plan.bloom = add.add("bloom", true, "bloom.enabled=on: " + bloomHow);
+        add.add("bloom", true, "bloom.enabled=on: " + bloomHow);
     } else if (scene.bloom) {
-        plan.bloom =
-            add.add("bloom", true, "the scene asks for it (extras cliphud.bloom): " + bloomHow);
+        add.add("bloom", true, "the scene asks for it (extras cliphud.bloom): " + bloomHow);
     } else {
-        plan.bloom = add.add("bloom", false,
-                             "bloom.enabled=auto and the scene does not ask for it in its extras");
+        add.add("bloom", false,
+                "bloom.enabled=auto and the scene does not ask for it in its extras");
     }
     add.add("tonemap", true, "HDR to display colours (ACES fit, sRGB)");
     add.add("present", true, "copies the frame into the output");
@@ -371,14 +370,13 @@ FramePlan planFrame(const Scene& scene, const Options& options, const PlanView& 
             add.add("overlay-occlusion", false, "no marker is on screen");
         } else {
             const bool hide = hud.occlusion == OcclusionMode::Hide;
-            plan.overlayOcclusion = add.add(
-                "overlay-occlusion", true,
-                std::string("overlay.occlusion=") + (hide ? "hide" : "dim") +
-                    ": markers hidden by scene geometry are " + (hide ? "hidden" : "dimmed"));
+            add.add("overlay-occlusion", true,
+                    std::string("overlay.occlusion=") + (hide ? "hide" : "dim") +
+                        ": markers hidden by scene geometry are " + (hide ? "hidden" : "dimmed"));
         }
-        plan.overlay = add.add("overlay", true,
-                               std::to_string(view.trackedObjects) + " tracked object" +
-                                   (view.trackedObjects > 1 ? "s" : ""));
+        add.add("overlay", true,
+                std::to_string(view.trackedObjects) + " tracked object" +
+                    (view.trackedObjects > 1 ? "s" : ""));
     }
     return plan;
 }

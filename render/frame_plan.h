@@ -53,13 +53,10 @@ struct PassDecision {
 
 struct FramePlan {
     int samples = 1;
-    bool ssr = false;                // the SSR passes run (ssr-composite and what feeds it)
-    bool resolveInComposite = false; // ssr-composite resolves the half-resolution hits itself
-    bool transmission = false;       // transmission-copy and transmission run
-    bool deferredLighting = false;   // deferred-lighting runs
-    bool bloom = false;
-    bool overlay = false;
-    bool overlayOcclusion = false;
+    bool ssr = false;                    // the SSR passes run (ssr-composite and what feeds it)
+    bool resolveInComposite = false;     // ssr-composite resolves the half-resolution hits itself
+    bool transmission = false;           // transmission-copy and transmission run
+    bool deferredLighting = false;       // deferred-lighting runs
     bool lightCulling = false;           // light-cull runs
     EnvironmentRequest environment;      // what this frame lights with (no source: none)
     std::vector<PassDecision> decisions; // every pass the renderer knows, in order

@@ -40,14 +40,14 @@ struct FrameStats {
     long lodObjects = 0;
     long lodCoarser = 0;
     long lodHidden = 0;
-    // The deform pass's work (all zero when it did not run): draws and vertices it moved, and
-    // the vertex, joint, weight and delta buffers that skinning and morphing hold.
     // The punctual lights' buffer, and the light-cull pass's cluster grid and index list (0
     // when it did not run); light-cluster pairs the last frame's cull had no room for.
     int lightCount = 0;
     std::size_t lightBufferBytes = 0;
     std::size_t clusterBufferBytes = 0;
     std::size_t clusterIndicesDropped = 0;
+    // The deform pass's work (all zero when it did not run): draws and vertices it moved, and
+    // the vertex, joint, weight and delta buffers that skinning and morphing hold.
     int deformedDraws = 0;
     std::size_t deformedVertices = 0;
     std::size_t deformBufferBytes = 0;

@@ -1,9 +1,10 @@
 #version 450 core
 // MSAA resolve for the screen-space passes. Colour: the samples averaged with 1/(1+luma)
 // weights (Karis 2014), so a bright sample does not bleed a halo across an edge after tone
-// mapping. Depth: the closest sample, never an average (an average is a depth where no surface
-// is, which is what makes SSR halo along silhouettes). Normal and roughness: from that closest
-// sample, so they describe the same surface as the depth; so is the specular weight's chroma.
+// mapping. Depth: by default the closest sample (render.msaaDepth; an average is a depth where
+// no surface is, which is what makes SSR halo along silhouettes). Normal and roughness: from
+// the sample the depth came from, so they describe the same surface; so does the specular
+// weight's chroma.
 #include "screen_interface.h"
 layout(local_size_x = 8, local_size_y = 8) in;
 

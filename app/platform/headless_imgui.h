@@ -1,8 +1,8 @@
 #pragma once
 // Dear ImGui with its OpenGL3 backend inside whatever GL context is current and no platform
-// backend: how `cliphud render` draws the same HUD draw lists the viewer draws (TOOLCHAIN.md:
-// set io.DisplaySize and io.DeltaTime by hand). Owns its own ImGui context and restores the
-// previously current one after each frame, so it can live beside the viewer's.
+// backend: how `cliphud render` draws the same HUD draw lists the viewer draws (with no
+// platform backend, io.DisplaySize and io.DeltaTime are set by hand). Owns its own ImGui context
+// and restores the previously current one after each frame, so it can live beside the viewer's.
 //
 // Use: ImDrawList& list = imgui.begin(w, h); ...draw into list...; imgui.end(framebuffer, w, h);
 

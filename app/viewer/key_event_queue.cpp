@@ -8,10 +8,10 @@
 namespace cliphud {
 namespace {
 
-void onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int mods) {
+void onKey(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
     auto* queue = static_cast<KeyEventQueue*>(glfwGetWindowUserPointer(window));
     if (queue != nullptr) {
-        queue->push({key, action, mods});
+        queue->push({key, action});
     }
 }
 

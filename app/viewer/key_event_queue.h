@@ -18,7 +18,6 @@ namespace cliphud {
 struct KeyEvent {
     int key = 0;    // GLFW_KEY_*
     int action = 0; // GLFW_PRESS, GLFW_REPEAT or GLFW_RELEASE
-    int mods = 0;   // GLFW_MOD_* bits
 };
 
 class KeyEventQueue {

@@ -1,7 +1,7 @@
 #pragma once
 // Per-pass timing with the clock that means something on this driver: GL_TIME_ELAPSED timer
 // queries on real GPUs, glFinish + std::chrono::steady_clock on Mesa's software rasterisers,
-// whose timer queries return a fraction of the real time (see TOOLCHAIN.md).
+// whose timer queries return a fraction of the real time.
 
 #include <epoxy/gl.h>
 

@@ -21,7 +21,6 @@ const gl::Texture& TargetPool::acquire(const TextureDesc& desc) {
     e.inUse = true;
     e.usedThisFrame = true;
     mEntries.push_back(std::move(e));
-    ++mCreated;
     return *mEntries.back().texture;
 }
 

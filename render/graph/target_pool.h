@@ -26,9 +26,7 @@ public:
     // A framebuffer over these attachments (names of textures from this pool, or 0).
     GLuint framebuffer(const std::vector<const gl::Texture*>& colours, const gl::Texture* depth);
 
-    std::size_t textureCount() const { return mEntries.size(); }
     std::size_t byteSize() const;
-    std::size_t createdTotal() const { return mCreated; }
 
 private:
     struct Entry {
@@ -39,7 +37,6 @@ private:
     };
     std::vector<Entry> mEntries;
     std::map<std::vector<GLuint>, gl::Framebuffer> mFramebuffers;
-    std::size_t mCreated = 0;
 };
 
 } // namespace cliphud

@@ -458,7 +458,6 @@ CullResult cullDraws(const Scene& scene, const GpuScene& gpu, const glm::mat4& v
         if (d.firstInstance >= 0) {
             const InstanceRange r =
                 result.instances.add(scene, gpu, d, enabled ? &frustum : nullptr, lod);
-            result.instancesCulled += d.upright + d.mirrored - r.count();
             if (r.count() == 0) {
                 ++result.culled;
                 continue;

@@ -80,7 +80,6 @@ struct CullResult {
     // seen is culled), and per GpuScene draw where they are (first -1: not instanced).
     VisibleInstances instances;
     std::vector<InstanceRange> ranges;
-    long instancesCulled = 0;
 };
 
 // Frustum culling on the CPU, done before the graph is built so the plan can use what is seen;

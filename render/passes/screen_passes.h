@@ -1,7 +1,8 @@
 #pragma once
 // The screen-space passes after the forward pass, all compute shaders (on the H100 the same
-// screen loop ran 15-30x faster as compute than as a fragment shader, see TOOLCHAIN.md):
-//   MsaaResolvePass  multisampled colour/depth/normals -> single-sample (closest-depth rule)
+// screen loop ran 15-30x faster as compute than as a fragment shader):
+//   MsaaResolvePass  multisampled colour/depth/normals -> single-sample (the closest depth by
+//                    default, render.msaaDepth)
 //   TonemapPass      HDR -> display RGBA8 (exposure, ACES fit, sRGB)
 //   PresentPass      copies the display image into the output framebuffer
 

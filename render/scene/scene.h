@@ -60,7 +60,7 @@ struct JointInfluence {
     glm::vec4 weights{0.0f};
 };
 
-enum class PrimitiveMode { Triangles, TriangleStrip, TriangleFan, Points, Lines };
+enum class PrimitiveMode { Triangles, Points, Lines }; // strips and fans become Triangles
 
 // KHR_materials_variants: the material a primitive takes in one variant of the file.
 struct VariantMapping {

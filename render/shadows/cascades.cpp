@@ -33,7 +33,6 @@ CascadeFit fitCascade(const Camera& camera, float aspect, float zNear, float zFa
                       const glm::vec3& lightDirection, int mapSize, const Bounds& casters,
                       bool snap) {
     CascadeFit fit;
-    fit.splitFar = zFar;
     const glm::vec3 forward = -camera.backward();
     float centreDepth = 0.0f;
     if (camera.orthographic) {

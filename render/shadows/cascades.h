@@ -25,7 +25,6 @@ struct CascadeFit {
     glm::vec3 centre;   // the slice's bounding sphere, world space (before snapping)
     float radius = 0.0f;
     float texelWorld = 0.0f; // metres per shadow-map texel
-    float splitFar = 0.0f;   // view depth where this cascade ends
 };
 
 // The cascade round the view slice [zNear, zFar] of `camera` (aspect: the viewport's), for a

@@ -4,7 +4,7 @@
 // freed by release()), and the storage buffer of the records shaders/shadows.glsl reads. The
 // depth passes draw GpuScene's draws (instanced and deformed ones alike) with a depth-only
 // program, culled against each shadow view; blended and transmissive materials, points and
-// lines cast none. renderCascades / renderSpots can be called without a frame graph (a bench).
+// lines cast none.
 
 #include "render/gl/handle.h"
 #include "render/gl/program.h"

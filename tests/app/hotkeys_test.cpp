@@ -24,8 +24,8 @@ struct Viewer {
     KeyEventQueue queue;
 
     void tap(int key) {
-        queue.push({key, GLFW_PRESS, 0});
-        queue.push({key, GLFW_RELEASE, 0});
+        queue.push({key, GLFW_PRESS});
+        queue.push({key, GLFW_RELEASE});
     }
     // One frame's drain, as the view command does it; returns the actions run.
     int frame(bool imguiWantsKeyboard = false) {
@@ -66,13 +66,13 @@ TEST(Hotkeys, TwoTapsInOneFrameRunTwiceLikeTwoTapsInTwoFrames) {
 
 TEST(Hotkeys, AHeldKeyRunsOnceHowEverLongItRepeats) {
     Viewer v;
-    v.queue.push({GLFW_KEY_F2, GLFW_PRESS, 0});
-    v.queue.push({GLFW_KEY_F2, GLFW_REPEAT, 0});
+    v.queue.push({GLFW_KEY_F2, GLFW_PRESS});
+    v.queue.push({GLFW_KEY_F2, GLFW_REPEAT});
     EXPECT_EQ(v.frame(), 1);
-    v.queue.push({GLFW_KEY_F2, GLFW_REPEAT, 0});
-    v.queue.push({GLFW_KEY_F2, GLFW_REPEAT, 0});
+    v.queue.push({GLFW_KEY_F2, GLFW_REPEAT});
+    v.queue.push({GLFW_KEY_F2, GLFW_REPEAT});
     EXPECT_EQ(v.frame(), 0);
-    v.queue.push({GLFW_KEY_F2, GLFW_RELEASE, 0});
+    v.queue.push({GLFW_KEY_F2, GLFW_RELEASE});
     EXPECT_EQ(v.frame(), 0);
     EXPECT_EQ(v.settings.number("ssr.enabled"), 0.0);
 }

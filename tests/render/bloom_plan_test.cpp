@@ -31,7 +31,6 @@ TEST(BloomPlan, OnlyWhenTheSceneOrTheSettingsAskForIt) {
 
     FramePlan plain = planFrame(wet, Settings().options(), nullptr, 0);
     EXPECT_FALSE(plain.runs("bloom"));
-    EXPECT_FALSE(plain.bloom);
     EXPECT_NE(plain.reason("bloom").find("does not ask"), std::string::npos);
 
     FramePlan asked = planFrame(night, Settings().options(), nullptr, 0);

@@ -113,8 +113,8 @@ TEST(FramePlan, EachSettingAddsOrRemovesExactlyItsPass) {
 
 TEST(FramePlan, OverlayOnlyWithTrackedObjects) {
     Settings s;
-    EXPECT_FALSE(planFrame(sceneWithRoughness(0.9f), s.options(), nullptr, 0).overlay);
-    EXPECT_TRUE(planFrame(sceneWithRoughness(0.9f), s.options(), nullptr, 2).overlay);
+    EXPECT_FALSE(planFrame(sceneWithRoughness(0.9f), s.options(), nullptr, 0).runs("overlay"));
+    EXPECT_TRUE(planFrame(sceneWithRoughness(0.9f), s.options(), nullptr, 2).runs("overlay"));
 }
 
 TEST(FramePlan, OnlyVisibleMaterialsCount) {
