@@ -26,7 +26,8 @@ struct FrameStats {
     // The shadow maps (cascade array, spot atlas) and their records; all 0 when no light casts.
     std::size_t shadowBytes = 0;
     int shadowTextures = 0;
-    int shadowViews = 0; // cascades and spot tiles drawn
+    int shadowViews = 0;      // cascades and spot tiles drawn
+    int spotsWithoutTile = 0; // casting spot lights in view that a full atlas left out
     int drawsVisible = 0;
     int drawsCulled = 0;
     // EXT_mesh_gpu_instancing: copies the visible instanced draws drew, and the instance

@@ -363,6 +363,7 @@ void Renderer::recordStats(const FrameGraph& graph, const FrameInput& in, const 
         mStats.shadowTextures = mShadows->textureCount();
         mStats.shadowViews =
             int(mShadows->layout().cascades.size() + mShadows->layout().spots.size());
+        mStats.spotsWithoutTile = mShadows->layout().skippedSpots;
     }
     mStats.drawsVisible = int(cull.visibleDraws.size());
     mStats.drawsCulled = cull.culled;

@@ -105,8 +105,10 @@ void StatsFile::write() const {
         if (f.shadowTextures > 0) {
             // Only a frame where some light casts onto a visible receiver holds shadow maps;
             // their passes' times are in "passes" (shadow-cascades, shadow-spots).
-            frame["shadows"] = {
-                {"views", f.shadowViews}, {"textures", f.shadowTextures}, {"bytes", f.shadowBytes}};
+            frame["shadows"] = {{"views", f.shadowViews},
+                                {"textures", f.shadowTextures},
+                                {"bytes", f.shadowBytes},
+                                {"spotsWithoutTile", f.spotsWithoutTile}};
         }
         frame["settingsChanged"] = json::object();
         for (std::size_t r = 0; i > 0 && r < rows.size(); ++r) {
