@@ -150,11 +150,24 @@ test)
     install -m 644 build/asan/tests/libkeep_libraries_loaded.so "$preload/"
     # The suppressions travel the same way: sanitizer options split at spaces and colons too.
     install -m 644 tests/lsan_mesa.supp "$preload/"
-    LD_PRELOAD=$preload/libkeep_libraries_loaded.so \
-        LSAN_OPTIONS=suppressions=$preload/lsan_mesa.supp \
-        ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
-        UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        ctest --test-dir build/asan -j"$jobs" --output-on-failure -LE benchmark || status=1
+    asan_ctest() {
+        LD_PRELOAD=$preload/libkeep_libraries_loaded.so \
+            LSAN_OPTIONS=suppressions=$preload/lsan_mesa.supp \
+            ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
+            UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+            ctest --test-dir build/asan -j"$jobs" --output-on-failure "$@"
+    }
+    if ! asan_ctest -LE benchmark; then
+        # LeakSanitizer's tracer now and then segfaults at exit after a test passed
+        # (google/sanitizers#1353): those tests alone run once more; any other failure stands.
+        if crashed=$(python3 scripts/lsan_tracer_crashes.py build/asan/Testing/Temporary/LastTest.log); then
+            log "LeakSanitizer's tracer crashed at exit after these passed; running them again:"
+            printf '  %s\n' $crashed >&2
+            asan_ctest --rerun-failed || status=1
+        else
+            status=1
+        fi
+    fi
     log "fuzzing (libFuzzer + ASan/UBSan, clang)"
     fuzz "${CLIPHUD_FUZZ_SECONDS:-40}" "${CLIPHUD_FUZZ_SEED:-1}" || status=1
     exit $status

@@ -53,6 +53,7 @@ add_subdirectory(bench)
 add_subdirectory(fuzz)
 add_subdirectory(soak)
 add_subdirectory(road_scenes)
+add_subdirectory(dev)
 
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P

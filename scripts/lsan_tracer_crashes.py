@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Tell LeakSanitizer's own crash at exit from a test that failed.
+
+LeakSanitizer stops every thread with a tracer before it scans for leaks; now and then that
+tracer segfaults ("Tracer caught signal 11", google/sanitizers#1353), after the test has
+passed and before any leak is looked for. That says nothing about the code under test.
+
+Reads ctest's LastTest.log and exits 0 when every failed test is such a crash after a passing
+body (printing their names), 1 when any failed test failed in another way, 2 when nothing
+failed or the log cannot be read. dev.sh runs the tests of exit 0 once more; a leak, a
+sanitizer report or a failed assertion is never run again.
+"""
+
+import re
+import sys
+
+TRACER = "Tracer caught signal"
+FATAL = "LeakSanitizer has encountered a fatal error"
+BODY_PASSED = re.compile(r"^\[  PASSED  \] ", re.M)
+# Anything a sanitizer or a failed assertion prints: a crash of the tracer must come alone.
+OTHER_FAILURE = re.compile(
+    r"ERROR: (AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer)"
+    r"|runtime error:|^\[  FAILED  \] ",
+    re.M,
+)
+BLOCK = re.compile(
+    r"^\d+/\d+ Testing: (?P<name>.+?)\n.*?^Output:\n-+\n(?P<output>.*?)^<end of output>\n"
+    r".*?^-+\n(?P<result>.+?)\n",
+    re.M | re.S,
+)
+
+
+def classify(log):
+    """Returns (tracer_crashes, other_failures): the names of the failed tests of each kind."""
+    crashes, others = [], []
+    for block in BLOCK.finditer(log):
+        if block.group("result").startswith("Test Passed"):
+            continue
+        name, output = block.group("name"), block.group("output")
+        crashed = TRACER in output and FATAL in output and BODY_PASSED.search(output)
+        if crashed and not OTHER_FAILURE.search(output):
+            crashes.append(name)
+        else:
+            others.append(name)
+    return crashes, others
+
+
+def main(argv):
+    if len(argv) != 2:
+        print("usage: lsan_tracer_crashes.py LastTest.log", file=sys.stderr)
+        return 2
+    try:
+        with open(argv[1], encoding="utf-8", errors="replace") as f:
+            log = f.read()
+    except OSError as e:
+        print(f"lsan_tracer_crashes: cannot read {argv[1]}: {e.strerror}", file=sys.stderr)
+        return 2
+    crashes, others = classify(log)
+    if others:
+        return 1
+    if not crashes:
+        return 2
+    print("\n".join(crashes))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
