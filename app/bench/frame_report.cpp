@@ -89,7 +89,7 @@ std::string frameMarkdown(const std::vector<FrameBenchRow>& rows, const FrameBen
     out << "The whole frame on the road scenes along their drives, median of " << info.timedFrames
         << " timed frames (of " << info.frames << ")\n\n"
         << "device: " << info.device << "  \nclock: " << info.clock << "\n\n"
-        << "| configuration | tracked | frame ms | CPU ms | SSR ms | HUD ms | targets MiB | M "
+        << "| configuration | tracked | frame ms | CPU ms | SSR ms | HUD ms | targets MiB | "
            "triangles |\n"
         << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const FrameBenchRow& r : rows) {
@@ -97,8 +97,7 @@ std::string frameMarkdown(const std::vector<FrameBenchRow>& rows, const FrameBen
             << formatNumber("%.3f", r.frameMs) << " | " << formatNumber("%.3f", r.cpuMs) << " | "
             << formatNumber("%.3f", r.passesMatching(ssrPass)) << " | "
             << formatNumber("%.3f", r.passesMatching(hudPass)) << " | "
-            << formatNumber("%.0f", mib(r.targetBytes)) << " | "
-            << formatNumber("%.2f", double(r.triangles) / 1e6) << " |\n";
+            << formatNumber("%.0f", mib(r.targetBytes)) << " | " << r.triangles << " |\n";
     }
     out << "\nframe: the sum of the frame's pass times on the clock above; CPU: the main "
            "thread's CPU time for the frame (scene clock, tracked objects, HUD layout, "

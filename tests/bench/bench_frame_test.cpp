@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -72,6 +73,7 @@ TEST(BenchFrame, TinyGridWritesEveryConfigurationWithItsPasses) {
     }
     const auto rows = readRows(readText(dir + "/frame.csv"));
     ASSERT_EQ(rows.size(), 8u) << readText(dir + "/frame.csv");
+    const std::string markdown = readText(dir + "/frame.md");
     for (const auto& row : rows) {
         const std::string name = row.at("name");
         const auto passes = passesOf(row.at("pass_ms"));
@@ -92,6 +94,14 @@ TEST(BenchFrame, TinyGridWritesEveryConfigurationWithItsPasses) {
         const bool night = row.at("scene") == "night";
         EXPECT_EQ(passes.count("shadow-spots") == 1, night) << name;
         EXPECT_EQ(passes.count("light-cull") == 1, night) << name;
+        // The markdown row ends with the triangles the view drew, counted as in the CSV.
+        const int triangles = std::stoi(row.at("triangles"));
+        EXPECT_GT(triangles, 0) << name;
+        const std::size_t at = markdown.find("| " + name + " | ");
+        ASSERT_NE(at, std::string::npos) << name;
+        const std::string line = markdown.substr(at, markdown.find('\n', at) - at);
+        const std::string end = " | " + std::to_string(triangles) + " |";
+        EXPECT_EQ(line.substr(line.size() - std::min(line.size(), end.size())), end) << line;
     }
 }
 
