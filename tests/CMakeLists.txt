@@ -14,6 +14,7 @@ add_library(cliphud_test_support STATIC
     support/import_doc.cpp
     support/material_spheres.cpp
     support/image_compare.cpp
+    support/read_file.cpp
     support/run_command.cpp
 )
 target_include_directories(cliphud_test_support PUBLIC ${PROJECT_SOURCE_DIR})

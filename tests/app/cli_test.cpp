@@ -2,6 +2,7 @@
 // with no X server.
 
 #include "app/io/png_file.h"
+#include "tests/support/read_file.h"
 #include "tests/support/gltf_samples.h"
 #include "tests/support/image_compare.h"
 #include "render/settings.h"
@@ -291,11 +292,6 @@ TEST(Cli, ViewerWithoutADisplaySaysSo) {
 namespace cliphud::test {
 namespace {
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);
@@ -315,7 +311,7 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
     // The default row and its variants that share the name, plus the goals summary.
     EXPECT_NE(r.out.find("**hiz 64 thick 0.6, half** (default)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("default PSNR, object on screen"), std::string::npos) << r.out;
-    std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
+    std::vector<std::string> csv = lines(readFile(dir + "/ssr.csv"));
     ASSERT_GE(csv.size(), 2u);
     EXPECT_EQ(csv[0].rfind("name,method,variant,steps,step_size,stride,thickness,ssr_ms,psnr_db,"
                            "psnr_on_screen_db,psnr_hits_db,ssim,",
@@ -331,7 +327,7 @@ TEST(Cli, BenchSsrWritesCsvTablePlotScriptAndPlot) {
     // The default's composite resolves its hits: no pass of its own.
     EXPECT_NE(r.out.find("hiz-build "), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find(", ssr-resolve "), std::string::npos) << r.out;
-    EXPECT_NE(readText(dir + "/ssr.gp").find("Pareto front"), std::string::npos);
+    EXPECT_NE(readFile(dir + "/ssr.gp").find("Pareto front"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/ssr.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {
         Image plot = readPng(dir + "/ssr.png");
@@ -359,8 +355,8 @@ TEST(Cli, BenchSsrOnlyIsRepeatableAndKeepsRowsMatchingAny) {
                                      dir,
                                  kNoDisplay);
     ASSERT_EQ(r.exitCode, 0) << r.err;
-    std::vector<std::string> csv = lines(readText(dir + "/ssr.csv"));
-    ASSERT_EQ(csv.size(), 3u) << readText(dir + "/ssr.csv");
+    std::vector<std::string> csv = lines(readFile(dir + "/ssr.csv"));
+    ASSERT_EQ(csv.size(), 3u) << readFile(dir + "/ssr.csv");
     EXPECT_EQ(csv[1].rfind("\"planar (reference)\",", 0), 0u) << csv[1];
     EXPECT_EQ(csv[2].rfind("\"hiz 64 thick 0.6, half\",", 0), 0u) << csv[2];
 }

@@ -2,6 +2,7 @@
 // triangles; the --stats file shows the instances drawn and the instance buffer only for a
 // scene that has them.
 
+#include "tests/support/read_file.h"
 #include "tests/support/gltf_samples.h"
 #include "tests/support/run_command.h"
 
@@ -20,11 +21,6 @@ const char* kNoDisplay = "env -u DISPLAY -u WAYLAND_DISPLAY";
 
 void writeText(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
-}
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // One triangle on node "row" drawn three times, the last instance mirrored in x.
@@ -78,11 +74,11 @@ TEST(InstancingInfo, StatsShowInstancesOnlyWhereThereAreSome) {
                                      noLeakScan);
         ASSERT_EQ(r.exitCode, 0) << r.err;
     }
-    const auto row = nlohmann::json::parse(readText(dir + "/row.json"));
+    const auto row = nlohmann::json::parse(readFile(dir + "/row.json"));
     const auto& frame = row["frames"][0];
     EXPECT_EQ(frame["draws"]["instances"], 3) << frame["draws"].dump();
     EXPECT_GT(frame["instanceBytes"].get<long>(), 0);
-    const auto tri = nlohmann::json::parse(readText(dir + "/tri.json"));
+    const auto tri = nlohmann::json::parse(readFile(dir + "/tri.json"));
     EXPECT_FALSE(tri["frames"][0]["draws"].contains("instances"));
     EXPECT_FALSE(tri["frames"][0].contains("instanceBytes"));
 }

@@ -3,6 +3,7 @@
 // else), a progress bar on stderr, and --video without ffmpeg.
 
 #include "app/io/png_file.h"
+#include "tests/support/read_file.h"
 #include "tests/support/image_compare.h"
 #include "tests/support/run_command.h"
 
@@ -20,13 +21,6 @@ namespace {
 // Quoted: the checkout may lie on a path with spaces.
 const std::string kToggle =
     shellQuote(std::string(CLIPHUD_GOLDEN_DIR) + "/../../assets/paths/ssr_toggle.json");
-
-std::string bytesOf(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 std::string frame(const std::string& dir, int i) {
     char name[32];
@@ -70,12 +64,12 @@ TEST(RenderPath, TwoRunsGiveIdenticalImages) {
     ASSERT_EQ(ra.exitCode, 0) << ra.err;
     ASSERT_EQ(rb.exitCode, 0) << rb.err;
     for (int i = 0; i < 6; ++i) {
-        std::string fa = bytesOf(frame(a, i));
+        std::string fa = readFile(frame(a, i));
         ASSERT_FALSE(fa.empty()) << i;
-        EXPECT_EQ(fa, bytesOf(frame(b, i))) << "frame " << i << " differs between two runs";
+        EXPECT_EQ(fa, readFile(frame(b, i))) << "frame " << i << " differs between two runs";
     }
     // The camera moves along the path: consecutive frames are different pictures.
-    EXPECT_NE(bytesOf(frame(a, 0)), bytesOf(frame(a, 5)));
+    EXPECT_NE(readFile(frame(a, 0)), readFile(frame(a, 5)));
     EXPECT_NE(ra.err.find("render: 6/6 frame_00005.png"), std::string::npos) << ra.err;
 }
 

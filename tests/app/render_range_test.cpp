@@ -3,6 +3,7 @@
 // clock, the feed replay, the path's events and the HUD's hysteresis pass through the frames
 // before a range as they do in the whole run). Bad ranges are one line and exit code 2.
 
+#include "tests/support/read_file.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -18,13 +19,6 @@ namespace {
 
 const std::string kToggle =
     shellQuote(std::string(CLIPHUD_GOLDEN_DIR) + "/../../assets/paths/ssr_toggle.json");
-
-std::string bytesOf(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 std::string frameName(int i) {
     char name[32];
@@ -92,12 +86,12 @@ void expectPartsMakeTheWhole(const std::string& dir, const std::string& args, in
             << r.out;
         ASSERT_EQ(pngCount(part), std::size_t(end - first)) << ranges[p];
         for (int i = first; i < end; ++i) {
-            EXPECT_EQ(bytesOf(part + "/" + frameName(i)), bytesOf(dir + "/whole/" + frameName(i)))
+            EXPECT_EQ(readFile(part + "/" + frameName(i)), readFile(dir + "/whole/" + frameName(i)))
                 << "range " << ranges[p] << ", frame " << i << " differs from the whole run's";
         }
-        markers += bytesOf(part + ".jsonl");
+        markers += readFile(part + ".jsonl");
     }
-    EXPECT_EQ(markers, bytesOf(dir + "/whole.jsonl"));
+    EXPECT_EQ(markers, readFile(dir + "/whole.jsonl"));
 }
 
 // The path's events switch SSR off at 1 s and on at 3 s; the ranges start at 0.5 s (SSR on),

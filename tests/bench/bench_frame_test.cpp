@@ -71,9 +71,9 @@ TEST(BenchFrame, TinyGridWritesEveryConfigurationWithItsPasses) {
     for (const char* file : {"frame.csv", "frame.md", "frame.gp", "tracks_30.json"}) {
         EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
     }
-    const auto rows = readRows(readText(dir + "/frame.csv"));
-    ASSERT_EQ(rows.size(), 8u) << readText(dir + "/frame.csv");
-    const std::string markdown = readText(dir + "/frame.md");
+    const auto rows = readRows(readFile(dir + "/frame.csv"));
+    ASSERT_EQ(rows.size(), 8u) << readFile(dir + "/frame.csv");
+    const std::string markdown = readFile(dir + "/frame.md");
     for (const auto& row : rows) {
         const std::string name = row.at("name");
         const auto passes = passesOf(row.at("pass_ms"));

@@ -25,7 +25,7 @@ TEST(BenchIbl, TinySweepWritesFilesAndErrorFallsWithSamples) {
     EXPECT_NE(r.out.find("Monte Carlo reference"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("clock "), std::string::npos) << r.out;
     const BenchCsv csv = readBenchCsv(dir + "/ibl.csv");
-    ASSERT_EQ(csv.rows.size(), 3u) << readText(dir + "/ibl.csv");
+    ASSERT_EQ(csv.rows.size(), 3u) << readFile(dir + "/ibl.csv");
     const std::string few = "sun: 8 samples, face 128, 6 mips, sh";
     const std::string many = "sun: 256 samples, face 128, 6 mips, sh";
     const std::string map = "sun: 64 samples, face 128, 6 mips, map";
@@ -36,7 +36,7 @@ TEST(BenchIbl, TinySweepWritesFilesAndErrorFallsWithSamples) {
     EXPECT_LT(csv.value(map, "irradiance_log_rmse"), csv.value(few, "irradiance_log_rmse"));
     EXPECT_GT(csv.value(many, "prefilter_ms"), 0.0);
     EXPECT_GT(csv.value(many, "bytes"), 6.0 * 128 * 128 * 8);
-    EXPECT_NE(readText(dir + "/ibl.gp").find("Pareto front"), std::string::npos);
+    EXPECT_NE(readFile(dir + "/ibl.gp").find("Pareto front"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/ibl.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {
         EXPECT_TRUE(std::filesystem::exists(dir + "/ibl.png"));

@@ -36,8 +36,8 @@ TEST(BenchLights, TinyRunWritesFilesAndClusteredEqualsPlain) {
                                  "env -u DISPLAY -u WAYLAND_DISPLAY");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("clock "), std::string::npos) << r.out;
-    const auto rows = csv(readText(dir + "/lights.csv"));
-    ASSERT_EQ(rows.size(), 5u) << readText(dir + "/lights.csv");
+    const auto rows = csv(readFile(dir + "/lights.csv"));
+    ASSERT_EQ(rows.size(), 5u) << readFile(dir + "/lights.csv");
     const std::vector<std::string>& h = rows[0];
     auto col = [&](const std::vector<std::string>& row, const std::string& name) {
         for (std::size_t i = 0; i < h.size() && i < row.size(); ++i) {
@@ -62,7 +62,7 @@ TEST(BenchLights, TinyRunWritesFilesAndClusteredEqualsPlain) {
     EXPECT_GT(std::stod(col(rows[4], "forward_ms")), std::stod(col(rows[2], "forward_ms")))
         << "the plain loop over 512 lamps costs more than over 16";
     EXPECT_GT(std::stod(col(rows[3], "light_bytes")), std::stod(col(rows[1], "light_bytes")));
-    EXPECT_NE(readText(dir + "/lights.gp").find("logscale"), std::string::npos);
+    EXPECT_NE(readFile(dir + "/lights.gp").find("logscale"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/lights.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {
         EXPECT_TRUE(std::filesystem::exists(dir + "/lights.png"));

@@ -24,7 +24,7 @@ TEST(BenchShadows, TinySweepWritesFilesAndLargerMapsComeCloser) {
     EXPECT_NE(r.out.find("ray-cast"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("clock "), std::string::npos) << r.out;
     const BenchCsv csv = readBenchCsv(dir + "/shadows.csv");
-    ASSERT_EQ(csv.rows.size(), 2u) << readText(dir + "/shadows.csv");
+    ASSERT_EQ(csv.rows.size(), 2u) << readFile(dir + "/shadows.csv");
     const double coarseError = csv.value(coarse, "mean_error");
     const double fineError = csv.value(fine, "mean_error");
     EXPECT_GT(coarseError, 0.0);
@@ -34,7 +34,7 @@ TEST(BenchShadows, TinySweepWritesFilesAndLargerMapsComeCloser) {
     EXPECT_GT(csv.value(fine, "forward_ms"), 0.0);
     // Three 2048^2 cascades of 32-bit depth.
     EXPECT_GE(csv.value(fine, "bytes"), 3.0 * 2048 * 2048 * 4);
-    EXPECT_NE(readText(dir + "/shadows.gp").find("Pareto front"), std::string::npos);
+    EXPECT_NE(readFile(dir + "/shadows.gp").find("Pareto front"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/shadows.md"));
 }
 

@@ -64,7 +64,7 @@ TEST(BenchTracking, TwentyHertzRunWritesFilesAndTheDelayInterpolates) {
     // A limit shorter than the outage stops the marker while the car drives on.
     EXPECT_GT(csv.value(row("0.1", "0.25", "all"), "outage_max_error_m"),
               2.0 * csv.value(row("0.1", "1", "all"), "outage_max_error_m"));
-    EXPECT_NE(readText(dir + "/tracking.gp").find("multiplot"), std::string::npos);
+    EXPECT_NE(readFile(dir + "/tracking.gp").find("multiplot"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(dir + "/tracking.md"));
     if (runShell("command -v gnuplot").exitCode == 0) {
         EXPECT_TRUE(std::filesystem::exists(dir + "/tracking.png"));

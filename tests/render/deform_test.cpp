@@ -271,15 +271,8 @@ Coverage green(const std::vector<float>& px, int size, float halfExtent) {
 }
 
 Coverage coverageOf(Scene scene, int size = 96) {
-    sharedContext().resize(size, size);
-    auto session = testSession(std::move(scene));
-    Camera c;
-    c.eye = {0.0f, 0.0f, 3.0f};
-    c.target = {0.0f, 0.0f, 0.0f};
-    Settings s;
-    std::map<std::string, std::vector<float>> rb{{"hdr colour", {}}};
-    session->draw({c, sharedContext().target(), &s.options(), {}, &rb});
-    return green(rb["hdr colour"], size, 3.0f * std::tan(c.fovY * 0.5f));
+    return green(frontHdrImage(std::move(scene), size), size,
+                 3.0f * std::tan(Camera{}.fovY * 0.5f));
 }
 
 void expectBox(const Coverage& c, const glm::vec2& min, const glm::vec2& max, float tolerance) {

@@ -13,26 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string importError(const GltfBuilder& b) {
-    try {
-        importBuilder(b);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "import succeeded";
-    return {};
-}
-
-void expectOneLine(const std::string& message, const std::string& mentions) {
-    EXPECT_EQ(message.rfind("deform.gltf: ", 0), 0u) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_NE(message.find(mentions), std::string::npos) << message;
-}
-
-json& primitiveOf(GltfBuilder& b) {
-    return b.doc()["meshes"][0]["primitives"][0];
-}
-
 // Adds an animation of the quad node's weights: `values` per key (x3 for CUBICSPLINE).
 void animateWeights(GltfBuilder& b, const std::vector<float>& times,
                     const std::vector<float>& values, const std::string& interpolation) {

@@ -96,21 +96,9 @@ TEST(MeshQuantization, QuantizedQuadImportsToTheFloatOne) {
 
 class MeshQuantizationGl : public GlTest {};
 
-std::vector<float> hdrImage(Scene scene, int size) {
-    sharedContext().resize(size, size);
-    auto session = testSession(std::move(scene));
-    Camera c;
-    c.eye = {0.0f, 0.0f, 3.0f};
-    c.target = {0.0f, 0.0f, 0.0f};
-    Settings s;
-    std::map<std::string, std::vector<float>> rb{{"hdr colour", {}}};
-    session->draw({c, sharedContext().target(), &s.options(), {}, &rb});
-    return rb["hdr colour"];
-}
-
 TEST_F(MeshQuantizationGl, QuantizedQuadDrawsLikeTheFloatOne) {
-    std::vector<float> plain = hdrImage(importJson(quadDoc(false)), 48);
-    std::vector<float> quantized = hdrImage(importJson(quadDoc(true)), 48);
+    std::vector<float> plain = frontHdrImage(importJson(quadDoc(false)), 48);
+    std::vector<float> quantized = frontHdrImage(importJson(quadDoc(true)), 48);
     ASSERT_EQ(plain.size(), std::size_t(48 * 48 * 4));
     ASSERT_EQ(plain.size(), quantized.size());
     // The check can fail: the texture's two colours both show, and differ from each other.

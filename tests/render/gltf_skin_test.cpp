@@ -21,26 +21,6 @@ using nlohmann::json;
 constexpr int kUnsignedByte = 5121;
 constexpr int kUnsignedShort = 5123;
 
-std::string importError(const GltfBuilder& b) {
-    try {
-        importBuilder(b);
-    } catch (const SceneError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "import succeeded";
-    return {};
-}
-
-void expectOneLine(const std::string& message, const std::string& mentions) {
-    EXPECT_EQ(message.rfind("deform.gltf: ", 0), 0u) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_NE(message.find(mentions), std::string::npos) << message;
-}
-
-json& primitiveOf(GltfBuilder& b) {
-    return b.doc()["meshes"][0]["primitives"][0];
-}
-
 // Replaces the quad's JOINTS_n / WEIGHTS_n with new accessors.
 void setJoints(GltfBuilder& b, int set, const std::vector<std::uint16_t>& joints, bool shorts) {
     std::vector<std::uint8_t> bytes(joints.begin(), joints.end());

@@ -1,5 +1,7 @@
 #include "tests/support/bench_csv.h"
 
+#include "tests/support/read_file.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -7,16 +9,9 @@
 
 namespace cliphud::test {
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
 BenchCsv readBenchCsv(const std::string& path) {
     BenchCsv csv;
-    std::istringstream in(readText(path));
+    std::istringstream in(readFile(path));
     std::string line;
     bool first = true;
     while (std::getline(in, line)) {

@@ -1,14 +1,14 @@
 #pragma once
-// Reading what a `cliphud bench` run wrote, for the bench tests: a whole text file, and a CSV
-// whose first column is a quoted configuration name (the rest plain cells) as rows by name.
+// Reading what a `cliphud bench` run wrote, for the bench tests: a CSV whose first column is a
+// quoted configuration name (the rest plain cells) as rows by name; readFile for the rest.
+
+#include "tests/support/read_file.h"
 
 #include <map>
 #include <string>
 #include <vector>
 
 namespace cliphud::test {
-
-std::string readText(const std::string& path);
 
 struct BenchCsv {
     std::vector<std::string> header;

@@ -3,6 +3,7 @@
 #include "render/scene/gltf_import.h"
 
 #include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
 #include <glm/gtc/quaternion.hpp>
 
 #include <cmath>
@@ -84,6 +85,26 @@ Scene importBuilder(const GltfBuilder& b) {
     const std::string text = b.gltf().dump();
     s.bytes.assign(text.begin(), text.end());
     return importGltf(s);
+}
+
+std::string importError(const GltfBuilder& b) {
+    try {
+        importBuilder(b);
+    } catch (const SceneError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "import succeeded";
+    return {};
+}
+
+void expectOneLine(const std::string& message, const std::string& mentions) {
+    EXPECT_EQ(message.rfind("deform.gltf: ", 0), 0u) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_NE(message.find(mentions), std::string::npos) << message;
+}
+
+nlohmann::json& primitiveOf(GltfBuilder& b) {
+    return b.doc()["meshes"][0]["primitives"][0];
 }
 
 Scene skinnedStrip(int joints, int targets) {

@@ -27,6 +27,15 @@ int addGreenMaterial(GltfBuilder& b);
 // Imports a builder's document as "deform.gltf".
 Scene importBuilder(const GltfBuilder& b);
 
+// The import's error message, where the document must fail to import (a test failure if not).
+std::string importError(const GltfBuilder& b);
+
+// Expects a one-line message that starts with "deform.gltf: " and holds `mentions`.
+void expectOneLine(const std::string& message, const std::string& mentions);
+
+// The first mesh's first primitive, in the builder's JSON.
+nlohmann::json& primitiveOf(GltfBuilder& b);
+
 // A strip of `joints` joints in a chain (each 0.1 m along x from its parent, turned a little
 // about z), and a mesh of two vertices per joint weighted to it and its neighbours through two
 // sets of joints and weights, with `targets` morph targets moving position, normal and tangent,

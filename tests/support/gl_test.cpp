@@ -51,7 +51,7 @@ Scene quadScene(const glm::vec3& scale, const glm::vec4& colour, const Material*
     return s;
 }
 
-glm::vec4 centreColour(Scene scene, int size) {
+std::vector<float> frontHdrImage(Scene scene, int size) {
     sharedContext().resize(size, size);
     auto session = testSession(std::move(scene));
     Camera c;
@@ -60,7 +60,11 @@ glm::vec4 centreColour(Scene scene, int size) {
     Settings s;
     std::map<std::string, std::vector<float>> rb{{"hdr colour", {}}};
     session->draw({c, sharedContext().target(), &s.options(), {}, &rb});
-    const std::vector<float>& px = rb["hdr colour"];
+    return rb["hdr colour"];
+}
+
+glm::vec4 centreColour(Scene scene, int size) {
+    const std::vector<float> px = frontHdrImage(std::move(scene), size);
     const std::size_t i = (std::size_t(size / 2) * std::size_t(size) + std::size_t(size / 2)) * 4;
     return px.size() > i + 3 ? glm::vec4(px[i], px[i + 1], px[i + 2], px[i + 3]) : glm::vec4(-1);
 }

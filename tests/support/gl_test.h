@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <vector>
 
 namespace cliphud::test {
 
@@ -29,8 +30,11 @@ FrameView defaultView(const FrameSession& session, const Settings& settings);
 Scene quadScene(const glm::vec3& scale = glm::vec3(1.0f), const glm::vec4& colour = glm::vec4(1.0f),
                 const Material* material = nullptr);
 
-// The HDR colour (forward pass output) at the centre of a size x size view of `scene` from
-// (0, 0, 3) looking at the origin, default settings.
+// The HDR colour (forward pass output, RGBA floats, rows from the bottom) of a size x size view
+// of `scene` from (0, 0, 3) looking at the origin, default settings.
+std::vector<float> frontHdrImage(Scene scene, int size);
+
+// frontHdrImage's colour at the centre.
 glm::vec4 centreColour(Scene scene, int size = 32);
 
 class GlTest : public ::testing::Test {

@@ -1,5 +1,7 @@
 #include "tests/support/run_command.h"
 
+#include "tests/support/read_file.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,13 +16,6 @@ namespace cliphud::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
 
 // Characters the shell takes apart or expands in an unquoted word.
 bool shellSafe(const std::string& text) {
@@ -41,8 +36,8 @@ CommandResult runShell(const std::string& command) {
     int status = std::system(full.c_str());
     CommandResult r;
     r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = slurp(base + ".out");
-    r.err = slurp(base + ".err");
+    r.out = readFile(base + ".out");
+    r.err = readFile(base + ".err");
     return r;
 }
 

@@ -2,6 +2,7 @@
 // so two runs write byte-identical images and markers, and a 20 Hz feed rendered at 60 fps
 // moves its marker every frame by a smoothly changing step (no 20 Hz staircase).
 
+#include "tests/support/read_file.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -14,13 +15,6 @@
 
 namespace cliphud::test {
 namespace {
-
-std::string readAll(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 TEST(TimedFeedCli, ReplayRendersByteIdenticallyAndGlidesAtSixtyFps) {
     const std::string dir = freshDir("timed_feed_cli");
@@ -42,11 +36,11 @@ TEST(TimedFeedCli, ReplayRendersByteIdenticallyAndGlidesAtSixtyFps) {
             dir + "/" + run + " --markers " + dir + "/" + run + ".jsonl");
         ASSERT_EQ(r.exitCode, 0) << r.err;
     }
-    EXPECT_EQ(readAll(dir + "/a.jsonl"), readAll(dir + "/b.jsonl"));
+    EXPECT_EQ(readFile(dir + "/a.jsonl"), readFile(dir + "/b.jsonl"));
     for (int i = 0; i < 30; ++i) {
         char name[32];
         std::snprintf(name, sizeof name, "/frame_%05d.png", i);
-        ASSERT_EQ(readAll(dir + "/a" + name), readAll(dir + "/b" + name)) << name;
+        ASSERT_EQ(readFile(dir + "/a" + name), readFile(dir + "/b" + name)) << name;
     }
     std::vector<double> ys;
     std::ifstream markers(dir + "/a.jsonl");
