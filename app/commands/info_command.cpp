@@ -258,7 +258,11 @@ int runInfo(const std::vector<std::string>& args) {
     }
     std::printf("cameras: %zu\n", scene.cameras.size());
     for (const CameraInfo& c : scene.cameras) {
-        std::string far = c.zFar > 0.0f ? std::to_string(c.zFar) : std::string("infinite");
+        char farText[32] = "infinite";
+        if (c.zFar > 0.0f) {
+            std::snprintf(farText, sizeof farText, "%g", double(c.zFar));
+        }
+        const std::string far = farText;
         if (c.perspective) {
             std::printf("  %-16s perspective yfov %.1f deg, near %g, far %s%s\n",
                         c.name.empty() ? "(unnamed)" : c.name.c_str(), glm::degrees(c.yfov),

@@ -38,6 +38,8 @@ TEST(NightRoadCli, InfoListsItsLightsAndBloom) {
     EXPECT_TRUE(has(r.out, "yes bloom")) << r.out;
     EXPECT_TRUE(has(r.out, "extras cliphud.bloom")) << r.out;
     EXPECT_TRUE(has(r.out, "night drive")) << r.out;
+    // Its cameras' clip planes as the file gives them, in the same number format.
+    EXPECT_TRUE(has(r.out, "perspective yfov 55.0 deg, near 0.1, far 1000\n")) << r.out;
 
     CommandResult off = runCliphud("info " + nightRoad() + " --set bloom.enabled=off", kNoDisplay);
     ASSERT_EQ(off.exitCode, 0) << off.out;
