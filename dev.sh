@@ -160,7 +160,7 @@ test)
     if ! asan_ctest -LE benchmark; then
         # LeakSanitizer's tracer now and then segfaults at exit after a test passed
         # (google/sanitizers#1353): those tests alone run once more; any other failure stands.
-        if crashed=$(python3 scripts/lsan_tracer_crashes.py build/asan/Testing/Temporary/LastTest.log); then
+        if crashed=$(python3 scripts/lsan_tracer_crashes.py build/asan/Testing/Temporary); then
             log "LeakSanitizer's tracer crashed at exit after these passed; running them again:"
             printf '  %s\n' $crashed >&2
             asan_ctest --rerun-failed || status=1

@@ -40,56 +40,76 @@ def passed(index, name):
 
 
 def crashed(index, name):
-    return block(index, name, PASSED_BODY.format(name=name) + TRACER_CRASH,
-                 "Test Failed.")
+    return block(index, name, PASSED_BODY.format(name=name) + TRACER_CRASH, "Test Failed.")
 
 
 class Classifier(unittest.TestCase):
-    def run_on(self, log):
-        with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as f:
-            f.write("Start testing: Dec 18 07:13 UTC\n" + "-" * 58 + "\n" + log)
-        try:
-            return subprocess.run([sys.executable, SCRIPT, f.name], capture_output=True,
+    """Each case is a ctest Testing/Temporary folder: the log of every test and the failed list."""
+
+    def run_on(self, log, failed):
+        with tempfile.TemporaryDirectory() as folder:
+            with open(os.path.join(folder, "LastTest.log"), "w") as f:
+                f.write("Start testing: Dec 18 07:13 UTC\n" + "-" * 58 + "\n" + log)
+            if failed is not None:
+                with open(os.path.join(folder, "LastTestsFailed.log"), "w") as f:
+                    f.write("".join(f"{i + 1}:{name}\n" for i, name in enumerate(failed)))
+            return subprocess.run([sys.executable, SCRIPT, folder], capture_output=True,
                                   text=True)
-        finally:
-            os.unlink(f.name)
 
     def test_tracer_crashes_after_passing_bodies_are_named_for_a_second_run(self):
-        r = self.run_on(passed(1, "A.Fine") + crashed(2, "B.Crashed") + crashed(3, "C.Too"))
+        log = passed(1, "A.Fine") + crashed(2, "B.Crashed") + crashed(3, "C.Too")
+        r = self.run_on(log, ["B.Crashed", "C.Too"])
         self.assertEqual(r.returncode, 0)
         self.assertEqual(r.stdout.split(), ["B.Crashed", "C.Too"])
 
+    def test_tests_that_passed_with_a_reason_are_not_failures(self):
+        # ctest's result line for a skipped test, or one whose output must match, is not
+        # "Test Passed."; only LastTestsFailed.log says which failed.
+        skipped = block(2, "D.Skipped", "[  SKIPPED ] D.Skipped\n",
+                        "Test Pass Reason:\nSkip regular expression found in output.")
+        required = block(3, "soak_detects_leak", "live textures grew after warm-up\n",
+                         "Test Pass Reason:\nRequired regular expression found.")
+        r = self.run_on(crashed(1, "A.Crashed") + skipped + required, ["A.Crashed"])
+        self.assertEqual(r.returncode, 0)
+        self.assertEqual(r.stdout.split(), ["A.Crashed"])
+
     def test_a_real_leak_beside_a_tracer_crash_is_not_retried(self):
         leaked = block(2, "B.Leaks", PASSED_BODY.format(name="B.Leaks") + LEAK, "Test Failed.")
-        r = self.run_on(crashed(1, "A.Crashed") + leaked)
+        r = self.run_on(crashed(1, "A.Crashed") + leaked, ["A.Crashed", "B.Leaks"])
         self.assertEqual(r.returncode, 1)
         self.assertEqual(r.stdout, "")
 
     def test_a_failed_assertion_followed_by_a_tracer_crash_is_not_retried(self):
         body = "[ RUN      ] A.X\n[  FAILED  ] A.X (3 ms)\n" + TRACER_CRASH
-        r = self.run_on(block(1, "A.X", body, "Test Failed."))
+        r = self.run_on(block(1, "A.X", body, "Test Failed."), ["A.X"])
         self.assertEqual(r.returncode, 1)
 
     def test_a_tracer_crash_before_the_body_passed_is_not_retried(self):
         body = "[ RUN      ] A.X\n" + TRACER_CRASH
-        r = self.run_on(block(1, "A.X", body, "Test Failed."))
+        r = self.run_on(block(1, "A.X", body, "Test Failed."), ["A.X"])
         self.assertEqual(r.returncode, 1)
 
     def test_a_sanitizer_report_is_not_retried(self):
-        body = PASSED_BODY.format(name="A.X") + "t.cpp:3:5: runtime error: signed integer overflow\n"
-        r = self.run_on(block(1, "A.X", body + TRACER_CRASH, "Test Failed."))
+        body = PASSED_BODY.format(name="A.X") + "t.cpp:3:5: runtime error: signed overflow\n"
+        r = self.run_on(block(1, "A.X", body + TRACER_CRASH, "Test Failed."), ["A.X"])
+        self.assertEqual(r.returncode, 1)
+
+    def test_a_failed_test_without_output_in_the_log_is_not_retried(self):
+        r = self.run_on(crashed(1, "A.Crashed"), ["A.Crashed", "B.NotRun"])
         self.assertEqual(r.returncode, 1)
 
     def test_nothing_failed_means_nothing_to_retry(self):
-        r = self.run_on(passed(1, "A.Fine"))
-        self.assertEqual(r.returncode, 2)
+        self.assertEqual(self.run_on(passed(1, "A.Fine"), None).returncode, 2)
+        self.assertEqual(self.run_on(passed(1, "A.Fine"), []).returncode, 2)
 
-    def test_a_missing_log_is_one_line(self):
-        r = subprocess.run([sys.executable, SCRIPT, "/nonexistent/LastTest.log"],
-                           capture_output=True, text=True)
+    def test_an_unreadable_log_is_one_line(self):
+        with tempfile.TemporaryDirectory() as folder:
+            with open(os.path.join(folder, "LastTestsFailed.log"), "w") as f:
+                f.write("1:A.X\n")
+            r = subprocess.run([sys.executable, SCRIPT, folder], capture_output=True, text=True)
         self.assertEqual(r.returncode, 2)
         self.assertEqual(len(r.stderr.strip().splitlines()), 1)
-        self.assertIn("/nonexistent/LastTest.log", r.stderr)
+        self.assertIn("LastTest.log", r.stderr)
 
 
 if __name__ == "__main__":
