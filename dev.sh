@@ -157,13 +157,23 @@ test)
             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
             ctest --test-dir build/asan -j"$jobs" --output-on-failure "$@"
     }
+    # LeakSanitizer's tracer can segfault at exit after a test passed (google/sanitizers#1353;
+    # with GCC 12's runtime it reads a stale dynamic-TLS entry, depending on the memory layout):
+    # that is the leak check failing to run, not the test failing. Such tests run once more;
+    # where the tracer crashes again, the run says that their leak check could not be made
+    # (ASan and UBSan did check them). Any other failure, a leak report included, stands.
     if ! asan_ctest -LE benchmark; then
-        # LeakSanitizer's tracer now and then segfaults at exit after a test passed
-        # (google/sanitizers#1353): those tests alone run once more; any other failure stands.
         if crashed=$(python3 scripts/lsan_tracer_crashes.py build/asan/Testing/Temporary); then
             log "LeakSanitizer's tracer crashed at exit after these passed; running them again:"
             printf '  %s\n' $crashed >&2
-            asan_ctest --rerun-failed || status=1
+            if ! asan_ctest --rerun-failed; then
+                if crashed=$(python3 scripts/lsan_tracer_crashes.py build/asan/Testing/Temporary); then
+                    log "warning: no leak check for these: LeakSanitizer's tracer crashed at exit again:"
+                    printf '  %s\n' $crashed >&2
+                else
+                    status=1
+                fi
+            fi
         else
             status=1
         fi
