@@ -150,18 +150,23 @@ test)
     install -m 644 build/asan/tests/libkeep_libraries_loaded.so "$preload/"
     # The suppressions travel the same way: sanitizer options split at spaces and colons too.
     install -m 644 tests/lsan_mesa.supp "$preload/"
+    # intercept_tls_get_addr=0: GCC 12's runtime takes some of glibc 2.36's dynamic TLS blocks
+    # for those of glibc 2.19 and records ranges that do not exist ("DTLS 12 at 0x2368-..."),
+    # and its leak scan then segfaults (google/sanitizers#1322). The blocks are heap memory that
+    # the thread's TLS reaches, so the scan still sees what they point to (the suite runs
+    # without a leak report with it).
     asan_ctest() {
         LD_PRELOAD=$preload/libkeep_libraries_loaded.so \
             LSAN_OPTIONS=suppressions=$preload/lsan_mesa.supp \
-            ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0 \
+            ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:verify_asan_link_order=0:intercept_tls_get_addr=0 \
             UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
             ctest --test-dir build/asan -j"$jobs" --output-on-failure "$@"
     }
-    # LeakSanitizer's tracer can segfault at exit after a test passed (google/sanitizers#1353;
-    # with GCC 12's runtime it reads a stale dynamic-TLS entry, depending on the memory layout):
-    # that is the leak check failing to run, not the test failing. Such tests run once more;
-    # where the tracer crashes again, the run says that their leak check could not be made
-    # (ASan and UBSan did check them). Any other failure, a leak report included, stands.
+    # LeakSanitizer's tracer can also segfault at exit after a test passed for other reasons
+    # (google/sanitizers#1353): that is the leak check failing to run, not the test failing.
+    # Such tests run once more; where the tracer crashes again, the run says that their leak
+    # check could not be made (ASan and UBSan did check them). Any other failure, a leak report
+    # included, stands.
     if ! asan_ctest -LE benchmark; then
         if crashed=$(python3 scripts/lsan_tracer_crashes.py build/asan/Testing/Temporary); then
             log "LeakSanitizer's tracer crashed at exit after these passed; running them again:"

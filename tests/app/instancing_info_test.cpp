@@ -61,17 +61,10 @@ TEST(InstancingInfo, StatsShowInstancesOnlyWhereThereAreSome) {
     const std::string dir = freshDir("instancing_stats");
     writeText(dir + "/row.gltf", instancedGltf());
     writeText(dir + "/tri.gltf", triangleGltf().dump());
-    // Under the sanitizers, LeakSanitizer's exit scan crashes in this render (GCC 12's
-    // libsanitizer reads a stale dynamic-TLS entry of the main thread: "DTLS 12 at
-    // 0x1135-0x1800002237", then SIGSEGV in its tracer), depending on the memory layout, not on
-    // a leak: the leak check alone is off for these two renders; ASan and UBSan still check
-    // them. Outside a sanitizer build the variable is ignored.
-    const std::string noLeakScan =
-        std::string(kNoDisplay) + " ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\"";
     for (const char* name : {"row", "tri"}) {
         CommandResult r = runCliphud("render " + dir + "/" + name + ".gltf --size 64x36 --stats " +
                                          dir + "/" + name + ".json",
-                                     noLeakScan);
+                                     kNoDisplay);
         ASSERT_EQ(r.exitCode, 0) << r.err;
     }
     const auto row = nlohmann::json::parse(readFile(dir + "/row.json"));
