@@ -258,20 +258,18 @@ int runInfo(const std::vector<std::string>& args) {
     }
     std::printf("cameras: %zu\n", scene.cameras.size());
     for (const CameraInfo& c : scene.cameras) {
-        char farText[32] = "infinite";
+        char far[32] = "infinite";
         if (c.zFar > 0.0f) {
-            std::snprintf(farText, sizeof farText, "%g", double(c.zFar));
+            std::snprintf(far, sizeof far, "%g", double(c.zFar));
         }
-        const std::string far = farText;
         if (c.perspective) {
             std::printf("  %-16s perspective yfov %.1f deg, near %g, far %s%s\n",
                         c.name.empty() ? "(unnamed)" : c.name.c_str(), glm::degrees(c.yfov),
-                        double(c.zNear), far.c_str(),
-                        c.node < 0 ? " (not placed by any node)" : "");
+                        double(c.zNear), far, c.node < 0 ? " (not placed by any node)" : "");
         } else {
             std::printf("  %-16s orthographic xmag %g, ymag %g, near %g, far %s%s\n",
                         c.name.empty() ? "(unnamed)" : c.name.c_str(), double(c.xmag),
-                        double(c.ymag), double(c.zNear), far.c_str(),
+                        double(c.ymag), double(c.zNear), far,
                         c.node < 0 ? " (not placed by any node)" : "");
         }
     }

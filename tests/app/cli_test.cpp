@@ -2,10 +2,10 @@
 // with no X server.
 
 #include "app/io/png_file.h"
-#include "tests/support/read_file.h"
 #include "tests/support/gltf_samples.h"
 #include "tests/support/image_compare.h"
 #include "render/settings.h"
+#include "tests/support/read_file.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>

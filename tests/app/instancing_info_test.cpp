@@ -2,8 +2,8 @@
 // triangles; the --stats file shows the instances drawn and the instance buffer only for a
 // scene that has them.
 
-#include "tests/support/read_file.h"
 #include "tests/support/gltf_samples.h"
+#include "tests/support/read_file.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>

@@ -3,8 +3,8 @@
 // else), a progress bar on stderr, and --video without ffmpeg.
 
 #include "app/io/png_file.h"
-#include "tests/support/read_file.h"
 #include "tests/support/image_compare.h"
+#include "tests/support/read_file.h"
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace cliphud::test {
 namespace {

@@ -3,7 +3,6 @@
 
 #include "render/log.h"
 #include "render/scene/animation.h"
-#include "render/scene/gltf_import.h"
 #include "tests/support/deform_samples.h"
 
 #include <gtest/gtest.h>

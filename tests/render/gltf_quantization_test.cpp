@@ -10,8 +10,6 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
-
 namespace cliphud::test {
 namespace {
 

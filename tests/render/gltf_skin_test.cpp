@@ -3,7 +3,6 @@
 // gives one line naming the file and the problem.
 
 #include "render/log.h"
-#include "render/scene/gltf_import.h"
 #include "tests/support/log_capture.h"
 #include "tests/support/deform_samples.h"
 
